@@ -1,0 +1,24 @@
+# Default sample of the paper's Table 1 (DESIGN.md §1): unilateral cosine roughness on the
+# slave, quartic B-splines, 15 x 9 elements per body, t_N = 1 MPa (10 bar).
+# Until contact exists, `slipscale run` compresses each body separately (problem: compression).
+name: default
+problem: compression
+sample:
+  length: 10.0          # L = L0 (µm)
+  height: 6.0           # H = 0.6 L0
+  slave:  {degree: 4, elements: [15, 9]}
+  master: {degree: 4, elements: [15, 9]}
+roughness:
+  type: unilateral      # slave z = -sqrt(2) sigma cos(2 pi x / L0)
+  wavelength: 10.0      # L0
+  rms: 1.5              # sigma(1) = 3 L0 / 20
+material:
+  slave:  {mu_oe: 5.0}  # kappa_oe defaults to 12 mu_oe
+  master: {}            # mu_oe = slave / 8, kappa_oe = 12 mu_oe
+loading:
+  pressure: 1.0         # MPa
+  ramp_steps: 5
+solver:
+  linear:
+    type: KLU2          # or Belos (CG/GMRES + MueLu smoothed aggregation), see below
+  newton: {max_iterations: 25, relative_tolerance: 1.0e-10}

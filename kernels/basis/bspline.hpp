@@ -1,0 +1,69 @@
+#pragma once
+/// \file bspline.hpp
+/// \brief B-spline basis of compile-time degree P on one knot span (device-callable).
+
+#include <Kokkos_Macros.hpp>
+
+namespace slipscale::basis {
+
+/// \brief B-spline basis functions of degree P and their first derivatives on one knot span.
+///
+/// The span is [t_s, t_{s+1}]; `knots` holds the 2P knots t_{s-P+1} .. t_{s+P}, so the span is
+/// [knots[P-1], knots[P]]. The P+1 non-zero functions N_{s-P} .. N_s are returned in that
+/// order. Cox–de Boor recursion in the triangular-table form of Piegl & Tiller (A2.2/A2.3);
+/// works for periodic (uniform) and open (clamped) knot vectors alike.
+template <int P>
+struct BSpline {
+  static_assert(P >= 1 && P <= 4, "slipscale supports B-spline degrees 1..4");
+  static constexpr int degree = P;
+  static constexpr int num_basis = P + 1;
+  static constexpr int num_local_knots = 2 * P;
+
+  /// \brief Values N[0..P] and derivatives dN[0..P] (with respect to x) at x in the span.
+  KOKKOS_INLINE_FUNCTION static void eval(const double* knots, double x, double* N, double* dN) {
+    double ndu[P + 1][P + 1];
+    double left[P + 1];
+    double right[P + 1];
+    ndu[0][0] = 1.0;
+    for (int j = 1; j <= P; ++j) {
+      left[j] = x - knots[P - j];
+      right[j] = knots[P - 1 + j] - x;
+      double saved = 0.0;
+      for (int r = 0; r < j; ++r) {
+        ndu[j][r] = right[r + 1] + left[j - r];  // knot differences (lower triangle)
+        const double temp = ndu[r][j - 1] / ndu[j][r];
+        ndu[r][j] = saved + right[r + 1] * temp;  // basis values (upper triangle)
+        saved = left[j - r] * temp;
+      }
+      ndu[j][j] = saved;
+    }
+    for (int r = 0; r <= P; ++r) {
+      N[r] = ndu[r][P];
+      double d = 0.0;
+      if (r >= 1) d += ndu[r - 1][P - 1] / ndu[P][r - 1];
+      if (r <= P - 1) d -= ndu[r][P - 1] / ndu[P][r];
+      dN[r] = P * d;
+    }
+  }
+};
+
+/// \brief Tensor-product basis on one element: N_A(ξ,η) = N_a(ξ) M_b(η), A = a + (P+1) b.
+template <int P>
+struct TensorBasis {
+  static constexpr int n1 = P + 1;
+  static constexpr int num_basis = n1 * n1;
+
+  KOKKOS_INLINE_FUNCTION static void eval(const double* Nx, const double* dNx, const double* Ny,
+                                          const double* dNy, double* N, double* dNdxi,
+                                          double* dNdeta) {
+    for (int b = 0; b < n1; ++b)
+      for (int a = 0; a < n1; ++a) {
+        const int A = a + n1 * b;
+        N[A] = Nx[a] * Ny[b];
+        dNdxi[A] = dNx[a] * Ny[b];
+        dNdeta[A] = Nx[a] * dNy[b];
+      }
+  }
+};
+
+}  // namespace slipscale::basis

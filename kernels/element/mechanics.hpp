@@ -1,0 +1,80 @@
+#pragma once
+/// \file mechanics.hpp
+/// \brief Total-Lagrangian plane-strain internal force and consistent tangent at one
+/// quadrature point (device-callable). Element dofs are ordered 2A + i.
+
+#include <Kokkos_Macros.hpp>
+
+namespace slipscale::element {
+
+/// \brief Inputs of one quadrature point of an element with NB basis functions.
+template <int NB>
+struct MechanicsPoint {
+  double N[NB];         ///< basis values
+  double dNdX[NB][2];   ///< reference gradients ∂N_A/∂X_J
+  double weight;        ///< quadrature weight × det(∂X/∂ξ)
+  double body_force[2]; ///< b per unit reference volume
+};
+
+/// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i and,
+/// when Ke is not null, to the upper triangle of the tangent
+/// K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (row-major, size 2NB × 2NB).
+/// Material: any type with response(c, Response&) giving S and 𝔻 in Voigt form.
+template <int NB, class Material>
+KOKKOS_INLINE_FUNCTION void mechanics_point(const Material& mat, const MechanicsPoint<NB>& q,
+                                            const double (*u)[2], double* Re, double* Ke) {
+  constexpr int nd = 2 * NB;
+  double F[2][2] = {{1.0, 0.0}, {0.0, 1.0}};
+  for (int A = 0; A < NB; ++A)
+    for (int i = 0; i < 2; ++i)
+      for (int J = 0; J < 2; ++J) F[i][J] += u[A][i] * q.dNdX[A][J];
+  const double c[3] = {F[0][0] * F[0][0] + F[1][0] * F[1][0], F[0][1] * F[0][1] + F[1][1] * F[1][1],
+                       F[0][0] * F[0][1] + F[1][0] * F[1][1]};
+  typename Material::Response r;
+  mat.response(c, r);
+  const double S[2][2] = {{r.S[0], r.S[2]}, {r.S[2], r.S[1]}};
+  double Pk[2][2];
+  for (int i = 0; i < 2; ++i)
+    for (int J = 0; J < 2; ++J) Pk[i][J] = F[i][0] * S[0][J] + F[i][1] * S[1][J];
+  const double w = q.weight;
+  for (int A = 0; A < NB; ++A)
+    for (int i = 0; i < 2; ++i)
+      Re[2 * A + i] +=
+          w * (Pk[i][0] * q.dNdX[A][0] + Pk[i][1] * q.dNdX[A][1] - q.N[A] * q.body_force[i]);
+  if (Ke == nullptr) return;
+  // Strain-displacement rows B (Voigt 11, 22, 2·12) and 𝔻B per element dof.
+  double B[nd][3], DB[nd][3];
+  for (int A = 0; A < NB; ++A)
+    for (int i = 0; i < 2; ++i) {
+      const int a = 2 * A + i;
+      B[a][0] = F[i][0] * q.dNdX[A][0];
+      B[a][1] = F[i][1] * q.dNdX[A][1];
+      B[a][2] = F[i][0] * q.dNdX[A][1] + F[i][1] * q.dNdX[A][0];
+      for (int I = 0; I < 3; ++I)
+        DB[a][I] = w * (r.D[I][0] * B[a][0] + r.D[I][1] * B[a][1] + r.D[I][2] * B[a][2]);
+    }
+  double SG[NB][2];
+  for (int A = 0; A < NB; ++A)
+    for (int J = 0; J < 2; ++J) SG[A][J] = w * (S[J][0] * q.dNdX[A][0] + S[J][1] * q.dNdX[A][1]);
+  for (int A = 0; A < NB; ++A)
+    for (int Bn = A; Bn < NB; ++Bn) {
+      const double g = q.dNdX[A][0] * SG[Bn][0] + q.dNdX[A][1] * SG[Bn][1];
+      for (int i = 0; i < 2; ++i)
+        for (int k = 0; k < 2; ++k) {
+          const int a = 2 * A + i, b = 2 * Bn + k;
+          if (b < a) continue;
+          double v = B[a][0] * DB[b][0] + B[a][1] * DB[b][1] + B[a][2] * DB[b][2];
+          if (i == k) v += g;
+          Ke[a * nd + b] += v;
+        }
+    }
+}
+
+/// \brief Copy the upper triangle of a row-major nd × nd matrix into its lower triangle.
+template <int nd>
+KOKKOS_INLINE_FUNCTION void symmetrize_from_upper(double* Ke) {
+  for (int a = 0; a < nd; ++a)
+    for (int b = 0; b < a; ++b) Ke[a * nd + b] = Ke[b * nd + a];
+}
+
+}  // namespace slipscale::element

@@ -1,0 +1,81 @@
+#pragma once
+/// \file ogden.hpp
+/// \brief Ogden deviatoric and volumetric energy functions of Appendix A (A.1), in plane strain,
+/// written for any scalar type so that Sacado differentiates them (device-callable).
+
+#include <Kokkos_Core.hpp>
+#include <Sacado.hpp>
+
+namespace slipscale::material {
+
+/// \brief Ogden series Ψ^dev(B) = Σ_p γ_p/β_p (Σ_i Λ_i^{β_p/2} − 3) (A.1), d = 3.
+/// Defaults: Reese & Govindjee (1998b), normalized so that ½ Σ_p γ_p β_p = 1, i.e. the branch
+/// modulus μ_ox is the small-strain shear modulus.
+struct OgdenSeries {
+  static constexpr int num_terms = 3;
+  double gamma[num_terms] = {0.660923, -0.231452, 0.049634};
+  double beta[num_terms] = {1.8, -2.0, 7.0};
+};
+
+/// \brief tr(B^s) of a symmetric positive definite 2×2 matrix from its half trace m and
+/// discriminant D = (B₁₁ − B₂₂)²/4 + B₁₂² (eigenvalues m ± √D).
+///
+/// (m+√D)^s + (m−√D)^s is even in √D, hence smooth in D; near equal eigenvalues (the reference
+/// state) it is evaluated from its series 2 m^s Σ_k C(s,2k) (D/m²)^k so that derivatives of
+/// every order stay finite there. The switch at D/m² = 1e-3 is below round-off (truncation
+/// (1e-3)^6).
+template <class T>
+KOKKOS_INLINE_FUNCTION T trace_power_2x2(const T& m, const T& D, double s) {
+  using std::pow;
+  using std::sqrt;
+  const double mv = Sacado::ScalarValue<T>::eval(m);
+  const double Dv = Sacado::ScalarValue<T>::eval(D);
+  if (Dv < 1e-3 * mv * mv) {
+    constexpr int K = 5;
+    double coef[K + 1];
+    coef[0] = 1.0;
+    for (int k = 1; k <= K; ++k)  // C(s,2k) = C(s,2k-2) (s-2k+2)(s-2k+1) / ((2k-1) 2k)
+      coef[k] = coef[k - 1] * (s - 2 * k + 2) * (s - 2 * k + 1) / ((2.0 * k - 1.0) * 2.0 * k);
+    const T x = D / (m * m);
+    T sum = coef[K];
+    for (int k = K - 1; k >= 0; --k) sum = sum * x + coef[k];
+    return 2.0 * pow(m, s) * sum;
+  }
+  const T r = sqrt(D);
+  return pow(m + r, s) + pow(m - r, s);
+}
+
+/// \brief Invariants of the in-plane block of a plane-strain right Cauchy–Green tensor
+/// c = (C₁₁, C₂₂, C₁₂), C₃₃ = 1: ζ = det C = J², half trace m, discriminant D.
+template <class T>
+struct PlaneInvariants {
+  T zeta, m, D;
+  KOKKOS_INLINE_FUNCTION explicit PlaneInvariants(const T c[3])
+      : zeta(c[0] * c[1] - c[2] * c[2]),
+        m(0.5 * (c[0] + c[1])),
+        D(0.25 * (c[0] - c[1]) * (c[0] - c[1]) + c[2] * c[2]) {}
+};
+
+/// \brief Ψ^vol(ζ) = (ζ − ln ζ − 1)/4 (A.1), ζ = det b; κ Ψ^vol has bulk modulus κ at ζ = 1.
+template <class T>
+KOKKOS_INLINE_FUNCTION T psi_vol(const T& zeta) {
+  using std::log;
+  return 0.25 * (zeta - log(zeta) - 1.0);
+}
+
+/// \brief Ψ^dev(b^iso) (A.1) with Λ_i the eigenvalues of b^iso = ζ^{-1/3} b, whose in-plane
+/// eigenvalues are those of c and whose out-of-plane one is c₃₃ (1 for the elastic branch).
+template <class T>
+KOKKOS_INLINE_FUNCTION T psi_dev(const OgdenSeries& o, const PlaneInvariants<T>& inv,
+                                 const T& c33) {
+  using std::pow;
+  T sum = 0.0;
+  for (int p = 0; p < OgdenSeries::num_terms; ++p) {
+    const double s = 0.5 * o.beta[p];
+    const T eig_sum = trace_power_2x2(inv.m, inv.D, s) + pow(c33, s);
+    sum += (o.gamma[p] / o.beta[p]) * (pow(inv.zeta * c33, -o.beta[p] / 6.0) * eig_sum - 3.0);
+  }
+  return sum;
+}
+
+}  // namespace slipscale::material

@@ -1,0 +1,23 @@
+# libslipscale: host orchestration (src/) over the device-callable kernels (kernels/).
+# Tpetra/Belos/MueLu headers are confined to assembly/fe_system, solvers/ and problems/.
+add_library(slipscale_kernels INTERFACE)
+target_include_directories(slipscale_kernels INTERFACE ${PROJECT_SOURCE_DIR}/kernels)
+target_link_libraries(slipscale_kernels INTERFACE slipscale::trilinos)
+
+add_library(slipscale
+  geometry/knot_vector.cpp
+  geometry/fourier_profile.cpp
+  geometry/patch.cpp
+  geometry/sample.cpp
+  assembly/discretization.cpp
+  assembly/body_quadrature.cpp
+  assembly/fe_system.cpp
+  solvers/linear_solver.cpp
+  solvers/newton.cpp
+  problems/mechanics_problem.cpp
+  io/scene.cpp
+  problems/compression.cpp
+)
+target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)
+target_compile_options(slipscale PRIVATE -Wall -Wextra)

@@ -1,0 +1,152 @@
+#include "assembly/fe_system.hpp"
+
+#include <Teuchos_TimeMonitor.hpp>
+
+#include "basis/degree_dispatch.hpp"
+#include "element/mechanics.hpp"
+
+namespace slipscale::assembly {
+
+FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int ppd)
+    : disc_(d), comm_(comm) {
+  using Teuchos::rcp;
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  std::vector<GO> owned(d.owned_dofs().begin(), d.owned_dofs().end());
+  std::vector<GO> overlap(d.owned_and_shared_dofs().begin(), d.owned_and_shared_dofs().end());
+  owned_map_ = rcp(new Map(invalid, owned.data(), owned.size(), 0, comm));
+  overlap_map_ = rcp(new Map(invalid, overlap.data(), overlap.size(), 0, comm));
+  importer_ = rcp(new Import(owned_map_, overlap_map_));
+  exporter_ = rcp(new Export(overlap_map_, owned_map_));
+
+  for (int b = 0; b < d.num_bodies(); ++b) quad_.push_back(build_body_quadrature(d, b, ppd));
+
+  // Graph: every dof of an element couples with every other; built once per run.
+  size_t max_row = 0;
+  for (const auto& q : quad_) {
+    const size_t w = 2 * (2 * q.degree + 1);
+    max_row = std::max(max_row, w * w);
+  }
+  graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row));
+  graph_->beginAssembly();
+  for (const auto& q : quad_) {
+    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+    std::vector<GO> dofs(2 * q.num_basis);
+    for (int l = 0; l < q.num_elements(); ++l) {
+      for (int A = 0; A < q.num_basis; ++A)
+        for (int i = 0; i < 2; ++i) dofs[2 * A + i] = 2 * GO(nodes(l, A)) + i;
+      for (GO r : dofs) graph_->insertGlobalIndices(r, dofs.size(), dofs.data());
+    }
+  }
+  graph_->endAssembly();
+  matrix_ = rcp(new FECrsMatrix(graph_));
+
+  // Local row (owned+shared map) and column ids of every element dof.
+  auto rowmap = graph_->getRowMap();
+  auto colmap = graph_->getColMap();
+  for (const auto& q : quad_) {
+    Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), 2 * q.num_basis);
+    Kokkos::View<LO**> cl("slipscale::assembly::col_lids", q.num_elements(), 2 * q.num_basis);
+    auto rh = Kokkos::create_mirror_view(rl);
+    auto ch = Kokkos::create_mirror_view(cl);
+    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+    for (int l = 0; l < q.num_elements(); ++l)
+      for (int A = 0; A < q.num_basis; ++A)
+        for (int i = 0; i < 2; ++i) {
+          const GO g = 2 * GO(nodes(l, A)) + i;
+          rh(l, 2 * A + i) = overlap_map_->getLocalElement(g);
+          ch(l, 2 * A + i) = colmap->getLocalElement(g);
+        }
+    Kokkos::deep_copy(rl, rh);
+    Kokkos::deep_copy(cl, ch);
+    row_lids_.push_back(rl);
+    col_lids_.push_back(cl);
+  }
+  TEUCHOS_TEST_FOR_EXCEPTION(!rowmap->isSameAs(*overlap_map_), std::logic_error,
+                             "FESystem: FE graph row map differs from the owned+shared map");
+  u_overlap_ = rcp(new Vector(overlap_map_));
+  r_overlap_ = rcp(new Vector(overlap_map_));
+}
+
+void FESystem::to_overlap(const Vector& owned, Vector& overlap) const {
+  overlap.doImport(owned, *importer_, Tpetra::INSERT);
+}
+
+namespace {
+
+/// Launch the mechanics kernel over one body's elements.
+template <int P, class Material>
+void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View<LO**> rl,
+                      Kokkos::View<LO**> cl,
+                      typename Vector::dual_view_type::t_dev::const_type u,
+                      typename Vector::dual_view_type::t_dev r,
+                      typename CrsMatrix::local_matrix_device_type K, bool with_matrix) {
+  constexpr int NB = (P + 1) * (P + 1);
+  constexpr int nd = 2 * NB;
+  const bool has_force = q.body_force.extent(0) > 0;
+  const auto N = q.N;
+  const auto dNdX = q.dNdX;
+  const auto weight = q.weight;
+  const auto bf = q.body_force;
+  const int nq = q.points;
+  Kokkos::parallel_for(
+      "slipscale::assembly::mechanics", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
+      KOKKOS_LAMBDA(const int l) {
+        double ue[NB][2];
+        for (int a = 0; a < nd; ++a) ue[a / 2][a % 2] = u(rl(l, a), 0);
+        double Re[nd] = {};
+        double Ke[nd * nd];
+        if (with_matrix)
+          for (int k = 0; k < nd * nd; ++k) Ke[k] = 0.0;
+        element::MechanicsPoint<NB> pt;
+        for (int iq = 0; iq < nq; ++iq) {
+          for (int A = 0; A < NB; ++A) {
+            pt.N[A] = N(l, iq, A);
+            pt.dNdX[A][0] = dNdX(l, iq, A, 0);
+            pt.dNdX[A][1] = dNdX(l, iq, A, 1);
+          }
+          pt.weight = weight(l, iq);
+          pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
+          pt.body_force[1] = has_force ? bf(l, iq, 1) : 0.0;
+          element::mechanics_point<NB>(mat, pt, ue, Re, with_matrix ? Ke : nullptr);
+        }
+        for (int a = 0; a < nd; ++a) Kokkos::atomic_add(&r(rl(l, a), 0), Re[a]);
+        if (!with_matrix) return;
+        element::symmetrize_from_upper<nd>(Ke);
+        LO cols[nd];
+        for (int b = 0; b < nd; ++b) cols[b] = cl(l, b);
+        for (int a = 0; a < nd; ++a) K.sumIntoValues(rl(l, a), cols, nd, &Ke[a * nd], false, true);
+      });
+}
+
+}  // namespace
+
+void FESystem::assemble_mechanics(const std::vector<material::ElasticOgden>& materials,
+                                  const Vector& u, Vector& R, bool with_matrix) {
+  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: element assembly"));
+  TEUCHOS_TEST_FOR_EXCEPTION(static_cast<int>(materials.size()) != disc_.num_bodies(),
+                             std::invalid_argument,
+                             "FESystem::assemble_mechanics: one material per body required");
+  to_overlap(u, *u_overlap_);
+  r_overlap_->putScalar(0.0);
+  if (with_matrix) {
+    matrix_->beginAssembly();
+    matrix_->setAllToScalar(0.0);
+  }
+  {
+    auto uv = u_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    auto rv = r_overlap_->getLocalViewDevice(Tpetra::Access::ReadWrite);
+    typename CrsMatrix::local_matrix_device_type K;
+    if (with_matrix) K = matrix_->getLocalMatrixDevice();
+    for (size_t b = 0; b < quad_.size(); ++b)
+      basis::with_degree(quad_[b].degree, [&](auto p) {
+        launch_mechanics<decltype(p)::value>(quad_[b], materials[b], row_lids_[b], col_lids_[b],
+                                             uv, rv, K, with_matrix);
+      });
+    Kokkos::fence();
+  }
+  if (with_matrix) matrix_->endAssembly();
+  R.putScalar(0.0);
+  R.doExport(*r_overlap_, *exporter_, Tpetra::ADD);
+}
+
+}  // namespace slipscale::assembly

@@ -1,0 +1,412 @@
+#include "io/scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace slipscale::io {
+
+namespace {
+
+enum class Type { real, integer, boolean, string, int_pair, map, verbatim };
+
+/// One entry of the schema: a full dotted path and what it admits.
+struct Key {
+  std::string path;
+  Type type;
+  std::string def;  // default as YAML text ("" = none / computed)
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  std::vector<std::string> allowed;
+  std::string help;
+};
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+const std::vector<Key>& schema() {
+  static const std::vector<Key> keys = {
+      {"name", Type::string, "", -inf, inf, false, {}, "scene name (default: file stem)"},
+      {"problem", Type::string, "compression", -inf, inf, false, {"compression"},
+       "what `slipscale run` computes"},
+      {"sample", Type::map, "", -inf, inf, false, {}, "the two-body sample (DESIGN.md §1.2)"},
+      {"sample.length", Type::real, "10.0", 0, inf, true, {}, "period L (µm)"},
+      {"sample.height", Type::real, "6.0", 0, inf, true, {}, "height H of each body (µm)"},
+      {"sample.slave", Type::map, "", -inf, inf, false, {}, "slave (upper) body mesh"},
+      {"sample.slave.degree", Type::integer, "4", 1, 4, false, {}, "B-spline degree p"},
+      {"sample.slave.elements", Type::int_pair, "[15, 9]", 1, 100000, false, {},
+       "elements [N_X, N_Y]"},
+      {"sample.master", Type::map, "", -inf, inf, false, {}, "master (lower) body mesh"},
+      {"sample.master.degree", Type::integer, "4", 1, 4, false, {}, "B-spline degree p"},
+      {"sample.master.elements", Type::int_pair, "[15, 9]", 1, 100000, false, {},
+       "elements [N_X, N_Y]"},
+      {"roughness", Type::map, "", -inf, inf, false, {}, "surface profiles (DESIGN.md §1.2)"},
+      {"roughness.type", Type::string, "unilateral", -inf, inf, false,
+       {"flat", "unilateral", "bilateral", "random"}, "profile family"},
+      {"roughness.wavelength", Type::real, "10.0", 0, inf, true, {}, "L₀ (µm)"},
+      {"roughness.rms", Type::real, "1.5", 0, inf, false, {}, "σ⁽¹⁾ (µm)"},
+      {"roughness.master_ratio", Type::real, "7.5", 0, inf, true, {}, "σ⁽¹⁾/σ⁽²⁾"},
+      {"roughness.master_harmonic", Type::integer, "3", 1, 1000, false, {},
+       "bilateral master wavelength L₀/n"},
+      {"roughness.swapped", Type::boolean, "false", -inf, inf, false, {},
+       "exchange slave and master profiles"},
+      {"roughness.hurst", Type::real, "0.8", 0, 1, true, {}, "random: Hurst exponent"},
+      {"roughness.shortest_wavelength_ratio", Type::real, "4.0", 1, inf, false, {},
+       "random: shortest wavelength L₀/ratio"},
+      {"roughness.seed", Type::integer, "1", 0, 4.0e18, false, {}, "random: realization"},
+      {"material", Type::map, "", -inf, inf, false, {}, "bulk material (DESIGN.md §1.4)"},
+      {"material.slave", Type::map, "", -inf, inf, false, {}, "slave material"},
+      {"material.slave.mu_oe", Type::real, "5.0", 0, inf, true, {}, "μ_oe (MPa)"},
+      {"material.slave.kappa_oe", Type::real, "", 0, inf, true, {},
+       "κ_oe (MPa), default 12 μ_oe"},
+      {"material.master", Type::map, "", -inf, inf, false, {}, "master material"},
+      {"material.master.mu_oe", Type::real, "", 0, inf, true, {},
+       "μ_oe (MPa), default slave μ_oe / 8"},
+      {"material.master.kappa_oe", Type::real, "", 0, inf, true, {},
+       "κ_oe (MPa), default 12 μ_oe"},
+      {"loading", Type::map, "", -inf, inf, false, {}, "macroscopic loading"},
+      {"loading.pressure", Type::real, "1.0", 0, inf, false, {}, "t̄_N (MPa)"},
+      {"loading.ramp_steps", Type::integer, "10", 1, 100000, false, {},
+       "load steps of the compression ramp"},
+      {"solver", Type::map, "", -inf, inf, false, {}, "solvers"},
+      {"solver.linear", Type::verbatim, "", -inf, inf, false, {},
+       "LinearSolver parameters: type (KLU2 | Belos), Belos, MueLu sublists"},
+      {"solver.newton", Type::map, "", -inf, inf, false, {}, "Newton's method"},
+      {"solver.newton.max_iterations", Type::integer, "25", 1, 1000, false, {}, ""},
+      {"solver.newton.relative_tolerance", Type::real, "1e-10", 0, 1, true, {}, ""},
+      {"solver.newton.absolute_tolerance", Type::real, "1e-12", 0, inf, false, {}, ""},
+      {"solver.newton.line_search", Type::boolean, "true", -inf, inf, false, {}, ""},
+  };
+  return keys;
+}
+
+const Key* find_key(const std::string& path) {
+  for (const Key& k : schema())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::string children_of(const std::string& parent) {
+  std::string out;
+  for (const Key& k : schema()) {
+    const std::string prefix = parent.empty() ? "" : parent + ".";
+    if (k.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = k.path.substr(prefix.size());
+    if (rest.empty() || rest.find('.') != std::string::npos) continue;
+    out += (out.empty() ? "" : ", ") + rest;
+  }
+  return out;
+}
+
+std::string type_name(Type t) {
+  switch (t) {
+    case Type::real: return "a number";
+    case Type::integer: return "an integer";
+    case Type::boolean: return "true or false";
+    case Type::string: return "a string";
+    case Type::int_pair: return "a list of two integers";
+    case Type::map: return "a mapping";
+    case Type::verbatim: return "a mapping";
+  }
+  return "";
+}
+
+std::string range_text(const Key& k) {
+  std::ostringstream s;
+  if (!k.allowed.empty()) {
+    for (size_t i = 0; i < k.allowed.size(); ++i) s << (i ? ", " : "") << k.allowed[i];
+    return s.str();
+  }
+  const bool has_lo = std::isfinite(k.lo), has_hi = std::isfinite(k.hi);
+  if (has_lo && has_hi) {
+    s << (k.lo_open ? "(" : "[") << k.lo << ", " << k.hi << "]";
+  } else if (has_lo) {
+    s << (k.lo_open ? "> " : ">= ") << k.lo;
+  } else if (has_hi) {
+    s << "<= " << k.hi;
+  } else {
+    s << type_name(k.type);
+  }
+  return s.str();
+}
+
+class Validator {
+ public:
+  explicit Validator(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& value,
+                         const std::string& what) const {
+    std::ostringstream msg;
+    msg << "scene '" << origin_ << "': key '" << path << "'";
+    if (!value.empty()) msg << " = " << value;
+    msg << ": " << what;
+    throw SceneError(msg.str());
+  }
+
+  static std::string text(const YAML::Node& n) {
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    return e.c_str();
+  }
+
+  double as_real(const Key& k, const YAML::Node& n) const {
+    double v;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+      fail(k.path, text(n), "not " + type_name(Type::real) + "; allowed: " + range_text(k));
+    check_range(k, n, v);
+    return v;
+  }
+
+  long long as_integer(const Key& k, const YAML::Node& n) const {
+    long long v;
+    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v))
+      fail(k.path, text(n), "not an integer; allowed: " + range_text(k));
+    check_range(k, n, static_cast<double>(v));
+    return v;
+  }
+
+  void check_range(const Key& k, const YAML::Node& n, double v) const {
+    const bool bad = v < k.lo || v > k.hi || (k.lo_open && v == k.lo);
+    if (bad) fail(k.path, text(n), "out of range; allowed: " + range_text(k));
+  }
+
+  /// Walk a mapping node at `parent`, converting into pl.
+  void walk(const YAML::Node& node, const std::string& parent, Teuchos::ParameterList& pl) {
+    if (!node.IsMap())
+      fail(parent.empty() ? "(top level)" : parent, text(node), "not a mapping");
+    for (const auto& kv : node) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string path = parent.empty() ? name : parent + "." + name;
+      const Key* k = find_key(path);
+      if (k == nullptr)
+        fail(path, "", "unknown key; allowed here: " + children_of(parent));
+      convert(*k, name, kv.second, pl);
+    }
+  }
+
+  void convert(const Key& k, const std::string& name, const YAML::Node& n,
+               Teuchos::ParameterList& pl) {
+    switch (k.type) {
+      case Type::map: walk(n, k.path, pl.sublist(name)); break;
+      case Type::verbatim:
+        if (!n.IsMap()) fail(k.path, text(n), "not a mapping");
+        verbatim(n, k.path, pl.sublist(name));
+        break;
+      case Type::real: pl.set(name, as_real(k, n)); break;
+      case Type::integer: {
+        const long long v = as_integer(k, n);
+        if (k.path == "roughness.seed")
+          pl.set(name, v);
+        else
+          pl.set(name, static_cast<int>(v));
+        break;
+      }
+      case Type::boolean: {
+        bool v;
+        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+          fail(k.path, text(n), "not true or false");
+        pl.set(name, v);
+        break;
+      }
+      case Type::string: {
+        if (!n.IsScalar()) fail(k.path, text(n), "not a string");
+        const std::string v = n.Scalar();
+        if (!k.allowed.empty() &&
+            std::find(k.allowed.begin(), k.allowed.end(), v) == k.allowed.end())
+          fail(k.path, v, "not allowed; allowed: " + range_text(k));
+        pl.set(name, v);
+        break;
+      }
+      case Type::int_pair: {
+        if (!n.IsSequence() || n.size() != 2)
+          fail(k.path, text(n), "not a list of two integers; allowed: [N_X, N_Y], each " +
+                                    range_text(k));
+        Teuchos::Array<int> a(2);
+        for (int i = 0; i < 2; ++i) a[i] = static_cast<int>(as_integer(k, n[i]));
+        pl.set(name, a);
+        break;
+      }
+    }
+  }
+
+  /// Solver sublists: passed through with scalar type inference.
+  void verbatim(const YAML::Node& n, const std::string& path, Teuchos::ParameterList& pl) {
+    for (const auto& kv : n) {
+      const std::string name = kv.first.as<std::string>();
+      const YAML::Node& v = kv.second;
+      if (v.IsMap()) {
+        verbatim(v, path + "." + name, pl.sublist(name));
+      } else if (v.IsScalar()) {
+        long long i;
+        double d;
+        bool b;
+        if (YAML::convert<long long>::decode(v, i))
+          pl.set(name, static_cast<int>(i));
+        else if (YAML::convert<double>::decode(v, d))
+          pl.set(name, d);
+        else if (YAML::convert<bool>::decode(v, b))
+          pl.set(name, b);
+        else
+          pl.set(name, v.Scalar());
+      } else {
+        fail(path + "." + name, text(v), "solver parameters must be scalars or mappings");
+      }
+    }
+  }
+
+  /// Fill defaults of every key not given.
+  void defaults(Teuchos::ParameterList& root) {
+    for (const Key& k : schema()) {
+      if (k.def.empty() || k.type == Type::map) continue;
+      Teuchos::ParameterList* pl = &root;
+      std::string rest = k.path;
+      size_t dot;
+      while ((dot = rest.find('.')) != std::string::npos) {
+        pl = &pl->sublist(rest.substr(0, dot));
+        rest = rest.substr(dot + 1);
+      }
+      if (!pl->isParameter(rest)) convert(k, rest, YAML::Load(k.def), *pl);
+    }
+  }
+
+ private:
+  std::string origin_;
+};
+
+/// Apply one "a.b.c=value" override to the YAML tree.
+void apply_override(YAML::Node root, const std::string& kv, const std::string& origin) {
+  const size_t eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("scene '" + origin + "': --set '" + kv + "': expected key.path=value");
+  const std::string path = kv.substr(0, eq);
+  const std::string value = kv.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child = chain.back()[parts[i]];
+    if (!child.IsDefined() || child.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(chain.back()[parts[i]]);
+  }
+  chain.back()[parts.back()] = YAML::Load(value);
+}
+
+Scene to_scene(const Teuchos::ParameterList& p0) {
+  Teuchos::ParameterList p = p0;
+  Scene s;
+  s.parameters = p;
+  s.name = p.get<std::string>("name");
+  s.problem = p.get<std::string>("problem");
+  auto& sp = p.sublist("sample");
+  s.sample.length = sp.get<double>("length");
+  s.sample.height = sp.get<double>("height");
+  for (int b = 0; b < 2; ++b) {
+    auto& bl = sp.sublist(b == 0 ? "slave" : "master");
+    geometry::BodyMesh& m = b == 0 ? s.sample.slave : s.sample.master;
+    m.degree = bl.get<int>("degree");
+    const auto e = bl.get<Teuchos::Array<int>>("elements");
+    m.nx = e[0];
+    m.ny = e[1];
+  }
+  auto& rp = p.sublist("roughness");
+  geometry::RoughnessSpec& r = s.sample.roughness;
+  r.type = rp.get<std::string>("type");
+  r.wavelength = rp.get<double>("wavelength");
+  r.rms = rp.get<double>("rms");
+  r.master_ratio = rp.get<double>("master_ratio");
+  r.master_harmonic = rp.get<int>("master_harmonic");
+  r.swapped = rp.get<bool>("swapped");
+  r.hurst = rp.get<double>("hurst");
+  r.shortest_wavelength_ratio = rp.get<double>("shortest_wavelength_ratio");
+  r.seed = static_cast<std::uint64_t>(rp.get<long long>("seed"));
+  auto& mp = p.sublist("material");
+  material::ElasticOgden slave, master;
+  slave.mu = mp.sublist("slave").get<double>("mu_oe");
+  slave.kappa = mp.sublist("slave").get<double>("kappa_oe", 12.0 * slave.mu);
+  master.mu = mp.sublist("master").get<double>("mu_oe", slave.mu / 8.0);
+  master.kappa = mp.sublist("master").get<double>("kappa_oe", 12.0 * master.mu);
+  s.materials = {slave, master};
+  s.pressure = p.sublist("loading").get<double>("pressure");
+  s.ramp_steps = p.sublist("loading").get<int>("ramp_steps");
+  s.linear_solver = p.sublist("solver").sublist("linear");
+  auto& np = p.sublist("solver").sublist("newton");
+  s.newton_max_iterations = np.get<int>("max_iterations");
+  s.newton_relative_tolerance = np.get<double>("relative_tolerance");
+  s.newton_absolute_tolerance = np.get<double>("absolute_tolerance");
+  s.newton_line_search = np.get<bool>("line_search");
+  // Cross-key consistency.
+  if (r.type == "unilateral" || r.type == "bilateral") {
+    const double ratio = s.sample.length / r.wavelength;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+      throw SceneError("scene '" + s.name + "': key 'roughness.wavelength' = " +
+                       std::to_string(r.wavelength) +
+                       ": must divide sample.length for a periodic profile; allowed: " +
+                       "sample.length / n, n = 1, 2, ...");
+  }
+  for (int b = 0; b < 2; ++b) {
+    const geometry::BodyMesh& m = b == 0 ? s.sample.slave : s.sample.master;
+    if (m.nx < m.degree + 1)
+      throw SceneError("scene '" + s.name + "': key 'sample." +
+                       std::string(b == 0 ? "slave" : "master") + ".elements' = [" +
+                       std::to_string(m.nx) + ", " + std::to_string(m.ny) +
+                       "]: a periodic direction needs N_X >= degree + 1 = " +
+                       std::to_string(m.degree + 1));
+  }
+  return s;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& origin,
+                  const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SceneError("scene '" + origin + "': YAML syntax error: " + e.what());
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& o : overrides) apply_override(root, o, origin);
+  Validator v(origin);
+  Teuchos::ParameterList pl("scene");
+  v.walk(root, "", pl);
+  v.defaults(pl);
+  if (!pl.isParameter("name")) {
+    std::string stem = origin;
+    const size_t slash = stem.find_last_of('/');
+    if (slash != std::string::npos) stem = stem.substr(slash + 1);
+    const size_t dot = stem.rfind('.');
+    if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+    pl.set("name", stem);
+  }
+  return to_scene(pl);
+}
+
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError("scene '" + path + "': cannot open the file for reading");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scene(buf.str(), path, overrides);
+}
+
+std::string scene_schema_help() {
+  std::ostringstream s;
+  for (const Key& k : schema()) {
+    if (k.type == Type::map) continue;
+    s << "  " << k.path << " (" << type_name(k.type) << ")";
+    if (!k.def.empty()) s << " default " << k.def;
+    if (k.type != Type::verbatim) s << "; allowed: " << range_text(k);
+    if (!k.help.empty()) s << " — " << k.help;
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace slipscale::io

@@ -1,0 +1,47 @@
+#pragma once
+/// \file scene.hpp
+/// \brief YAML scene files: validated against a schema (unknown keys, wrong types and
+/// out-of-range values are errors naming the key, the value and what is allowed), defaults
+/// filled in, converted to a Teuchos::ParameterList and to the typed Scene.
+
+#include <Teuchos_ParameterList.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/sample.hpp"
+#include "material/elastic_ogden.hpp"
+
+namespace slipscale::io {
+
+/// \brief Any problem with a scene file; the message names the key, value and what is allowed.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// \brief A validated scene.
+struct Scene {
+  std::string name;
+  std::string problem;  ///< what `slipscale run` computes
+  geometry::SampleSpec sample;
+  std::vector<material::ElasticOgden> materials;  ///< [0] slave, [1] master
+  double pressure = 1.0;                          ///< t̄_N (MPa)
+  int ramp_steps = 10;
+  Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
+  int newton_max_iterations = 25;
+  double newton_relative_tolerance = 1e-10;
+  double newton_absolute_tolerance = 1e-12;
+  bool newton_line_search = true;
+  Teuchos::ParameterList parameters;  ///< the whole validated scene with defaults
+};
+
+/// \brief Read, override (`key.path=value` strings, as `--set` gives them) and validate.
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+/// \brief The same from YAML text (tests; `origin` names it in messages).
+Scene parse_scene(const std::string& yaml_text, const std::string& origin,
+                  const std::vector<std::string>& overrides = {});
+/// \brief Human-readable list of every key with its type, default and allowed values.
+std::string scene_schema_help();
+
+}  // namespace slipscale::io

@@ -1,0 +1,123 @@
+#include "problems/compression.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+
+#include "geometry/sample.hpp"
+#include "problems/mechanics_problem.hpp"
+
+namespace slipscale::problems {
+
+double uniaxial_strain_stretch(const material::ElasticOgden& m, double p) {
+  double lam = 1.0;
+  for (int it = 0; it < 100; ++it) {
+    const double c[3] = {1.0, lam * lam, 0.0};
+    material::ElasticOgden::Response r;
+    m.response(c, r);
+    const double P22 = lam * r.S[1];
+    // dP22/dλ = S22 + λ · ∂S22/∂C22 · 2λ = S22 + λ² 𝔻₂₂ (δE22 = λ δλ)
+    const double dP = r.S[1] + lam * lam * r.D[1][1];
+    const double step = (P22 + p) / dP;
+    lam -= step;
+    if (std::abs(step) < 1e-15) break;
+  }
+  return lam;
+}
+
+namespace {
+
+/// Mean over the face of body b of the displacement component comp: for a periodic uniform
+/// basis ∫N_i dx = h, so the mean is the average of the face's control values.
+double face_mean(const assembly::Discretization& d, const Vector& u, int b, Face face, int comp,
+                 const Comm& comm) {
+  const geometry::Patch& p = d.body(b);
+  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
+  auto uh = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double local = 0.0;
+  for (int i = 0; i < p.num_cp_x(); ++i) {
+    const LO l = u.getMap()->getLocalElement(2 * GO(d.node(b, p.cp(i, j))) + comp);
+    if (l != Teuchos::OrdinalTraits<LO>::invalid()) local += uh(l, 0);
+  }
+  double global = 0.0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  return global / p.num_cp_x();
+}
+
+}  // namespace
+
+CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
+                                  std::ostream* log) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CompressionResult out;
+  // 1. Samples, numbering, partition, Tpetra objects.
+  const geometry::Sample sample = geometry::build_sample(scene.sample);
+  assembly::Discretization disc({&sample.bodies[0], &sample.bodies[1]}, comm->getSize(),
+                                comm->getRank());
+  assembly::FESystem sys(disc, comm);
+  out.num_dofs = disc.num_dofs();
+  MechanicsProblem prob(sys, scene.materials);
+
+  // 2. Boundary conditions: slave bonded at its rough face, outer face u_x = 0; master clamped
+  //    at its outer face. Dead-load pressure on the slave's outer face and the master surface.
+  auto zero = [](double, double) { return 0.0; };
+  prob.prescribe_face(0, Face::bottom, 0, zero);
+  prob.prescribe_face(0, Face::bottom, 1, zero);
+  prob.prescribe_face(0, Face::top, 0, zero);
+  prob.prescribe_face(1, Face::bottom, 0, zero);
+  prob.prescribe_face(1, Face::bottom, 1, zero);
+  auto unit_slave = prob.face_traction(0, Face::top, 0.0, -1.0);
+  auto unit_master = prob.face_traction(1, Face::top, 0.0, -1.0);
+  Vector unit(sys.owned_map());
+  unit.update(1.0, *unit_slave, 1.0, *unit_master, 0.0);
+
+  // 3. Solvers.
+  solvers::LinearSolver linear(scene.linear_solver);
+  linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
+  solvers::NewtonOptions nopt;
+  nopt.max_iterations = scene.newton_max_iterations;
+  nopt.relative_tolerance = scene.newton_relative_tolerance;
+  nopt.absolute_tolerance = scene.newton_absolute_tolerance;
+  nopt.line_search = scene.newton_line_search;
+
+  // 4. Ramp.
+  Vector u(sys.owned_map()), f(sys.owned_map());
+  const bool root = comm->getRank() == 0;
+  if (log && root)
+    *log << "step  pressure    newton  linear  slave <u_y>top   master <u_y>top\n";
+  for (int s = 1; s <= scene.ramp_steps; ++s) {
+    CompressionStep st;
+    st.pressure = scene.pressure * s / scene.ramp_steps;
+    f.update(st.pressure, unit, 0.0);
+    prob.set_external_force(f);
+    prob.apply_dirichlet(u);
+    const solvers::NewtonResult nr =
+        solvers::newton_solve(prob, linear, u, nopt, f.norm2());
+    st.newton_iterations = nr.iterations;
+    st.linear_iterations = nr.linear_iterations;
+    st.residual_norms = nr.residual_norms;
+    st.slave_mean_uy = face_mean(disc, u, 0, Face::top, 1, *comm);
+    st.master_mean_uy = face_mean(disc, u, 1, Face::top, 1, *comm);
+    out.steps.push_back(st);
+    if (log && root)
+      *log << std::setw(4) << s << std::setw(10) << st.pressure << std::setw(9)
+           << st.newton_iterations << std::setw(8) << st.linear_iterations << std::setw(17)
+           << std::setprecision(8) << st.slave_mean_uy << std::setw(18) << st.master_mean_uy
+           << std::setprecision(6) << "\n";
+    if (!nr.converged) {
+      out.message = "step " + std::to_string(s) + ": Newton failed: " + nr.message;
+      out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return out;
+    }
+  }
+  const double lam = uniaxial_strain_stretch(scene.materials[1], scene.pressure);
+  out.master_uy_uniaxial = (lam - 1.0) * scene.sample.height;
+  out.converged = true;
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace slipscale::problems

@@ -1,0 +1,41 @@
+#pragma once
+/// \file compression.hpp
+/// \brief The compression problem run until contact exists: each body is compressed under the
+/// scene's pressure, the slave bonded by its rough face to a rigid foundation of the same shape,
+/// the master (flat or rough) clamped at its outer face with the pressure on its surface.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "assembly/tpetra_types.hpp"
+#include "io/scene.hpp"
+
+namespace slipscale::problems {
+
+struct CompressionStep {
+  double pressure = 0.0;
+  int newton_iterations = 0;
+  int linear_iterations = 0;
+  double slave_mean_uy = 0.0;   ///< mean vertical displacement of the slave's outer face
+  double master_mean_uy = 0.0;  ///< mean vertical displacement of the master's surface
+  std::vector<double> residual_norms;
+};
+
+struct CompressionResult {
+  bool converged = false;
+  std::string message;
+  std::vector<CompressionStep> steps;
+  double master_uy_uniaxial = 0.0;  ///< exact uniaxial-strain value for a flat master
+  double wall_seconds = 0.0;
+  long long num_dofs = 0;
+};
+
+/// \brief Exact uniaxial-strain stretch λ of a plane-strain block with P₂₂(diag(1, λ)) = −p.
+double uniaxial_strain_stretch(const material::ElasticOgden& m, double pressure);
+
+/// \brief Ramp the pressure over scene.ramp_steps steps; Newton per step.
+CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
+                                  std::ostream* log);
+
+}  // namespace slipscale::problems

@@ -1,0 +1,161 @@
+#include "problems/mechanics_problem.hpp"
+
+#include <cmath>
+
+#include "basis/quadrature.hpp"
+
+namespace slipscale::problems {
+
+using Teuchos::RCP;
+using Teuchos::rcp;
+
+MechanicsProblem::MechanicsProblem(assembly::FESystem& system,
+                                   std::vector<material::ElasticOgden> materials)
+    : sys_(system), materials_(std::move(materials)) {
+  mask_ = rcp(new Vector(sys_.owned_map()));
+  values_ = rcp(new Vector(sys_.owned_map()));
+  f_ext_ = rcp(new Vector(sys_.owned_map()));
+}
+
+void MechanicsProblem::clear_dirichlet() {
+  mask_->putScalar(0.0);
+  values_->putScalar(0.0);
+}
+
+void MechanicsProblem::prescribe(GO dof, double value) {
+  const LO l = sys_.owned_map()->getLocalElement(dof);
+  if (l == Teuchos::OrdinalTraits<LO>::invalid()) return;
+  mask_->replaceLocalValue(l, 1.0);
+  values_->replaceLocalValue(l, value);
+}
+
+void MechanicsProblem::apply_dirichlet(Vector& u) const {
+  auto uh = u.getLocalViewHost(Tpetra::Access::ReadWrite);
+  auto mh = mask_->getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto vh = values_->getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < uh.extent(0); ++i)
+    if (mh(i, 0) != 0.0) uh(i, 0) = vh(i, 0);
+}
+
+void MechanicsProblem::eliminate_rows(Vector& R) const {
+  // R ← (1 − mask) ∘ R
+  Vector keep(R.getMap());
+  keep.putScalar(1.0);
+  keep.update(-1.0, *mask_, 1.0);
+  R.elementWiseMultiply(1.0, keep, R, 0.0);
+}
+
+bool MechanicsProblem::residual(const Vector& u, Vector& R) {
+  sys_.assemble_mechanics(materials_, u, R, false);
+  R.update(-1.0, *f_ext_, 1.0);
+  eliminate_rows(R);
+  return std::isfinite(R.norm2());
+}
+
+void MechanicsProblem::eliminate_in_matrix() {
+  RCP<FECrsMatrix> K = sys_.matrix();
+  if (col_importer_.is_null()) {
+    col_importer_ = rcp(new Import(sys_.owned_map(), K->getColMap()));
+    col_mask_ = rcp(new Vector(K->getColMap()));
+  }
+  col_mask_->doImport(*mask_, *col_importer_, Tpetra::INSERT);
+  K->beginModify();
+  {
+    auto local = K->getLocalMatrixDevice();
+    auto rowmap = K->getRowMap()->getLocalMap();
+    auto colmap = K->getColMap()->getLocalMap();
+    auto rmask = mask_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    auto cmask = col_mask_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    Kokkos::parallel_for(
+        "slipscale::problems::eliminate_dirichlet",
+        Kokkos::RangePolicy<ExecSpace>(0, local.numRows()), KOKKOS_LAMBDA(const LO r) {
+          const LO diag = colmap.getLocalElement(rowmap.getGlobalElement(r));
+          auto row = local.row(r);
+          const bool fixed = rmask(r, 0) != 0.0;
+          for (LO k = 0; k < row.length; ++k) {
+            const LO c = row.colidx(k);
+            if (fixed)
+              row.value(k) = (c == diag) ? 1.0 : 0.0;
+            else if (cmask(c, 0) != 0.0)
+              row.value(k) = 0.0;
+          }
+        });
+    Kokkos::fence();
+  }
+  K->endModify();
+}
+
+bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<CrsMatrix>& K) {
+  sys_.assemble_mechanics(materials_, u, R, true);
+  R.update(-1.0, *f_ext_, 1.0);
+  eliminate_rows(R);
+  eliminate_in_matrix();
+  K = sys_.matrix();
+  return std::isfinite(R.norm2());
+}
+
+RCP<Vector> MechanicsProblem::face_traction(int b, Face face, double tx, double ty) const {
+  auto f = rcp(new Vector(sys_.owned_map()));
+  const auto& d = sys_.discretization();
+  const geometry::Patch& p = d.body(b);
+  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
+  const int P = p.degree(), nq = P + 1;
+  std::vector<double> integral(p.num_cp_x(), 0.0);
+  double N[5], dN[5];
+  for (int e = 0; e < p.nx(); ++e)
+    for (int iq = 0; iq < nq; ++iq) {
+      double s, w;
+      basis::gauss_legendre(nq, iq, s, w);
+      const double xi = p.kx().span_begin(e) + s * p.kx().span_width();
+      geometry::evaluate_basis(p.kx(), xi, N, dN);
+      for (int a = 0; a <= P; ++a)
+        integral[p.kx().wrap(p.kx().first_basis(e) + a)] += w * p.kx().span_width() * N[a];
+    }
+  for (int i = 0; i < p.num_cp_x(); ++i) {
+    const GO node = d.node(b, p.cp(i, j));
+    for (int c = 0; c < 2; ++c) {
+      const LO l = sys_.owned_map()->getLocalElement(2 * node + c);
+      if (l != Teuchos::OrdinalTraits<LO>::invalid())
+        f->sumIntoLocalValue(l, integral[i] * (c == 0 ? tx : ty));
+    }
+  }
+  return f;
+}
+
+RCP<MultiVector> MechanicsProblem::rigid_body_modes() const {
+  auto modes = rcp(new MultiVector(sys_.owned_map(), 3));
+  const auto& d = sys_.discretization();
+  auto m = modes->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const auto& owned = d.owned_dofs();
+  for (size_t l = 0; l < owned.size(); ++l) {
+    const int node = static_cast<int>(owned[l] / 2), c = static_cast<int>(owned[l] % 2);
+    int b = d.num_bodies() - 1;
+    while (node < d.node_offset(b)) --b;
+    const auto X = d.body(b).cp_coordinates(node - d.node_offset(b));
+    m(l, 0) = c == 0 ? 1.0 : 0.0;
+    m(l, 1) = c == 1 ? 1.0 : 0.0;
+    m(l, 2) = c == 0 ? -X[1] : X[0];
+  }
+  return modes;
+}
+
+RCP<MultiVector> MechanicsProblem::node_coordinates() const {
+  const auto& d = sys_.discretization();
+  std::vector<GO> nodes;
+  for (long long dof : d.owned_dofs())
+    if (dof % 2 == 0) nodes.push_back(dof / 2);
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  auto map = rcp(new Map(invalid, nodes.data(), nodes.size(), 0, sys_.comm()));
+  auto coords = rcp(new MultiVector(map, 2));
+  auto c = coords->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t l = 0; l < nodes.size(); ++l) {
+    int b = d.num_bodies() - 1;
+    while (nodes[l] < d.node_offset(b)) --b;
+    const auto X = d.body(b).cp_coordinates(static_cast<int>(nodes[l]) - d.node_offset(b));
+    c(l, 0) = X[0];
+    c(l, 1) = X[1];
+  }
+  return coords;
+}
+
+}  // namespace slipscale::problems

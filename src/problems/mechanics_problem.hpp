@@ -1,0 +1,70 @@
+#pragma once
+/// \file mechanics_problem.hpp
+/// \brief Quasi-static finite-strain mechanics of all bodies: internal forces, dead loads and
+/// prescribed displacements, as a NonlinearProblem for Newton.
+
+#include <vector>
+
+#include "assembly/fe_system.hpp"
+#include "solvers/newton.hpp"
+
+namespace slipscale::problems {
+
+/// \brief Faces of a patch: η = 0 (bottom) and η = 1 (top).
+enum class Face { bottom = 0, top = 1 };
+
+/// \brief R(u) = f_int(u) − f_ext with prescribed dofs eliminated (row and column of the tangent
+/// replaced by the identity; their residual entries are zero). Prescribed values are written
+/// into u by apply_dirichlet before a solve, so Newton increments vanish there.
+class MechanicsProblem : public solvers::NonlinearProblem {
+ public:
+  MechanicsProblem(assembly::FESystem& system, std::vector<material::ElasticOgden> materials);
+
+  assembly::FESystem& system() { return sys_; }
+  const std::vector<material::ElasticOgden>& materials() const { return materials_; }
+
+  /// \brief Remove all prescribed dofs.
+  void clear_dirichlet();
+  /// \brief Prescribe component `comp` of every control point on a face of body b to `value`
+  /// (a function of the control point's representative coordinates).
+  template <class F>
+  void prescribe_face(int b, Face face, int comp, F value);
+  /// \brief Prescribe one global dof (only owned dofs are recorded).
+  void prescribe(GO dof, double value);
+  /// \brief Write the prescribed values into u.
+  void apply_dirichlet(Vector& u) const;
+  /// \brief Set the external force vector (owned).
+  void set_external_force(const Vector& f) { f_ext_->assign(f); }
+  /// \brief Nodal forces of a dead-load traction (tx, ty) per unit projected length on a face.
+  Teuchos::RCP<Vector> face_traction(int b, Face face, double tx, double ty) const;
+  /// \brief Three rigid-body modes (x, y translation, in-plane rotation), owned dof map.
+  Teuchos::RCP<MultiVector> rigid_body_modes() const;
+  /// \brief Representative nodal coordinates on the owned node map (for MueLu).
+  Teuchos::RCP<MultiVector> node_coordinates() const;
+
+  bool residual(const Vector& u, Vector& R) override;
+  bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override;
+
+ private:
+  void eliminate_rows(Vector& R) const;
+  void eliminate_in_matrix();
+  assembly::FESystem& sys_;
+  std::vector<material::ElasticOgden> materials_;
+  Teuchos::RCP<Vector> mask_, values_, f_ext_;
+  Teuchos::RCP<const Import> col_importer_;
+  Teuchos::RCP<Vector> col_mask_;
+};
+
+template <class F>
+void MechanicsProblem::prescribe_face(int b, Face face, int comp, F value) {
+  const auto& d = sys_.discretization();
+  const geometry::Patch& p = d.body(b);
+  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
+  for (int i = 0; i < p.num_cp_x(); ++i) {
+    const int cp = p.cp(i, j);
+    const auto X = p.cp_coordinates(cp);
+    prescribe(2 * GO(d.node(b, cp)) + comp, value(X[0], X[1]));
+  }
+}
+
+}  // namespace slipscale::problems

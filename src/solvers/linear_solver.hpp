@@ -1,0 +1,49 @@
+#pragma once
+/// \file linear_solver.hpp
+/// \brief Linear solvers created by name from a Teuchos::ParameterList: Amesos2 (KLU2) or Belos
+/// (CG, GMRES) preconditioned by MueLu smoothed aggregation.
+
+#include <Teuchos_ParameterList.hpp>
+#include <memory>
+#include <string>
+
+#include "assembly/tpetra_types.hpp"
+
+namespace slipscale::solvers {
+
+/// \brief Outcome of one linear solve.
+struct LinearSolveResult {
+  bool converged = false;
+  int iterations = 0;         ///< Krylov iterations (0 for a direct solve)
+  double relative_residual = 0.0;  ///< ‖b − Ax‖ / ‖b‖ actually achieved
+  std::string message;        ///< reason when not converged
+};
+
+/// \brief A linear solver for a fixed sparsity pattern, refactored/re-preconditioned per matrix.
+///
+/// Parameters (all optional):
+///   "type": "KLU2" (Amesos2, default) or "Belos"
+///   "Belos": {"method": "CG" | "GMRES", solver parameters passed verbatim to Belos}
+///   "MueLu": parameters passed verbatim to MueLu (the number of equations is set to `block`)
+///   "reuse preconditioner": bool — MueLu::ReuseTpetraPreconditioner across set_matrix calls
+/// Near-nullspace (translations, rotation) and coordinates go to MueLu when supplied.
+class LinearSolver {
+ public:
+  explicit LinearSolver(const Teuchos::ParameterList& params);
+  ~LinearSolver();
+
+  /// \brief Rigid-body modes (columns) and nodal coordinates for MueLu; `block` dofs per node.
+  void set_near_nullspace(Teuchos::RCP<MultiVector> nullspace, Teuchos::RCP<MultiVector> coords,
+                          int block);
+  /// \brief Factor or build the preconditioner for A (same pattern every call).
+  void set_matrix(Teuchos::RCP<CrsMatrix> A);
+  /// \brief Solve A x = b; x is the initial guess on entry (Belos).
+  LinearSolveResult solve(const Vector& b, Vector& x);
+  const std::string& type() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slipscale::solvers

@@ -1,0 +1,46 @@
+#pragma once
+/// \file newton.hpp
+/// \brief Newton's method with backtracking line search for a distributed nonlinear system.
+
+#include <string>
+#include <vector>
+
+#include "assembly/tpetra_types.hpp"
+#include "solvers/linear_solver.hpp"
+
+namespace slipscale::solvers {
+
+/// \brief A nonlinear system R(u) = 0 on a Tpetra map.
+class NonlinearProblem {
+ public:
+  virtual ~NonlinearProblem() = default;
+  /// \brief R(u); returns false where R cannot be evaluated (e.g. a negative Jacobian).
+  virtual bool residual(const Vector& u, Vector& R) = 0;
+  /// \brief R(u) and the tangent ∂R/∂u.
+  virtual bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) = 0;
+};
+
+struct NewtonOptions {
+  int max_iterations = 25;
+  double relative_tolerance = 1e-10;  ///< on ‖R‖ relative to the reference scale
+  double absolute_tolerance = 1e-12;  ///< on ‖R‖
+  bool line_search = true;
+  int max_backtracks = 10;
+};
+
+struct NewtonResult {
+  bool converged = false;
+  int iterations = 0;
+  int linear_iterations = 0;
+  std::vector<double> residual_norms;  ///< ‖R‖ before each iteration and at the end
+  std::string message;                 ///< reason when not converged
+};
+
+/// \brief Solve R(u) = 0 from the initial guess u. Convergence: ‖R‖ ≤ absolute tolerance or
+/// ‖R‖ ≤ relative tolerance × max(‖R(u₀)‖, reference_scale). A failed linear solve, a residual
+/// that cannot be evaluated along the whole backtracking path, or the iteration limit end it
+/// with the reason in `message`; u then holds the last accepted iterate.
+NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                          const NewtonOptions& options, double reference_scale = 0.0);
+
+}  // namespace slipscale::solvers
