@@ -13,7 +13,8 @@ solver:
       Convergence Tolerance: 1.0e-12
       Maximum Iterations: 500
     MueLu:
+      # MueLu keys contain colons: quote them.
       verbosity: none
       multigrid algorithm: sa
-      coarse: {max size: 500}
-      smoother: {type: CHEBYSHEV}
+      "coarse: max size": 200
+      "smoother: type": CHEBYSHEV

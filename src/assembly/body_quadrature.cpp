@@ -46,8 +46,10 @@ BodyQuadrature build_body_quadrature(const Discretization& d, int b, int ppd) {
     elements(l) = e;
     d.element_nodes(e, en.data());
     for (int A = 0; A < q.num_basis; ++A) nodes(l, A) = en[A];
+    std::vector<int> cps(q.num_basis);
+    p.element_control_points(ex, ey, cps.data());
     std::vector<double> Yc(q.num_basis);
-    for (int A = 0; A < q.num_basis; ++A) Yc[A] = p.cp_y(en[A] - d.node_offset(b));
+    for (int A = 0; A < q.num_basis; ++A) Yc[A] = p.cp_y(cps[A]);
     for (int qy = 0; qy < ppd; ++qy)
       for (int qx = 0; qx < ppd; ++qx) {
         double sx, wx, sy, wy;

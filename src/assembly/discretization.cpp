@@ -58,6 +58,9 @@ Discretization::Discretization(std::vector<const geometry::Patch*> bodies, int n
     throw std::invalid_argument("Discretization: fewer elements than MPI ranks");
   element_rank_ = partition_elements(*this, num_ranks);
 
+  // Ownership on the natural numbering first (identity map while it is computed).
+  global_of_natural_.resize(num_nodes());
+  for (int n = 0; n < num_nodes(); ++n) global_of_natural_[n] = n;
   node_rank_.assign(num_nodes(), num_ranks);
   std::vector<int> nodes(25);
   std::vector<char> touched(num_nodes(), 0);
@@ -72,13 +75,27 @@ Discretization::Discretization(std::vector<const geometry::Patch*> bodies, int n
     }
     if (element_rank_[e] == rank) my_elements_.push_back(e);
   }
+  // Rank-contiguous renumbering.
+  natural_of_global_.clear();
+  for (int r = 0; r < num_ranks; ++r)
+    for (int n = 0; n < num_nodes(); ++n)
+      if (node_rank_[n] == r) natural_of_global_.push_back(n);
+  for (int g = 0; g < num_nodes(); ++g) global_of_natural_[natural_of_global_[g]] = g;
   for (int n = 0; n < num_nodes(); ++n)
     if (node_rank_[n] == rank)
-      for (int c = 0; c < 2; ++c) owned_dofs_.push_back(2LL * n + c);
+      for (int c = 0; c < 2; ++c) owned_dofs_.push_back(2LL * global_of_natural_[n] + c);
   overlap_dofs_ = owned_dofs_;
   for (int n = 0; n < num_nodes(); ++n)
     if (touched[n] && node_rank_[n] != rank)
-      for (int c = 0; c < 2; ++c) overlap_dofs_.push_back(2LL * n + c);
+      for (int c = 0; c < 2; ++c) overlap_dofs_.push_back(2LL * global_of_natural_[n] + c);
+}
+
+void Discretization::node_location(int node, int& b, int& cp) const {
+  const int n = natural_of_global_[node];
+  b = static_cast<int>(std::upper_bound(node_offset_.begin(), node_offset_.end(), n) -
+                       node_offset_.begin()) -
+      1;
+  cp = n - node_offset_[b];
 }
 
 void Discretization::element_location(int e, int& b, int& ex, int& ey) const {
@@ -96,7 +113,7 @@ void Discretization::element_nodes(int e, int* out) const {
   const geometry::Patch& p = *bodies_[b];
   p.element_control_points(ex, ey, out);
   const int n1 = p.degree() + 1;
-  for (int k = 0; k < n1 * n1; ++k) out[k] += node_offset_[b];
+  for (int k = 0; k < n1 * n1; ++k) out[k] = global_of_natural_[out[k] + node_offset_[b]];
 }
 
 }  // namespace slipscale::assembly

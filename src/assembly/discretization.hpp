@@ -11,8 +11,11 @@ namespace slipscale::assembly {
 
 /// \brief Element ids, node ids and dof ids of all bodies in one global numbering.
 ///
-/// Global node = node offset of its body + control point index; two displacement dofs per node,
-/// dof = 2 node + component (interleaved, as MueLu wants for 2 equations per node).
+/// Nodes are numbered rank by rank (each rank's owned nodes contiguous, in natural order
+/// inside a rank), so every Tpetra map is contiguous; the natural index of a node is its body's
+/// node offset + control point index, and results compared across rank counts go through it.
+/// Two displacement dofs per node, dof = 2 node + component (interleaved, as MueLu wants for
+/// 2 equations per node).
 class Discretization {
  public:
   /// \param bodies patches (not owned; must outlive this object)
@@ -26,11 +29,16 @@ class Discretization {
   int num_nodes() const { return node_offset_.back(); }
   int num_elements() const { return element_offset_.back(); }
   int num_dofs() const { return 2 * num_nodes(); }
-  int node(int b, int cp) const { return node_offset_[b] + cp; }
+  /// \brief Global (rank-contiguous) node of control point cp of body b.
+  int node(int b, int cp) const { return global_of_natural_[node_offset_[b] + cp]; }
+  /// \brief Natural index (body node offset + control point) of a global node.
+  int natural(int node) const { return natural_of_global_[node]; }
+  /// \brief Body and control point of a global node.
+  void node_location(int node, int& b, int& cp) const;
 
   /// \brief Rank that assembles each global element (METIS k-way on the face-adjacency graph).
   const std::vector<int>& element_rank() const { return element_rank_; }
-  /// \brief Rank that owns each global node: the lowest rank among the elements touching it.
+  /// \brief Rank that owns each node (natural index): the lowest rank among its elements.
   const std::vector<int>& node_rank() const { return node_rank_; }
   /// \brief This rank's elements (global ids, ascending).
   const std::vector<int>& my_elements() const { return my_elements_; }
@@ -46,6 +54,7 @@ class Discretization {
   std::vector<const geometry::Patch*> bodies_;
   std::vector<int> node_offset_, element_offset_;
   std::vector<int> element_rank_, node_rank_, my_elements_;
+  std::vector<int> global_of_natural_, natural_of_global_;
   std::vector<long long> owned_dofs_, overlap_dofs_;
 };
 

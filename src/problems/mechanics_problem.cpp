@@ -129,9 +129,9 @@ RCP<MultiVector> MechanicsProblem::rigid_body_modes() const {
   const auto& owned = d.owned_dofs();
   for (size_t l = 0; l < owned.size(); ++l) {
     const int node = static_cast<int>(owned[l] / 2), c = static_cast<int>(owned[l] % 2);
-    int b = d.num_bodies() - 1;
-    while (node < d.node_offset(b)) --b;
-    const auto X = d.body(b).cp_coordinates(node - d.node_offset(b));
+    int b, cp;
+    d.node_location(node, b, cp);
+    const auto X = d.body(b).cp_coordinates(cp);
     m(l, 0) = c == 0 ? 1.0 : 0.0;
     m(l, 1) = c == 1 ? 1.0 : 0.0;
     m(l, 2) = c == 0 ? -X[1] : X[0];
@@ -149,9 +149,9 @@ RCP<MultiVector> MechanicsProblem::node_coordinates() const {
   auto coords = rcp(new MultiVector(map, 2));
   auto c = coords->getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (size_t l = 0; l < nodes.size(); ++l) {
-    int b = d.num_bodies() - 1;
-    while (nodes[l] < d.node_offset(b)) --b;
-    const auto X = d.body(b).cp_coordinates(static_cast<int>(nodes[l]) - d.node_offset(b));
+    int b, cp;
+    d.node_location(static_cast<int>(nodes[l]), b, cp);
+    const auto X = d.body(b).cp_coordinates(cp);
     c(l, 0) = X[0];
     c(l, 1) = X[1];
   }

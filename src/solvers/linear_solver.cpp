@@ -12,11 +12,56 @@ namespace slipscale::solvers {
 using Teuchos::RCP;
 using Teuchos::rcp;
 
+namespace {
+
+/// Amesos2 13.2's KLU2 loses the off-diagonal entries when it gathers a matrix distributed over
+/// more than one rank (checked: a 1D Laplacian on 2 ranks is solved as if it were diagonal).
+/// Its single-rank path is correct, so on several ranks the matrix and vectors are gathered to
+/// rank 0 by Tpetra and factored there on a serial communicator.
+struct RootGather {
+  RCP<const Map> dist_map, root_map, serial_map, serial_col_map;
+  RCP<const Import> to_root;
+  RCP<CrsMatrix> root, serial;
+  bool is_root = false;
+
+  void build(const CrsMatrix& A) {
+    auto comm = A.getComm();
+    dist_map = A.getRowMap();
+    const GO n = static_cast<GO>(dist_map->getGlobalNumElements());
+    const GO base = dist_map->getIndexBase();
+    TEUCHOS_TEST_FOR_EXCEPTION(
+        dist_map->getMinAllGlobalIndex() != base || dist_map->getMaxAllGlobalIndex() != base + n - 1,
+        std::invalid_argument, "LinearSolver (KLU2): the row map must number rows contiguously");
+    is_root = comm->getRank() == 0;
+    root_map = rcp(new Map(n, is_root ? n : 0, base, comm));
+    to_root = rcp(new Import(dist_map, root_map));
+    serial_map = rcp(new Map(n, base, rcp(new Teuchos::SerialComm<int>())));
+  }
+
+  void gather(const CrsMatrix& A) {
+    root = Tpetra::importAndFillCompleteCrsMatrix<CrsMatrix>(rcpFromRef(A), *to_root, root_map,
+                                                             root_map);
+    if (!is_root) return;
+    auto local = root->getLocalMatrixHost();
+    auto colmap = root->getColMap();
+    std::vector<GO> cols(colmap->getNodeNumElements());
+    for (size_t k = 0; k < cols.size(); ++k) cols[k] = colmap->getGlobalElement(k);
+    serial_col_map = rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                                 cols.data(), cols.size(), serial_map->getIndexBase(),
+                                 serial_map->getComm()));
+    typename CrsMatrix::local_matrix_device_type copy("slipscale::klu2::root", local);
+    serial = rcp(new CrsMatrix(copy, serial_map, serial_col_map, serial_map, serial_map));
+  }
+};
+
+}  // namespace
+
 struct LinearSolver::Impl {
   Teuchos::ParameterList params;
   std::string type;
   RCP<CrsMatrix> A;
   RCP<Amesos2::Solver<CrsMatrix, MultiVector>> direct;
+  std::unique_ptr<RootGather> gather;  // several ranks: KLU2 on rank 0
   RCP<MueLu::TpetraOperator<Scalar, LO, GO, Node>> prec;
   RCP<MultiVector> nullspace, coords;
   int block = 1;
@@ -45,16 +90,30 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: linear setup"));
   Impl& s = *impl_;
   if (s.type == "KLU2") {
-    if (s.direct.is_null() || s.A.get() != A.get()) {
-      s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", A);
-      s.symbolic_done = false;
+    RCP<CrsMatrix> M = A;
+    if (A->getComm()->getSize() > 1) {
+      if (s.gather == nullptr || s.A.get() != A.get()) {
+        s.gather.reset(new RootGather);
+        s.gather->build(*A);
+        s.direct = Teuchos::null;
+      }
+      s.gather->gather(*A);
+      M = s.gather->serial;  // null off rank 0
+    }
+    if (!M.is_null()) {
+      if (s.direct.is_null() || s.A.get() != A.get()) {
+        s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
+        s.symbolic_done = false;
+      } else {
+        s.direct->setA(M, Amesos2::SYMBFACT);
+      }
+      if (!s.symbolic_done) {
+        s.direct->symbolicFactorization();
+        s.symbolic_done = true;
+      }
+      s.direct->numericFactorization();
     }
     s.A = A;
-    if (!s.symbolic_done) {
-      s.direct->symbolicFactorization();
-      s.symbolic_done = true;
-    }
-    s.direct->numericFactorization();
     return;
   }
   const bool reuse = s.params.get<bool>("reuse preconditioner", false);
@@ -65,6 +124,13 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   s.A = A;
   Teuchos::ParameterList mp = s.params.sublist("MueLu");
   mp.set("number of equations", s.block);
+  if (A->getComm()->getSize() > 1 && !mp.isParameter("coarse: type")) {
+    // MueLu's default coarse solver is Amesos2 KLU2, wrong on several ranks in 13.2 (see
+    // RootGather): a symmetric Gauss–Seidel coarse smoother keeps the preconditioner SPD.
+    mp.set("coarse: type", "RELAXATION");
+    mp.sublist("coarse: params").set("relaxation: type", "Symmetric Gauss-Seidel");
+    mp.sublist("coarse: params").set("relaxation: sweeps", 4);
+  }
   if (!s.nullspace.is_null()) mp.sublist("user data").set("Nullspace", s.nullspace);
   if (!s.coords.is_null()) mp.sublist("user data").set("Coordinates", s.coords);
   RCP<Operator> op = A;
@@ -79,10 +145,27 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
                              "LinearSolver::solve: set_matrix was not called");
   RCP<MultiVector> X = rcpFromRef(static_cast<MultiVector&>(x));
   RCP<const MultiVector> B = rcpFromRef(static_cast<const MultiVector&>(b));
-  if (s.type == "KLU2") {
+  if (s.type == "KLU2" && s.gather == nullptr) {
     s.direct->setX(X);
     s.direct->setB(B);
     s.direct->solve();
+    res.converged = true;
+  } else if (s.type == "KLU2") {
+    RootGather& g = *s.gather;
+    Vector broot(g.root_map), xroot(g.root_map);
+    broot.doImport(b, *g.to_root, Tpetra::INSERT);
+    if (g.is_root) {
+      // Same layout on the serial map (rank 0 holds every row in order).
+      auto bs = rcp(new Vector(g.serial_map)), xs = rcp(new Vector(g.serial_map));
+      Kokkos::deep_copy(bs->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                        broot.getLocalViewDevice(Tpetra::Access::ReadOnly));
+      s.direct->setX(xs);
+      s.direct->setB(bs);
+      s.direct->solve();
+      Kokkos::deep_copy(xroot.getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                        xs->getLocalViewDevice(Tpetra::Access::ReadOnly));
+    }
+    x.doExport(xroot, *g.to_root, Tpetra::INSERT);
     res.converged = true;
   } else {
     Teuchos::ParameterList bp = s.params.sublist("Belos");
