@@ -1,2 +1,8 @@
 slipscale_add_test(NAME test_assembly SOURCES assembly/test_assembly.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_linear_solver SOURCES solvers/test_linear_solver.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_bspline SOURCES basis/test_bspline.cpp LABELS unit)
+slipscale_add_test(NAME test_geometry SOURCES geometry/test_geometry.cpp LABELS unit)
+slipscale_add_test(NAME test_elastic_ogden SOURCES material/test_elastic_ogden.cpp LABELS unit)
+slipscale_add_test(NAME test_element_tangent SOURCES assembly/test_element_tangent.cpp LABELS unit)
+slipscale_add_test(NAME test_patch_test SOURCES problems/test_patch_test.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_manufactured SOURCES problems/test_manufactured.cpp LABELS unit)

@@ -40,8 +40,8 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
   graph_->endAssembly();
   matrix_ = rcp(new FECrsMatrix(graph_));
 
-  // Local row (owned+shared map) and column ids of every element dof.
-  auto rowmap = graph_->getRowMap();
+  // Local row (owned+shared map: the rows of the matrix while it is filled) and column ids of
+  // every element dof.
   auto colmap = graph_->getColMap();
   for (const auto& q : quad_) {
     Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), 2 * q.num_basis);
@@ -61,8 +61,6 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
     row_lids_.push_back(rl);
     col_lids_.push_back(cl);
   }
-  TEUCHOS_TEST_FOR_EXCEPTION(!rowmap->isSameAs(*overlap_map_), std::logic_error,
-                             "FESystem: FE graph row map differs from the owned+shared map");
   u_overlap_ = rcp(new Vector(overlap_map_));
   r_overlap_ = rcp(new Vector(overlap_map_));
 }

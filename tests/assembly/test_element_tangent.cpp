@@ -1,0 +1,81 @@
+// The element tangent equals the central finite-difference derivative of the element residual,
+// for every degree, on elements of a rough (curved) patch, with a body force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "assembly/body_quadrature.hpp"
+#include "basis/degree_dispatch.hpp"
+#include "element/mechanics.hpp"
+#include "geometry/sample.hpp"
+#include "material/elastic_ogden.hpp"
+
+namespace {
+
+using namespace slipscale;
+
+template <int P>
+void check_element(const assembly::BodyQuadrature& q, int l) {
+  constexpr int NB = (P + 1) * (P + 1), nd = 2 * NB;
+  auto N = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.N);
+  auto dN = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.dNdX);
+  auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.weight);
+  material::ElasticOgden mat;
+  std::mt19937 gen(5 + l);
+  std::uniform_real_distribution<double> d(-0.08, 0.08);
+  double u[NB][2];
+  for (auto& a : u) a[0] = d(gen), a[1] = d(gen);
+  auto element = [&](const double (*uu)[2], double* R, double* K) {
+    for (int a = 0; a < nd; ++a) R[a] = 0.0;
+    if (K)
+      for (int a = 0; a < nd * nd; ++a) K[a] = 0.0;
+    for (int iq = 0; iq < q.points; ++iq) {
+      element::MechanicsPoint<NB> pt;
+      for (int A = 0; A < NB; ++A) {
+        pt.N[A] = N(l, iq, A);
+        pt.dNdX[A][0] = dN(l, iq, A, 0);
+        pt.dNdX[A][1] = dN(l, iq, A, 1);
+      }
+      pt.weight = w(l, iq);
+      pt.body_force[0] = 0.3;
+      pt.body_force[1] = -0.7;
+      element::mechanics_point<NB>(mat, pt, uu, R, K);
+    }
+    if (K) element::symmetrize_from_upper<nd>(K);
+  };
+  std::vector<double> R(nd), K(nd * nd), Rp(nd), Rm(nd);
+  element(u, R.data(), K.data());
+  double kmax = 0.0;
+  for (double v : K) kmax = std::max(kmax, std::abs(v));
+  const double h = 1e-6;
+  double err = 0.0;
+  for (int b = 0; b < nd; ++b) {
+    double up[NB][2], um[NB][2];
+    for (int A = 0; A < NB; ++A)
+      for (int i = 0; i < 2; ++i) up[A][i] = um[A][i] = u[A][i];
+    up[b / 2][b % 2] += h;
+    um[b / 2][b % 2] -= h;
+    element(up, Rp.data(), nullptr);
+    element(um, Rm.data(), nullptr);
+    for (int a = 0; a < nd; ++a)
+      err = std::max(err, std::abs((Rp[a] - Rm[a]) / (2 * h) - K[a * nd + b]));
+  }
+  EXPECT_LT(err, 1e-7 * kmax) << "P=" << P << " element " << l;
+}
+
+TEST(ElementTangent, MatchesFiniteDifferencesOfTheResidual) {
+  for (int P = 1; P <= 4; ++P) {
+    geometry::SampleSpec spec;
+    spec.slave = {P, 6, 3};
+    spec.master = {P, 6, 3};
+    spec.roughness.type = "bilateral";
+    const geometry::Sample s = geometry::build_sample(spec);
+    assembly::Discretization d({&s.bodies[0]}, 1, 0);
+    const auto q = assembly::build_body_quadrature(d, 0);
+    for (int l : {0, 4, q.num_elements() - 1})
+      basis::with_degree(P, [&](auto pc) { check_element<decltype(pc)::value>(q, l); });
+  }
+}
+
+}  // namespace
