@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -142,7 +143,8 @@ int main(int argc, char* argv[]) {
               << "  master mean surface displacement    u_y = " << res.steps.back().master_mean_uy
               << "  (exact uniaxial strain " << res.master_uy_uniaxial << ", rel. diff " << rel
               << ")\n"
-              << "SUMMARY scene=" << scene.name << " slave_uy=" << res.steps.back().slave_mean_uy
+              << std::setprecision(15) << "SUMMARY scene=" << scene.name
+              << " slave_uy=" << res.steps.back().slave_mean_uy
               << " master_uy=" << res.steps.back().master_mean_uy << "\n"
               << "outputs in " << out_dir << "\n";
 #ifdef SLIPSCALE_PYTHON

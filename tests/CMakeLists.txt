@@ -6,3 +6,23 @@ slipscale_add_test(NAME test_elastic_ogden SOURCES material/test_elastic_ogden.c
 slipscale_add_test(NAME test_element_tangent SOURCES assembly/test_element_tangent.cpp LABELS unit)
 slipscale_add_test(NAME test_patch_test SOURCES problems/test_patch_test.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_manufactured SOURCES problems/test_manufactured.cpp LABELS unit)
+slipscale_add_test(NAME test_compression SOURCES problems/test_compression.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_scene SOURCES io/test_scene.cpp LABELS unit)
+
+# Regression: the driver's SUMMARY line against stored values
+# (regenerate deliberately: python3 tests/regression/check_summary.py --regenerate REF -- CMD).
+if(Python3_Interpreter_FOUND)
+  foreach(np 1 2)
+    add_test(NAME regression_default_np${np}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_summary.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/regression/default.json --
+                     ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${SLIPSCALE_MPIEXEC_EXTRA}
+                     $<TARGET_FILE:slipscale_exe> run ${PROJECT_SOURCE_DIR}/drivers/scenes/default.yaml
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/regression_default_np${np})
+    set(labels regression)
+    if(np GREATER 1)
+      list(APPEND labels mpi)
+    endif()
+    set_tests_properties(regression_default_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np})
+  endforeach()
+endif()

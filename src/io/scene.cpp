@@ -335,6 +335,11 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   s.pressure = p.sublist("loading").get<double>("pressure");
   s.ramp_steps = p.sublist("loading").get<int>("ramp_steps");
   s.linear_solver = p.sublist("solver").sublist("linear");
+  if (!s.linear_solver.isParameter("type")) s.linear_solver.set("type", "KLU2");
+  const std::string lt = s.linear_solver.get<std::string>("type");
+  if (lt != "KLU2" && lt != "Belos")
+    throw SceneError("scene '" + s.name + "': key 'solver.linear.type' = " + lt +
+                     ": not allowed; allowed: KLU2, Belos");
   auto& np = p.sublist("solver").sublist("newton");
   s.newton_max_iterations = np.get<int>("max_iterations");
   s.newton_relative_tolerance = np.get<double>("relative_tolerance");

@@ -50,7 +50,7 @@ double face_mean(const assembly::Discretization& d, const Vector& u, int b, Face
 }  // namespace
 
 CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
-                                  std::ostream* log) {
+                                  std::ostream* log, bool gather_displacement) {
   const auto t0 = std::chrono::steady_clock::now();
   CompressionResult out;
   // 1. Samples, numbering, partition, Tpetra objects.
@@ -116,6 +116,17 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
   const double lam = uniaxial_strain_stretch(scene.materials[1], scene.pressure);
   out.master_uy_uniaxial = (lam - 1.0) * scene.sample.height;
   out.converged = true;
+  if (gather_displacement) {
+    std::vector<double> local(disc.num_dofs(), 0.0);
+    auto uh = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t l = 0; l < uh.extent(0); ++l) {
+      const GO g = u.getMap()->getGlobalElement(l);
+      local[2 * disc.natural(static_cast<int>(g / 2)) + g % 2] = uh(l, 0);
+    }
+    out.displacement.assign(local.size(), 0.0);
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(local.size()), local.data(),
+                       out.displacement.data());
+  }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -29,6 +29,9 @@ struct CompressionResult {
   double master_uy_uniaxial = 0.0;  ///< exact uniaxial-strain value for a flat master
   double wall_seconds = 0.0;
   long long num_dofs = 0;
+  /// Final displacement in natural dof order (2 (body node offset + cp) + component), on every
+  /// rank; filled when requested (for comparisons across rank counts and solvers).
+  std::vector<double> displacement;
 };
 
 /// \brief Exact uniaxial-strain stretch λ of a plane-strain block with P₂₂(diag(1, λ)) = −p.
@@ -36,6 +39,6 @@ double uniaxial_strain_stretch(const material::ElasticOgden& m, double pressure)
 
 /// \brief Ramp the pressure over scene.ramp_steps steps; Newton per step.
 CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
-                                  std::ostream* log);
+                                  std::ostream* log, bool gather_displacement = false);
 
 }  // namespace slipscale::problems

@@ -1,0 +1,118 @@
+// Scene files: every shipped scene parses; bad input gives the intended message naming the key,
+// the value and what is allowed; overrides apply.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "io/scene.hpp"
+
+namespace {
+
+using slipscale::io::parse_scene;
+using slipscale::io::read_scene;
+using slipscale::io::SceneError;
+
+std::string message_of(const std::string& yaml) {
+  try {
+    parse_scene(yaml, "bad.yaml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+void expect_contains(const std::string& s, const std::string& part) {
+  EXPECT_NE(s.find(part), std::string::npos) << "message: " << s << "\nmissing: " << part;
+}
+
+TEST(Scene, DefaultsAndDerivedValues) {
+  const auto s = parse_scene("{}", "dir/my-scene.yaml");
+  EXPECT_EQ(s.name, "my-scene");
+  EXPECT_EQ(s.sample.slave.degree, 4);
+  EXPECT_EQ(s.sample.slave.nx, 15);
+  EXPECT_EQ(s.sample.slave.ny, 9);
+  EXPECT_DOUBLE_EQ(s.materials[0].mu, 5.0);
+  EXPECT_DOUBLE_EQ(s.materials[0].kappa, 60.0);
+  EXPECT_DOUBLE_EQ(s.materials[1].mu, 5.0 / 8.0);
+  EXPECT_DOUBLE_EQ(s.materials[1].kappa, 7.5);
+  EXPECT_EQ(s.linear_solver.get<std::string>("type"), "KLU2");
+}
+
+TEST(Scene, TypoInAKey) {
+  const auto m = message_of("sample: {lenght: 10}");
+  expect_contains(m, "key 'sample.lenght'");
+  expect_contains(m, "unknown key");
+  expect_contains(m, "allowed here: length, height, slave, master");
+}
+
+TEST(Scene, NegativeModulus) {
+  const auto m = message_of("material: {slave: {mu_oe: -5}}");
+  expect_contains(m, "key 'material.slave.mu_oe' = -5");
+  expect_contains(m, "out of range; allowed: > 0");
+}
+
+TEST(Scene, DegreeSeven) {
+  const auto m = message_of("sample: {slave: {degree: 7}}");
+  expect_contains(m, "key 'sample.slave.degree' = 7");
+  expect_contains(m, "allowed: [1, 4]");
+}
+
+TEST(Scene, WrongTypes) {
+  expect_contains(message_of("loading: {pressure: high}"), "key 'loading.pressure' = high: not a number");
+  expect_contains(message_of("sample: {master: {elements: [3]}}"),
+                  "key 'sample.master.elements' = [3]: not a list of two integers");
+  expect_contains(message_of("roughness: {type: fractal}"),
+                  "key 'roughness.type' = fractal: not allowed; allowed: flat, unilateral, bilateral, random");
+  expect_contains(message_of("solver: {linear: {type: MUMPS}}"),
+                  "key 'solver.linear.type' = MUMPS: not allowed; allowed: KLU2, Belos");
+  expect_contains(message_of("solver: {newton: {line_search: maybe}}"),
+                  "key 'solver.newton.line_search' = maybe: not true or false");
+}
+
+TEST(Scene, CrossKeyChecks) {
+  expect_contains(message_of("roughness: {wavelength: 3.0}"), "key 'roughness.wavelength'");
+  expect_contains(message_of("sample: {slave: {degree: 4, elements: [3, 3]}}"),
+                  "needs N_X >= degree + 1 = 5");
+}
+
+TEST(Scene, MissingFileAndSyntaxError) {
+  try {
+    read_scene("/nonexistent/scene.yaml");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    expect_contains(e.what(), "scene '/nonexistent/scene.yaml': cannot open the file");
+  }
+  expect_contains(message_of("sample: [unclosed"), "YAML syntax error");
+}
+
+TEST(Scene, OverridesApplyAndAreValidated) {
+  const auto s = parse_scene("{}", "x.yaml", {"loading.pressure=2.5", "sample.slave.degree=2"});
+  EXPECT_DOUBLE_EQ(s.pressure, 2.5);
+  EXPECT_EQ(s.sample.slave.degree, 2);
+  EXPECT_THROW(parse_scene("{}", "x.yaml", {"loading.presure=2.5"}), SceneError);
+  EXPECT_THROW(parse_scene("{}", "x.yaml", {"loading.pressure"}), SceneError);
+}
+
+TEST(Scene, SolverSublistsPassVerbatim) {
+  const auto s = parse_scene(
+      "solver: {linear: {type: Belos, MueLu: {\"smoother: type\": CHEBYSHEV, \"coarse: max size\": 50}}}",
+      "x.yaml");
+  EXPECT_EQ(s.linear_solver.get<std::string>("type"), "Belos");
+  EXPECT_EQ(s.linear_solver.sublist("MueLu").get<std::string>("smoother: type"), "CHEBYSHEV");
+  EXPECT_EQ(s.linear_solver.sublist("MueLu").get<int>("coarse: max size"), 50);
+}
+
+TEST(Scene, EveryShippedSceneParses) {
+  const char* src = std::getenv("SLIPSCALE_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(src) + "/drivers/scenes"))
+    if (f.path().extension() == ".yaml") {
+      EXPECT_NO_THROW(read_scene(f.path().string())) << f.path();
+      ++n;
+    }
+  EXPECT_GE(n, 2);
+}
+
+}  // namespace
