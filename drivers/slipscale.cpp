@@ -76,9 +76,8 @@ int main(int argc, char* argv[]) {
   if (out_dir.empty()) out_dir = "results/" + scene.name;
   if (root) {
     std::cout << "slipscale: scene '" << scene.name << "' (" << scene.problem << "), "
-              << comm->getSize() << " rank(s), Kokkos "
-              << slipscale::ExecSpace::name() << " x" << slipscale::ExecSpace().concurrency()
-              << "\n";
+              << comm->getSize() << " rank(s), Kokkos " << slipscale::ExecSpace::name() << " x"
+              << slipscale::ExecSpace().concurrency() << "\n";
   }
 
   // 4. Build the samples, assemble, solve the load ramp.
@@ -100,8 +99,7 @@ int main(int argc, char* argv[]) {
       for (size_t s = 0; s < res.steps.size(); ++s) {
         const auto& st = res.steps[s];
         csv << s + 1 << "," << st.pressure << "," << st.newton_iterations << ","
-            << st.linear_iterations << "," << st.slave_mean_uy << "," << st.master_mean_uy
-            << "\n";
+            << st.linear_iterations << "," << st.slave_mean_uy << "," << st.master_mean_uy << "\n";
       }
     }
     nlohmann::json j;
@@ -112,7 +110,8 @@ int main(int argc, char* argv[]) {
                      {{"contact", "not implemented yet: bodies compressed separately"},
                       {"viscosity", "elastic branch only"},
                       {"thermal", "not implemented yet"}}}};
-    const auto& last = res.steps.empty() ? slipscale::problems::CompressionStep{} : res.steps.back();
+    const auto& last =
+        res.steps.empty() ? slipscale::problems::CompressionStep{} : res.steps.back();
     j["results"] = {{"pressure", last.pressure},
                     {"slave_mean_uy", last.slave_mean_uy},
                     {"master_mean_uy", last.master_mean_uy},
@@ -133,8 +132,8 @@ int main(int argc, char* argv[]) {
     return 1;
   }
   if (root) {
-    const double rel = (res.steps.back().master_mean_uy - res.master_uy_uniaxial) /
-                       res.master_uy_uniaxial;
+    const double rel =
+        (res.steps.back().master_mean_uy - res.master_uy_uniaxial) / res.master_uy_uniaxial;
     std::cout.precision(10);
     std::cout << "\nresults (t_N = " << scene.pressure << " MPa, " << res.num_dofs << " dofs, "
               << res.wall_seconds << " s)\n"

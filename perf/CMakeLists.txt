@@ -1,1 +1,7 @@
-
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_assembly bench_assembly.cpp)
+  target_link_libraries(bench_assembly PRIVATE slipscale benchmark::benchmark)
+else()
+  message(STATUS "slipscale: Google Benchmark not found, perf/ benchmarks skipped")
+endif()

@@ -12,10 +12,14 @@ namespace slipscale::basis {
 template <class F>
 decltype(auto) with_degree(int degree, F&& f) {
   switch (degree) {
-    case 1: return f(std::integral_constant<int, 1>{});
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
     default:
       throw std::invalid_argument("with_degree: degree " + std::to_string(degree) +
                                   " not in {1,2,3,4}");

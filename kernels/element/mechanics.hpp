@@ -10,10 +10,10 @@ namespace slipscale::element {
 /// \brief Inputs of one quadrature point of an element with NB basis functions.
 template <int NB>
 struct MechanicsPoint {
-  double N[NB];         ///< basis values
-  double dNdX[NB][2];   ///< reference gradients ∂N_A/∂X_J
-  double weight;        ///< quadrature weight × det(∂X/∂ξ)
-  double body_force[2]; ///< b per unit reference volume
+  double N[NB];          ///< basis values
+  double dNdX[NB][2];    ///< reference gradients ∂N_A/∂X_J
+  double weight;         ///< quadrature weight × det(∂X/∂ξ)
+  double body_force[2];  ///< b per unit reference volume
 };
 
 /// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i and,

@@ -32,19 +32,63 @@ struct ElasticOgden {
     double D[3][3];  ///< δS = 𝔻 (δE₁₁, δE₂₂, 2δE₁₂)
   };
 
-  /// \brief Energy, stress and tangent at c = (C₁₁, C₂₂, C₁₂).
+  /// \brief Energy, stress and tangent at c = (C₁₁, C₂₂, C₁₂), in closed form by the chain
+  /// rule through the invariants (ζ, m, D): ψ = κΨ^vol(ζ) + μ Σ_p γ_p/β_p (ζ^{−β_p/6}(T_p + 1) − 3),
+  /// T_p = tr(C^{β_p/2}) of the in-plane block. The tests check it against nested Sacado AD of
+  /// energy() and against finite differences.
   KOKKOS_INLINE_FUNCTION void response(const double c[3], Response& r) const {
-    using Inner = Sacado::Fad::SFad<double, 3>;
-    using Outer = Sacado::Fad::SFad<Inner, 3>;
-    Outer x[3];
-    for (int i = 0; i < 3; ++i) x[i] = Outer(3, i, Inner(3, i, c[i]));
-    const Outer psi = energy(x);
-    r.psi = psi.val().val();
+    const double zeta = c[0] * c[1] - c[2] * c[2];
+    const double m = 0.5 * (c[0] + c[1]);
+    const double h = 0.5 * (c[0] - c[1]);
+    const double D = h * h + c[2] * c[2];
+    // f(ζ, m, D) and its derivatives; index 0 = ζ, 1 = m, 2 = D.
+    double f = 0.25 * kappa * (zeta - std::log(zeta) - 1.0);
+    double g[3] = {0.25 * kappa * (1.0 - 1.0 / zeta), 0.0, 0.0};
+    double H[3][3] = {{0.25 * kappa / (zeta * zeta), 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    for (int p = 0; p < OgdenSeries::num_terms; ++p) {
+      const double w = mu * ogden.gamma[p] / ogden.beta[p];
+      const double a = -ogden.beta[p] / 6.0;
+      const TracePower t = trace_power_derivatives(m, D, 0.5 * ogden.beta[p]);
+      const double za = std::pow(zeta, a), za1 = a * za / zeta, za2 = (a - 1) * za1 / zeta;
+      const double T1 = t.T + 1.0;
+      f += w * (za * T1 - 3.0);
+      g[0] += w * za1 * T1;
+      g[1] += w * za * t.Tm;
+      g[2] += w * za * t.TD;
+      H[0][0] += w * za2 * T1;
+      H[0][1] += w * za1 * t.Tm;
+      H[0][2] += w * za1 * t.TD;
+      H[1][1] += w * za * t.Tmm;
+      H[1][2] += w * za * t.TmD;
+      H[2][2] += w * za * t.TDD;
+    }
+    H[1][0] = H[0][1];
+    H[2][0] = H[0][2];
+    H[2][1] = H[1][2];
+    // Gradients of the invariants with respect to c; their Hessians are constant.
+    const double dinv[3][3] = {{c[1], c[0], -2.0 * c[2]}, {0.5, 0.5, 0.0}, {h, -h, 2.0 * c[2]}};
+    double dpsi[3], d2psi[3][3];
+    for (int i = 0; i < 3; ++i) {
+      dpsi[i] = g[0] * dinv[0][i] + g[1] * dinv[1][i] + g[2] * dinv[2][i];
+      for (int j = 0; j < 3; ++j) {
+        double v = 0.0;
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) v += H[a][b] * dinv[a][i] * dinv[b][j];
+        d2psi[i][j] = v;
+      }
+    }
+    // ζ: [[0,1,0],[1,0,0],[0,0,−2]];  D: [[½,−½,0],[−½,½,0],[0,0,2]].
+    d2psi[0][1] += g[0] - 0.5 * g[2];
+    d2psi[1][0] += g[0] - 0.5 * g[2];
+    d2psi[2][2] += -2.0 * g[0] + 2.0 * g[2];
+    d2psi[0][0] += 0.5 * g[2];
+    d2psi[1][1] += 0.5 * g[2];
+    r.psi = f;
     // ∂ψ/∂C₁₂ with C₁₂ = C₂₁ one variable is twice the symmetric-tensor derivative.
     const double fs[3] = {2.0, 2.0, 1.0};
     for (int i = 0; i < 3; ++i) {
-      r.S[i] = fs[i] * psi.dx(i).val();
-      for (int j = 0; j < 3; ++j) r.D[i][j] = fs[i] * fs[j] * psi.dx(i).dx(j);
+      r.S[i] = fs[i] * dpsi[i];
+      for (int j = 0; j < 3; ++j) r.D[i][j] = fs[i] * fs[j] * d2psi[i][j];
     }
   }
 };

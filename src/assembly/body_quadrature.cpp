@@ -98,8 +98,8 @@ BodyQuadrature build_body_quadrature(const Discretization& d, int b, int ppd) {
 }
 
 void set_body_force(BodyQuadrature& q, const std::function<void(double, double, double*)>& f) {
-  q.body_force = Kokkos::View<double***>("slipscale::quadrature::body_force", q.num_elements(),
-                                         q.points, 2);
+  q.body_force =
+      Kokkos::View<double***>("slipscale::quadrature::body_force", q.num_elements(), q.points, 2);
   auto bf = Kokkos::create_mirror_view(q.body_force);
   auto X = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.X);
   for (int l = 0; l < q.num_elements(); ++l)

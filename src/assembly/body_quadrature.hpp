@@ -16,8 +16,8 @@ namespace slipscale::assembly {
 struct BodyQuadrature {
   int body = 0;
   int degree = 1;
-  int num_basis = 4;        ///< (P+1)²
-  int points = 4;           ///< quadrature points per element
+  int num_basis = 4;                   ///< (P+1)²
+  int points = 4;                      ///< quadrature points per element
   Kokkos::View<int*> elements;         ///< (l)
   Kokkos::View<int**> nodes;           ///< (l, A) global nodes
   Kokkos::View<double***> N;           ///< (l, q, A)
@@ -33,7 +33,6 @@ struct BodyQuadrature {
 BodyQuadrature build_body_quadrature(const Discretization& d, int b, int points_per_direction = 0);
 
 /// \brief Set the body force at every quadrature point from b(X, Y) -> (b_x, b_y).
-void set_body_force(BodyQuadrature& q,
-                    const std::function<void(double, double, double*)>& force);
+void set_body_force(BodyQuadrature& q, const std::function<void(double, double, double*)>& force);
 
 }  // namespace slipscale::assembly

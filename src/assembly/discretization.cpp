@@ -34,9 +34,9 @@ std::vector<int> partition_elements(const Discretization& d, int num_parts) {
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 12345;  // deterministic
   std::vector<idx_t> mpart(ne);
-  const int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), nullptr,
-                                         nullptr, nullptr, &nparts, nullptr, nullptr, options,
-                                         &objval, mpart.data());
+  const int status =
+      METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), nullptr, nullptr, nullptr,
+                          &nparts, nullptr, nullptr, options, &objval, mpart.data());
   if (status != METIS_OK)
     throw std::runtime_error("partition_elements: METIS_PartGraphKway failed with status " +
                              std::to_string(status));

@@ -74,8 +74,7 @@ namespace {
 /// Launch the mechanics kernel over one body's elements.
 template <int P, class Material>
 void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View<LO**> rl,
-                      Kokkos::View<LO**> cl,
-                      typename Vector::dual_view_type::t_dev::const_type u,
+                      Kokkos::View<LO**> cl, typename Vector::dual_view_type::t_dev::const_type u,
                       typename Vector::dual_view_type::t_dev r,
                       typename CrsMatrix::local_matrix_device_type K, bool with_matrix) {
   constexpr int NB = (P + 1) * (P + 1);
@@ -137,8 +136,8 @@ void FESystem::assemble_mechanics(const std::vector<material::ElasticOgden>& mat
     if (with_matrix) K = matrix_->getLocalMatrixDevice();
     for (size_t b = 0; b < quad_.size(); ++b)
       basis::with_degree(quad_[b].degree, [&](auto p) {
-        launch_mechanics<decltype(p)::value>(quad_[b], materials[b], row_lids_[b], col_lids_[b],
-                                             uv, rv, K, with_matrix);
+        launch_mechanics<decltype(p)::value>(quad_[b], materials[b], row_lids_[b], col_lids_[b], uv,
+                                             rv, K, with_matrix);
       });
     Kokkos::fence();
   }

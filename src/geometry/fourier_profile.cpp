@@ -34,8 +34,9 @@ FourierProfile FourierProfile::random_self_affine(double length, double shortest
                                                   double rms, double hurst, std::uint64_t seed) {
   const int kmax = static_cast<int>(std::floor(length / shortest_wavelength + 1e-9));
   if (kmax < 1)
-    throw std::invalid_argument("FourierProfile::random_self_affine: shortest wavelength exceeds "
-                                "the sample length");
+    throw std::invalid_argument(
+        "FourierProfile::random_self_affine: shortest wavelength exceeds "
+        "the sample length");
   // The realization depends on (seed, size): mix the length into the generator's seed.
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                     static_cast<std::uint32_t>(std::llround(length * 1e6))};
@@ -110,7 +111,11 @@ double FourierProfile::extremum(double sign) const {
   return std::max(best, sign * (*this)(x)) * sign;
 }
 
-double FourierProfile::min() const { return extremum(-1.0); }
-double FourierProfile::max() const { return extremum(1.0); }
+double FourierProfile::min() const {
+  return extremum(-1.0);
+}
+double FourierProfile::max() const {
+  return extremum(1.0);
+}
 
 }  // namespace slipscale::geometry

@@ -29,7 +29,8 @@ KnotVector::KnotVector(int degree, int num_spans, double extent, bool periodic)
   for (int e = 0; e < num_spans_; ++e) {
     // Span e is [t_s, t_{s+1}] with s = e (periodic) or s = e + P (open).
     const int s = periodic_ ? e : e + degree_;
-    for (int k = 0; k < 2 * degree_; ++k) local_knots_[2 * degree_ * e + k] = knot(s - degree_ + 1 + k);
+    for (int k = 0; k < 2 * degree_; ++k)
+      local_knots_[2 * degree_ * e + k] = knot(s - degree_ + 1 + k);
   }
 }
 

@@ -11,8 +11,8 @@ std::pair<FourierProfile, FourierProfile> make_profiles(const RoughnessSpec& r, 
     // Slave z = −√2 σ⁽¹⁾ cos(2πx/L₀); bilateral master z = √2 σ⁽²⁾ cos(2π·3x/L₀).
     slave = FourierProfile::cosine(L, r.wavelength, r.rms, -1.0);
     if (r.type == "bilateral")
-      master = FourierProfile::cosine(L, r.wavelength / r.master_harmonic, r.rms / r.master_ratio,
-                                      1.0);
+      master =
+          FourierProfile::cosine(L, r.wavelength / r.master_harmonic, r.rms / r.master_ratio, 1.0);
   } else if (r.type == "random") {
     // RMS halved relative to the periodic case (paper §6.4).
     const double lmin = r.wavelength / r.shortest_wavelength_ratio;

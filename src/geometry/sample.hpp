@@ -21,7 +21,7 @@ struct RoughnessSpec {
   bool swapped = false;             ///< exchange the slave and master profiles
   double hurst = 0.8;               ///< random: Hurst exponent
   double shortest_wavelength_ratio = 4.0;  ///< random: shortest wavelength L₀ / ratio
-  std::uint64_t seed = 1;           ///< random: realization
+  std::uint64_t seed = 1;                  ///< random: realization
 };
 
 /// \brief Discretization of one body.

@@ -31,49 +31,107 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 const std::vector<Key>& schema() {
   static const std::vector<Key> keys = {
       {"name", Type::string, "", -inf, inf, false, {}, "scene name (default: file stem)"},
-      {"problem", Type::string, "compression", -inf, inf, false, {"compression"},
+      {"problem",
+       Type::string,
+       "compression",
+       -inf,
+       inf,
+       false,
+       {"compression"},
        "what `slipscale run` computes"},
       {"sample", Type::map, "", -inf, inf, false, {}, "the two-body sample (DESIGN.md §1.2)"},
       {"sample.length", Type::real, "10.0", 0, inf, true, {}, "period L (µm)"},
       {"sample.height", Type::real, "6.0", 0, inf, true, {}, "height H of each body (µm)"},
       {"sample.slave", Type::map, "", -inf, inf, false, {}, "slave (upper) body mesh"},
       {"sample.slave.degree", Type::integer, "4", 1, 4, false, {}, "B-spline degree p"},
-      {"sample.slave.elements", Type::int_pair, "[15, 9]", 1, 100000, false, {},
+      {"sample.slave.elements",
+       Type::int_pair,
+       "[15, 9]",
+       1,
+       100000,
+       false,
+       {},
        "elements [N_X, N_Y]"},
       {"sample.master", Type::map, "", -inf, inf, false, {}, "master (lower) body mesh"},
       {"sample.master.degree", Type::integer, "4", 1, 4, false, {}, "B-spline degree p"},
-      {"sample.master.elements", Type::int_pair, "[15, 9]", 1, 100000, false, {},
+      {"sample.master.elements",
+       Type::int_pair,
+       "[15, 9]",
+       1,
+       100000,
+       false,
+       {},
        "elements [N_X, N_Y]"},
       {"roughness", Type::map, "", -inf, inf, false, {}, "surface profiles (DESIGN.md §1.2)"},
-      {"roughness.type", Type::string, "unilateral", -inf, inf, false,
-       {"flat", "unilateral", "bilateral", "random"}, "profile family"},
+      {"roughness.type",
+       Type::string,
+       "unilateral",
+       -inf,
+       inf,
+       false,
+       {"flat", "unilateral", "bilateral", "random"},
+       "profile family"},
       {"roughness.wavelength", Type::real, "10.0", 0, inf, true, {}, "L₀ (µm)"},
       {"roughness.rms", Type::real, "1.5", 0, inf, false, {}, "σ⁽¹⁾ (µm)"},
       {"roughness.master_ratio", Type::real, "7.5", 0, inf, true, {}, "σ⁽¹⁾/σ⁽²⁾"},
-      {"roughness.master_harmonic", Type::integer, "3", 1, 1000, false, {},
+      {"roughness.master_harmonic",
+       Type::integer,
+       "3",
+       1,
+       1000,
+       false,
+       {},
        "bilateral master wavelength L₀/n"},
-      {"roughness.swapped", Type::boolean, "false", -inf, inf, false, {},
+      {"roughness.swapped",
+       Type::boolean,
+       "false",
+       -inf,
+       inf,
+       false,
+       {},
        "exchange slave and master profiles"},
       {"roughness.hurst", Type::real, "0.8", 0, 1, true, {}, "random: Hurst exponent"},
-      {"roughness.shortest_wavelength_ratio", Type::real, "4.0", 1, inf, false, {},
+      {"roughness.shortest_wavelength_ratio",
+       Type::real,
+       "4.0",
+       1,
+       inf,
+       false,
+       {},
        "random: shortest wavelength L₀/ratio"},
       {"roughness.seed", Type::integer, "1", 0, 4.0e18, false, {}, "random: realization"},
       {"material", Type::map, "", -inf, inf, false, {}, "bulk material (DESIGN.md §1.4)"},
       {"material.slave", Type::map, "", -inf, inf, false, {}, "slave material"},
       {"material.slave.mu_oe", Type::real, "5.0", 0, inf, true, {}, "μ_oe (MPa)"},
-      {"material.slave.kappa_oe", Type::real, "", 0, inf, true, {},
-       "κ_oe (MPa), default 12 μ_oe"},
+      {"material.slave.kappa_oe", Type::real, "", 0, inf, true, {}, "κ_oe (MPa), default 12 μ_oe"},
       {"material.master", Type::map, "", -inf, inf, false, {}, "master material"},
-      {"material.master.mu_oe", Type::real, "", 0, inf, true, {},
+      {"material.master.mu_oe",
+       Type::real,
+       "",
+       0,
+       inf,
+       true,
+       {},
        "μ_oe (MPa), default slave μ_oe / 8"},
-      {"material.master.kappa_oe", Type::real, "", 0, inf, true, {},
-       "κ_oe (MPa), default 12 μ_oe"},
+      {"material.master.kappa_oe", Type::real, "", 0, inf, true, {}, "κ_oe (MPa), default 12 μ_oe"},
       {"loading", Type::map, "", -inf, inf, false, {}, "macroscopic loading"},
       {"loading.pressure", Type::real, "1.0", 0, inf, false, {}, "t̄_N (MPa)"},
-      {"loading.ramp_steps", Type::integer, "10", 1, 100000, false, {},
+      {"loading.ramp_steps",
+       Type::integer,
+       "10",
+       1,
+       100000,
+       false,
+       {},
        "load steps of the compression ramp"},
       {"solver", Type::map, "", -inf, inf, false, {}, "solvers"},
-      {"solver.linear", Type::verbatim, "", -inf, inf, false, {},
+      {"solver.linear",
+       Type::verbatim,
+       "",
+       -inf,
+       inf,
+       false,
+       {},
        "LinearSolver parameters: type (KLU2 | Belos), Belos, MueLu sublists"},
       {"solver.newton", Type::map, "", -inf, inf, false, {}, "Newton's method"},
       {"solver.newton.max_iterations", Type::integer, "25", 1, 1000, false, {}, ""},
@@ -104,13 +162,20 @@ std::string children_of(const std::string& parent) {
 
 std::string type_name(Type t) {
   switch (t) {
-    case Type::real: return "a number";
-    case Type::integer: return "an integer";
-    case Type::boolean: return "true or false";
-    case Type::string: return "a string";
-    case Type::int_pair: return "a list of two integers";
-    case Type::map: return "a mapping";
-    case Type::verbatim: return "a mapping";
+    case Type::real:
+      return "a number";
+    case Type::integer:
+      return "an integer";
+    case Type::boolean:
+      return "true or false";
+    case Type::string:
+      return "a string";
+    case Type::int_pair:
+      return "a list of two integers";
+    case Type::map:
+      return "a mapping";
+    case Type::verbatim:
+      return "a mapping";
   }
   return "";
 }
@@ -177,14 +242,12 @@ class Validator {
 
   /// Walk a mapping node at `parent`, converting into pl.
   void walk(const YAML::Node& node, const std::string& parent, Teuchos::ParameterList& pl) {
-    if (!node.IsMap())
-      fail(parent.empty() ? "(top level)" : parent, text(node), "not a mapping");
+    if (!node.IsMap()) fail(parent.empty() ? "(top level)" : parent, text(node), "not a mapping");
     for (const auto& kv : node) {
       const std::string name = kv.first.as<std::string>();
       const std::string path = parent.empty() ? name : parent + "." + name;
       const Key* k = find_key(path);
-      if (k == nullptr)
-        fail(path, "", "unknown key; allowed here: " + children_of(parent));
+      if (k == nullptr) fail(path, "", "unknown key; allowed here: " + children_of(parent));
       convert(*k, name, kv.second, pl);
     }
   }
@@ -192,12 +255,16 @@ class Validator {
   void convert(const Key& k, const std::string& name, const YAML::Node& n,
                Teuchos::ParameterList& pl) {
     switch (k.type) {
-      case Type::map: walk(n, k.path, pl.sublist(name)); break;
+      case Type::map:
+        walk(n, k.path, pl.sublist(name));
+        break;
       case Type::verbatim:
         if (!n.IsMap()) fail(k.path, text(n), "not a mapping");
         verbatim(n, k.path, pl.sublist(name));
         break;
-      case Type::real: pl.set(name, as_real(k, n)); break;
+      case Type::real:
+        pl.set(name, as_real(k, n));
+        break;
       case Type::integer: {
         const long long v = as_integer(k, n);
         if (k.path == "roughness.seed")
@@ -224,8 +291,8 @@ class Validator {
       }
       case Type::int_pair: {
         if (!n.IsSequence() || n.size() != 2)
-          fail(k.path, text(n), "not a list of two integers; allowed: [N_X, N_Y], each " +
-                                    range_text(k));
+          fail(k.path, text(n),
+               "not a list of two integers; allowed: [N_X, N_Y], each " + range_text(k));
         Teuchos::Array<int> a(2);
         for (int i = 0; i < 2; ++i) a[i] = static_cast<int>(as_integer(k, n[i]));
         pl.set(name, a);
@@ -291,7 +358,8 @@ void apply_override(YAML::Node root, const std::string& kv, const std::string& o
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node child = chain.back()[parts[i]];
-    if (!child.IsDefined() || child.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    if (!child.IsDefined() || child.IsNull())
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(chain.back()[parts[i]]);
   }
   chain.back()[parts.back()] = YAML::Load(value);
@@ -349,19 +417,18 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   if (r.type == "unilateral" || r.type == "bilateral") {
     const double ratio = s.sample.length / r.wavelength;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-      throw SceneError("scene '" + s.name + "': key 'roughness.wavelength' = " +
-                       std::to_string(r.wavelength) +
+      throw SceneError("scene '" + s.name +
+                       "': key 'roughness.wavelength' = " + std::to_string(r.wavelength) +
                        ": must divide sample.length for a periodic profile; allowed: " +
                        "sample.length / n, n = 1, 2, ...");
   }
   for (int b = 0; b < 2; ++b) {
     const geometry::BodyMesh& m = b == 0 ? s.sample.slave : s.sample.master;
     if (m.nx < m.degree + 1)
-      throw SceneError("scene '" + s.name + "': key 'sample." +
-                       std::string(b == 0 ? "slave" : "master") + ".elements' = [" +
-                       std::to_string(m.nx) + ", " + std::to_string(m.ny) +
-                       "]: a periodic direction needs N_X >= degree + 1 = " +
-                       std::to_string(m.degree + 1));
+      throw SceneError(
+          "scene '" + s.name + "': key 'sample." + std::string(b == 0 ? "slave" : "master") +
+          ".elements' = [" + std::to_string(m.nx) + ", " + std::to_string(m.ny) +
+          "]: a periodic direction needs N_X >= degree + 1 = " + std::to_string(m.degree + 1));
   }
   return s;
 }

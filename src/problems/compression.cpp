@@ -86,16 +86,14 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
   // 4. Ramp.
   Vector u(sys.owned_map()), f(sys.owned_map());
   const bool root = comm->getRank() == 0;
-  if (log && root)
-    *log << "step  pressure    newton  linear  slave <u_y>top   master <u_y>top\n";
+  if (log && root) *log << "step  pressure    newton  linear  slave <u_y>top   master <u_y>top\n";
   for (int s = 1; s <= scene.ramp_steps; ++s) {
     CompressionStep st;
     st.pressure = scene.pressure * s / scene.ramp_steps;
     f.update(st.pressure, unit, 0.0);
     prob.set_external_force(f);
     prob.apply_dirichlet(u);
-    const solvers::NewtonResult nr =
-        solvers::newton_solve(prob, linear, u, nopt, f.norm2());
+    const solvers::NewtonResult nr = solvers::newton_solve(prob, linear, u, nopt, f.norm2());
     st.newton_iterations = nr.iterations;
     st.linear_iterations = nr.linear_iterations;
     st.residual_norms = nr.residual_norms;
@@ -109,7 +107,8 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
            << std::setprecision(6) << "\n";
     if (!nr.converged) {
       out.message = "step " + std::to_string(s) + ": Newton failed: " + nr.message;
-      out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out.wall_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return out;
     }
   }

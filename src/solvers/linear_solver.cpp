@@ -29,9 +29,10 @@ struct RootGather {
     dist_map = A.getRowMap();
     const GO n = static_cast<GO>(dist_map->getGlobalNumElements());
     const GO base = dist_map->getIndexBase();
-    TEUCHOS_TEST_FOR_EXCEPTION(
-        dist_map->getMinAllGlobalIndex() != base || dist_map->getMaxAllGlobalIndex() != base + n - 1,
-        std::invalid_argument, "LinearSolver (KLU2): the row map must number rows contiguously");
+    TEUCHOS_TEST_FOR_EXCEPTION(dist_map->getMinAllGlobalIndex() != base ||
+                                   dist_map->getMaxAllGlobalIndex() != base + n - 1,
+                               std::invalid_argument,
+                               "LinearSolver (KLU2): the row map must number rows contiguously");
     is_root = comm->getRank() == 0;
     root_map = rcp(new Map(n, is_root ? n : 0, base, comm));
     to_root = rcp(new Import(dist_map, root_map));
@@ -46,9 +47,9 @@ struct RootGather {
     auto colmap = root->getColMap();
     std::vector<GO> cols(colmap->getNodeNumElements());
     for (size_t k = 0; k < cols.size(); ++k) cols[k] = colmap->getGlobalElement(k);
-    serial_col_map = rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
-                                 cols.data(), cols.size(), serial_map->getIndexBase(),
-                                 serial_map->getComm()));
+    serial_col_map =
+        rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(), cols.data(),
+                    cols.size(), serial_map->getIndexBase(), serial_map->getComm()));
     typename CrsMatrix::local_matrix_device_type copy("slipscale::klu2::root", local);
     serial = rcp(new CrsMatrix(copy, serial_map, serial_col_map, serial_map, serial_map));
   }
@@ -78,7 +79,9 @@ LinearSolver::LinearSolver(const Teuchos::ParameterList& params) : impl_(new Imp
 
 LinearSolver::~LinearSolver() = default;
 
-const std::string& LinearSolver::type() const { return impl_->type; }
+const std::string& LinearSolver::type() const {
+  return impl_->type;
+}
 
 void LinearSolver::set_near_nullspace(RCP<MultiVector> ns, RCP<MultiVector> coords, int block) {
   impl_->nullspace = ns;
@@ -189,8 +192,8 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
     res.iterations = solver->getNumIters();
     res.converged = ret == Belos::Converged;
     if (!res.converged)
-      res.message = "Belos " + method + " did not converge in " +
-                    std::to_string(res.iterations) + " iterations";
+      res.message = "Belos " + method + " did not converge in " + std::to_string(res.iterations) +
+                    " iterations";
   }
   // Achieved residual, computed independently of the solver.
   Vector r(b, Teuchos::Copy);

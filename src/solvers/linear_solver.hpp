@@ -14,9 +14,9 @@ namespace slipscale::solvers {
 /// \brief Outcome of one linear solve.
 struct LinearSolveResult {
   bool converged = false;
-  int iterations = 0;         ///< Krylov iterations (0 for a direct solve)
+  int iterations = 0;              ///< Krylov iterations (0 for a direct solve)
   double relative_residual = 0.0;  ///< ‖b − Ax‖ / ‖b‖ actually achieved
-  std::string message;        ///< reason when not converged
+  std::string message;             ///< reason when not converged
 };
 
 /// \brief A linear solver for a fixed sparsity pattern, refactored/re-preconditioned per matrix.

@@ -41,7 +41,8 @@ NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vecto
       if (problem.residual(trial, Rt)) {
         trial_norm = Rt.norm2();
         if (std::isfinite(trial_norm) &&
-            (!opt.line_search || trial_norm <= (1.0 - 1e-4 * alpha) * norm || converged(trial_norm)))
+            (!opt.line_search || trial_norm <= (1.0 - 1e-4 * alpha) * norm ||
+             converged(trial_norm)))
           accepted = true;
       }
       if (accepted) break;

@@ -14,9 +14,9 @@ namespace {
 using namespace slipscale;
 
 template <int NB>
-void reference_element(const assembly::BodyQuadrature& qh, int l,
-                       const material::ElasticOgden& mat, const std::vector<double>& uglob,
-                       std::vector<double>& K, std::vector<double>& R, int ndof) {
+void reference_element(const assembly::BodyQuadrature& qh, int l, const material::ElasticOgden& mat,
+                       const std::vector<double>& uglob, std::vector<double>& K,
+                       std::vector<double>& R, int ndof) {
   constexpr int nd = 2 * NB;
   auto N = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), qh.N);
   auto dN = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), qh.dNdX);
@@ -41,7 +41,8 @@ void reference_element(const assembly::BodyQuadrature& qh, int l,
   for (int a = 0; a < nd; ++a) {
     const int ga = 2 * nodes(l, a / 2) + a % 2;
     R[ga] += Re[a];
-    for (int b = 0; b < nd; ++b) K[size_t(ga) * ndof + 2 * nodes(l, b / 2) + b % 2] += Ke[a * nd + b];
+    for (int b = 0; b < nd; ++b)
+      K[size_t(ga) * ndof + 2 * nodes(l, b / 2) + b % 2] += Ke[a * nd + b];
   }
 }
 

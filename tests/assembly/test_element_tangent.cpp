@@ -26,7 +26,7 @@ void check_element(const assembly::BodyQuadrature& q, int l) {
   std::uniform_real_distribution<double> d(-0.08, 0.08);
   double u[NB][2];
   for (auto& a : u) a[0] = d(gen), a[1] = d(gen);
-  auto element = [&](const double (*uu)[2], double* R, double* K) {
+  auto element = [&](const double(*uu)[2], double* R, double* K) {
     for (int a = 0; a < nd; ++a) R[a] = 0.0;
     if (K)
       for (int a = 0; a < nd * nd; ++a) K[a] = 0.0;

@@ -59,11 +59,13 @@ TEST(Scene, DegreeSeven) {
 }
 
 TEST(Scene, WrongTypes) {
-  expect_contains(message_of("loading: {pressure: high}"), "key 'loading.pressure' = high: not a number");
+  expect_contains(message_of("loading: {pressure: high}"),
+                  "key 'loading.pressure' = high: not a number");
   expect_contains(message_of("sample: {master: {elements: [3]}}"),
                   "key 'sample.master.elements' = [3]: not a list of two integers");
-  expect_contains(message_of("roughness: {type: fractal}"),
-                  "key 'roughness.type' = fractal: not allowed; allowed: flat, unilateral, bilateral, random");
+  expect_contains(
+      message_of("roughness: {type: fractal}"),
+      "key 'roughness.type' = fractal: not allowed; allowed: flat, unilateral, bilateral, random");
   expect_contains(message_of("solver: {linear: {type: MUMPS}}"),
                   "key 'solver.linear.type' = MUMPS: not allowed; allowed: KLU2, Belos");
   expect_contains(message_of("solver: {newton: {line_search: maybe}}"),
@@ -96,7 +98,8 @@ TEST(Scene, OverridesApplyAndAreValidated) {
 
 TEST(Scene, SolverSublistsPassVerbatim) {
   const auto s = parse_scene(
-      "solver: {linear: {type: Belos, MueLu: {\"smoother: type\": CHEBYSHEV, \"coarse: max size\": 50}}}",
+      "solver: {linear: {type: Belos, MueLu: {\"smoother: type\": CHEBYSHEV, \"coarse: max size\": "
+      "50}}}",
       "x.yaml");
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "Belos");
   EXPECT_EQ(s.linear_solver.sublist("MueLu").get<std::string>("smoother: type"), "CHEBYSHEV");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <random>
 
 #include "material/elastic_ogden.hpp"
@@ -71,6 +72,46 @@ std::vector<Mat2> random_deformations(int n) {
     if (F.a[0][0] * F.a[1][1] - F.a[0][1] * F.a[1][0] > 0.3) out.push_back(F);
   }
   return out;
+}
+
+// Reference: nested Sacado forward AD of the templated energy.
+ElasticOgden::Response response_by_ad(const ElasticOgden& m, const double c[3]) {
+  using Inner = Sacado::Fad::SFad<double, 3>;
+  using Outer = Sacado::Fad::SFad<Inner, 3>;
+  Outer x[3];
+  for (int i = 0; i < 3; ++i) x[i] = Outer(3, i, Inner(3, i, c[i]));
+  const Outer psi = m.energy(x);
+  ElasticOgden::Response r;
+  r.psi = psi.val().val();
+  const double fs[3] = {2.0, 2.0, 1.0};
+  for (int i = 0; i < 3; ++i) {
+    r.S[i] = fs[i] * psi.dx(i).val();
+    for (int j = 0; j < 3; ++j) r.D[i][j] = fs[i] * fs[j] * psi.dx(i).dx(j);
+  }
+  return r;
+}
+
+TEST(ElasticOgden, ClosedFormResponseEqualsNestedAutomaticDifferentiation) {
+  ElasticOgden m;
+  std::vector<std::array<double, 3>> cs = {{1.0, 1.0, 0.0}, {1.2, 1.2, 0.0}, {1.1, 1.1 + 1e-9, 0.0},
+                                           {1.0, 0.9, 0.01}, {0.7, 1.4, 0.3}, {1.05, 1.0, 0.02}};
+  for (const Mat2& F : random_deformations(20)) {
+    std::array<double, 3> c;
+    cauchy_green(F, c.data());
+    cs.push_back(c);
+  }
+  for (const auto& c : cs) {
+    ElasticOgden::Response a;
+    m.response(c.data(), a);
+    const auto b = response_by_ad(m, c.data());
+    EXPECT_NEAR(a.psi, b.psi, 1e-13);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(a.S[i], b.S[i], 1e-11 * std::max(1.0, std::abs(b.S[i])));
+      for (int j = 0; j < 3; ++j)
+        EXPECT_NEAR(a.D[i][j], b.D[i][j], 1e-9 * std::max(1.0, std::abs(b.D[i][j])))
+            << "c = " << c[0] << " " << c[1] << " " << c[2];
+    }
+  }
 }
 
 TEST(ElasticOgden, OgdenSeriesIsNormalized) {
@@ -158,7 +199,7 @@ TEST(ElasticOgden, Objectivity) {
 }
 
 TEST(ElasticOgden, SmoothAcrossTheEqualEigenvalueSeries) {
-  // D/m² = 1e-3 switches between the series and the closed form: stress and tangent agree
+  // D/m² = 1e-2 switches between the series and the closed form: stress and tangent agree
   // on both sides to round-off level.
   ElasticOgden m;
   const double mhalf = 1.1;
@@ -169,7 +210,7 @@ TEST(ElasticOgden, SmoothAcrossTheEqualEigenvalueSeries) {
     m.response(c, r);
     return r;
   };
-  const auto below = at(1e-3 * (1 - 1e-12)), above = at(1e-3 * (1 + 1e-12));
+  const auto below = at(1e-2 * (1 - 1e-12)), above = at(1e-2 * (1 + 1e-12));
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(below.S[i], above.S[i], 1e-12);
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(below.D[i][j], above.D[i][j], 1e-9);

@@ -22,8 +22,8 @@ struct SingleBody {
   }
 
   /// Values of u at the quadrature points of q (same body), with the overlap import.
-  std::vector<std::array<double, 2>> at_points(const assembly::BodyQuadrature& q,
-                                               const Vector& u, std::vector<double>* dudx = nullptr) {
+  std::vector<std::array<double, 2>> at_points(const assembly::BodyQuadrature& q, const Vector& u,
+                                               std::vector<double>* dudx = nullptr) {
     Vector uo(sys->overlap_map());
     sys->to_overlap(u, uo);
     auto uv = uo.getLocalViewHost(Tpetra::Access::ReadOnly);

@@ -25,7 +25,8 @@ loading: {pressure: 1.0, ramp_steps: 2}
 solver:
   newton: {relative_tolerance: 1.0e-12}
   linear:
-    type: )" + solver + R"(
+    type: )" + solver +
+                     R"(
     Belos: {method: CG, Convergence Tolerance: 1.0e-13, Maximum Iterations: 2000}
     MueLu: {verbosity: none, "coarse: max size": 100}
 )";
@@ -59,7 +60,8 @@ TEST(Compression, SameSolutionOnOneAndTwoRanks) {
   const auto dist = problems::run_compression(small_scene("KLU2"), world, nullptr, true);
   const auto serial = problems::run_compression(small_scene("KLU2"), self, nullptr, true);
   ASSERT_TRUE(dist.converged && serial.converged);
-  EXPECT_LT(rel_diff(dist.displacement, serial.displacement), 1e-10) << world->getSize() << " ranks";
+  EXPECT_LT(rel_diff(dist.displacement, serial.displacement), 1e-10)
+      << world->getSize() << " ranks";
 }
 
 TEST(Compression, FlatMasterIsExactAndNewtonIsQuadratic) {

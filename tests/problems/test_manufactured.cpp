@@ -94,7 +94,8 @@ double l2_error(int P, int n, Teuchos::RCP<const Comm> comm) {
 TEST(Manufactured, L2ConvergenceOrderIsPPlusOne) {
   auto comm = Tpetra::getDefaultComm();
   for (int P = 1; P <= 4; ++P) {
-    const std::vector<int> meshes = P == 1 ? std::vector<int>{8, 16, 32} : std::vector<int>{6, 12, 24};
+    const std::vector<int> meshes =
+        P == 1 ? std::vector<int>{8, 16, 32} : std::vector<int>{6, 12, 24};
     std::vector<double> err;
     for (int n : meshes) err.push_back(l2_error(P, n, comm));
     const double order = std::log2(err[1] / err[2]);

@@ -43,8 +43,12 @@ void check(const std::string& type) {
   EXPECT_LT(x.normInf(), 1e-8) << type;
 }
 
-TEST(LinearSolver, KLU2SolvesLaplacian) { check("KLU2"); }
-TEST(LinearSolver, BelosMueLuSolvesLaplacian) { check("Belos"); }
+TEST(LinearSolver, KLU2SolvesLaplacian) {
+  check("KLU2");
+}
+TEST(LinearSolver, BelosMueLuSolvesLaplacian) {
+  check("Belos");
+}
 
 TEST(LinearSolver, UnknownTypeIsRejected) {
   Teuchos::ParameterList p;
