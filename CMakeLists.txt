@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SLIPSCALE_ENABLE_TESTS "Build the GoogleTest suite" ON)
 option(SLIPSCALE_ENABLE_PERF "Build the perf/ benchmarks" ON)
 option(SLIPSCALE_USE_CCACHE "Use ccache when it is installed" ON)
+option(SLIPSCALE_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" ON)
 # Trilinos_DIR selects the Trilinos install (Debian's by default, or the OpenMP
 # one of DESIGN.md §3: -DTrilinos_DIR=/opt/trilinos-omp/lib/cmake/Trilinos).
 
@@ -22,6 +23,10 @@ if(SLIPSCALE_USE_CCACHE)
   if(CCACHE_PROGRAM)
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
   endif()
+endif()
+
+if(SLIPSCALE_NATIVE_ARCH)
+  add_compile_options(-march=native)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -35,8 +35,8 @@ struct Setup {
     spec.master = {degree, nx, ny};
     sample = geometry::build_sample(spec);
     auto comm = Tpetra::getDefaultComm();
-    disc.reset(new assembly::Discretization({&sample.bodies[0], &sample.bodies[1]},
-                                            comm->getSize(), comm->getRank()));
+    disc.reset(new assembly::Discretization({&sample.bodies[0], &sample.bodies[1]}, comm->getSize(),
+                                            comm->getRank()));
     sys.reset(new assembly::FESystem(*disc, comm));
     mats[1].mu = 0.625;
     mats[1].kappa = 7.5;
@@ -44,7 +44,8 @@ struct Setup {
     R.reset(new Vector(sys->owned_map()));
     u->randomize(-0.01, 0.01);
     const double NB = (degree + 1) * (degree + 1);
-    for (const auto& q : sys->quadrature()) qp += static_cast<long long>(q.num_elements()) * q.points;
+    for (const auto& q : sys->quadrature())
+      qp += static_cast<long long>(q.num_elements()) * q.points;
     flops_per_qp = 14 * NB * NB + 62 * NB;
   }
 };
@@ -57,14 +58,13 @@ void BM_Assembly(benchmark::State& state) {
   state.counters["dofs"] = static_cast<double>(s.disc->num_dofs());
   state.counters["qp/s"] = benchmark::Counter(static_cast<double>(s.qp) * state.iterations(),
                                               benchmark::Counter::kIsRate);
-  state.counters["GFLOP/s"] =
-      benchmark::Counter(1e-9 * s.flops_per_qp * s.qp * state.iterations(),
-                         benchmark::Counter::kIsRate);
+  state.counters["GFLOP/s"] = benchmark::Counter(1e-9 * s.flops_per_qp * s.qp * state.iterations(),
+                                                 benchmark::Counter::kIsRate);
   state.counters["threads"] = ExecSpace().concurrency();
 }
 BENCHMARK(BM_Assembly)
-    ->Args({4, 15, 9})    // default sample
-    ->Args({4, 48, 28})   // ~10x the elements
+    ->Args({4, 15, 9})   // default sample
+    ->Args({4, 48, 28})  // ~10x the elements
     ->Args({2, 15, 9})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -42,32 +42,36 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const Material& mat, const Mechanics
       Re[2 * A + i] +=
           w * (Pk[i][0] * q.dNdX[A][0] + Pk[i][1] * q.dNdX[A][1] - q.N[A] * q.body_force[i]);
   if (Ke == nullptr) return;
-  // Strain-displacement rows B (Voigt 11, 22, 2·12) and 𝔻B per element dof.
-  double B[nd][3], DB[nd][3];
+  // Strain-displacement rows B (Voigt 11, 22, 2·12) and w𝔻B per element dof, stored by Voigt
+  // component so that the row updates below run over contiguous memory.
+  double B[3][nd], DB[3][nd];
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i) {
       const int a = 2 * A + i;
-      B[a][0] = F[i][0] * q.dNdX[A][0];
-      B[a][1] = F[i][1] * q.dNdX[A][1];
-      B[a][2] = F[i][0] * q.dNdX[A][1] + F[i][1] * q.dNdX[A][0];
-      for (int I = 0; I < 3; ++I)
-        DB[a][I] = w * (r.D[I][0] * B[a][0] + r.D[I][1] * B[a][1] + r.D[I][2] * B[a][2]);
+      B[0][a] = F[i][0] * q.dNdX[A][0];
+      B[1][a] = F[i][1] * q.dNdX[A][1];
+      B[2][a] = F[i][0] * q.dNdX[A][1] + F[i][1] * q.dNdX[A][0];
     }
-  double SG[NB][2];
-  for (int A = 0; A < NB; ++A)
-    for (int J = 0; J < 2; ++J) SG[A][J] = w * (S[J][0] * q.dNdX[A][0] + S[J][1] * q.dNdX[A][1]);
-  for (int A = 0; A < NB; ++A)
-    for (int Bn = A; Bn < NB; ++Bn) {
-      const double g = q.dNdX[A][0] * SG[Bn][0] + q.dNdX[A][1] * SG[Bn][1];
-      for (int i = 0; i < 2; ++i)
-        for (int k = 0; k < 2; ++k) {
-          const int a = 2 * A + i, b = 2 * Bn + k;
-          if (b < a) continue;
-          double v = B[a][0] * DB[b][0] + B[a][1] * DB[b][1] + B[a][2] * DB[b][2];
-          if (i == k) v += g;
-          Ke[a * nd + b] += v;
-        }
+  for (int I = 0; I < 3; ++I)
+    for (int a = 0; a < nd; ++a)
+      DB[I][a] = w * (r.D[I][0] * B[0][a] + r.D[I][1] * B[1][a] + r.D[I][2] * B[2][a]);
+  double SG[2][NB];  // w S ∇N_B
+  for (int J = 0; J < 2; ++J)
+    for (int Bn = 0; Bn < NB; ++Bn)
+      SG[J][Bn] = w * (S[J][0] * q.dNdX[Bn][0] + S[J][1] * q.dNdX[Bn][1]);
+  for (int A = 0; A < NB; ++A) {
+    double g[NB];  // geometric stiffness ∇N_A · wS∇N_B
+    for (int Bn = A; Bn < NB; ++Bn) g[Bn] = q.dNdX[A][0] * SG[0][Bn] + q.dNdX[A][1] * SG[1][Bn];
+    for (int i = 0; i < 2; ++i) {
+      const int a = 2 * A + i;
+      const double b0 = B[0][a], b1 = B[1][a], b2 = B[2][a];
+      double* row = Ke + a * nd;
+      // Upper triangle of the material part from column 2A (the (2A+1, 2A) entry is below the
+      // diagonal; symmetrize_from_upper overwrites it).
+      for (int b = 2 * A; b < nd; ++b) row[b] += b0 * DB[0][b] + b1 * DB[1][b] + b2 * DB[2][b];
+      for (int Bn = A; Bn < NB; ++Bn) row[2 * Bn + i] += g[Bn];
     }
+  }
 }
 
 /// \brief Copy the upper triangle of a row-major nd × nd matrix into its lower triangle.

@@ -33,8 +33,8 @@ struct ElasticOgden {
   };
 
   /// \brief Energy, stress and tangent at c = (C₁₁, C₂₂, C₁₂), in closed form by the chain
-  /// rule through the invariants (ζ, m, D): ψ = κΨ^vol(ζ) + μ Σ_p γ_p/β_p (ζ^{−β_p/6}(T_p + 1) − 3),
-  /// T_p = tr(C^{β_p/2}) of the in-plane block. The tests check it against nested Sacado AD of
+  /// rule through the invariants (ζ, m, D): ψ = κΨ^vol(ζ) + μ Σ_p γ_p/β_p (ζ^{−β_p/6}(T_p + 1) −
+  /// 3), T_p = tr(C^{β_p/2}) of the in-plane block. The tests check it against nested Sacado AD of
   /// energy() and against finite differences.
   KOKKOS_INLINE_FUNCTION void response(const double c[3], Response& r) const {
     const double zeta = c[0] * c[1] - c[2] * c[2];

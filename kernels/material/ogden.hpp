@@ -59,12 +59,12 @@ KOKKOS_INLINE_FUNCTION TracePower trace_power_derivatives(double m, double D, do
   TracePower t{};
   if (D < 1e-2 * m * m) {
     constexpr int K = 9;
-    double coef = 1.0;                  // C(s, 2k)
-    const double ms = std::pow(m, s);   // m^{s}
+    double coef = 1.0;                 // C(s, 2k)
+    const double ms = std::pow(m, s);  // m^{s}
     const double im2 = 1.0 / (m * m);
-    double mk = ms;                     // m^{s−2k}
-    double Dk = 1.0;                    // D^k
-    double Dk1 = 0.0, Dk2 = 0.0;        // D^{k−1}, D^{k−2}
+    double mk = ms;               // m^{s−2k}
+    double Dk = 1.0;              // D^k
+    double Dk1 = 0.0, Dk2 = 0.0;  // D^{k−1}, D^{k−2}
     for (int k = 0; k <= K; ++k) {
       if (k > 0) coef *= (s - 2 * k + 2) * (s - 2 * k + 1) / ((2.0 * k - 1.0) * 2.0 * k);
       const double e = s - 2 * k;

@@ -40,27 +40,46 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
   graph_->endAssembly();
   matrix_ = rcp(new FECrsMatrix(graph_));
 
-  // Local row (owned+shared map: the rows of the matrix while it is filled) and column ids of
-  // every element dof.
+  // Local rows (owned+shared map: the rows of the matrix while it is filled) of every element
+  // dof, and the value offsets of every element matrix entry, found once in the local graph.
   auto colmap = graph_->getColMap();
-  for (const auto& q : quad_) {
-    Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), 2 * q.num_basis);
-    Kokkos::View<LO**> cl("slipscale::assembly::col_lids", q.num_elements(), 2 * q.num_basis);
-    auto rh = Kokkos::create_mirror_view(rl);
-    auto ch = Kokkos::create_mirror_view(cl);
-    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
-    for (int l = 0; l < q.num_elements(); ++l)
-      for (int A = 0; A < q.num_basis; ++A)
-        for (int i = 0; i < 2; ++i) {
-          const GO g = 2 * GO(nodes(l, A)) + i;
-          rh(l, 2 * A + i) = overlap_map_->getLocalElement(g);
-          ch(l, 2 * A + i) = colmap->getLocalElement(g);
+  matrix_->beginAssembly();
+  {
+    auto local = matrix_->getLocalMatrixHost();
+    for (const auto& q : quad_) {
+      const int nd = 2 * q.num_basis;
+      Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), nd);
+      Kokkos::View<size_t**> off("slipscale::assembly::value_offsets", q.num_elements(),
+                                 size_t(nd) * nd);
+      auto rh = Kokkos::create_mirror_view(rl);
+      auto oh = Kokkos::create_mirror_view(off);
+      auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+      std::vector<LO> cols(nd);
+      for (int l = 0; l < q.num_elements(); ++l) {
+        for (int a = 0; a < nd; ++a) {
+          const GO g = 2 * GO(nodes(l, a / 2)) + a % 2;
+          rh(l, a) = overlap_map_->getLocalElement(g);
+          cols[a] = colmap->getLocalElement(g);
         }
-    Kokkos::deep_copy(rl, rh);
-    Kokkos::deep_copy(cl, ch);
-    row_lids_.push_back(rl);
-    col_lids_.push_back(cl);
+        for (int a = 0; a < nd; ++a) {
+          const size_t begin = local.graph.row_map(rh(l, a)),
+                       end = local.graph.row_map(rh(l, a) + 1);
+          for (int b = 0; b < nd; ++b) {
+            size_t k = begin;
+            while (k < end && local.graph.entries(k) != cols[b]) ++k;
+            TEUCHOS_TEST_FOR_EXCEPTION(k == end, std::logic_error,
+                                       "FESystem: element entry missing from the FE graph");
+            oh(l, size_t(a) * nd + b) = k;
+          }
+        }
+      }
+      Kokkos::deep_copy(rl, rh);
+      Kokkos::deep_copy(off, oh);
+      row_lids_.push_back(rl);
+      value_offsets_.push_back(off);
+    }
   }
+  matrix_->endAssembly();
   u_overlap_ = rcp(new Vector(overlap_map_));
   r_overlap_ = rcp(new Vector(overlap_map_));
 }
@@ -74,7 +93,8 @@ namespace {
 /// Launch the mechanics kernel over one body's elements.
 template <int P, class Material>
 void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View<LO**> rl,
-                      Kokkos::View<LO**> cl, typename Vector::dual_view_type::t_dev::const_type u,
+                      Kokkos::View<size_t**> off,
+                      typename Vector::dual_view_type::t_dev::const_type u,
                       typename Vector::dual_view_type::t_dev r,
                       typename CrsMatrix::local_matrix_device_type K, bool with_matrix) {
   constexpr int NB = (P + 1) * (P + 1);
@@ -109,9 +129,7 @@ void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View
         for (int a = 0; a < nd; ++a) Kokkos::atomic_add(&r(rl(l, a), 0), Re[a]);
         if (!with_matrix) return;
         element::symmetrize_from_upper<nd>(Ke);
-        LO cols[nd];
-        for (int b = 0; b < nd; ++b) cols[b] = cl(l, b);
-        for (int a = 0; a < nd; ++a) K.sumIntoValues(rl(l, a), cols, nd, &Ke[a * nd], false, true);
+        for (int k = 0; k < nd * nd; ++k) Kokkos::atomic_add(&K.values(off(l, k)), Ke[k]);
       });
 }
 
@@ -136,8 +154,8 @@ void FESystem::assemble_mechanics(const std::vector<material::ElasticOgden>& mat
     if (with_matrix) K = matrix_->getLocalMatrixDevice();
     for (size_t b = 0; b < quad_.size(); ++b)
       basis::with_degree(quad_[b].degree, [&](auto p) {
-        launch_mechanics<decltype(p)::value>(quad_[b], materials[b], row_lids_[b], col_lids_[b], uv,
-                                             rv, K, with_matrix);
+        launch_mechanics<decltype(p)::value>(quad_[b], materials[b], row_lids_[b],
+                                             value_offsets_[b], uv, rv, K, with_matrix);
       });
     Kokkos::fence();
   }

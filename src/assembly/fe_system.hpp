@@ -42,7 +42,10 @@ class FESystem {
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<const Export> exporter_;
   std::vector<BodyQuadrature> quad_;
-  std::vector<Kokkos::View<LO**>> row_lids_, col_lids_;  // per body: (l, element dof)
+  std::vector<Kokkos::View<LO**>> row_lids_;  // per body: (l, element dof)
+  // Per body: (l, a nd + b) → position of element entry (a, b) in the values of the matrix
+  // while it is filled (owned+shared rows): the scatter is one atomic add per entry.
+  std::vector<Kokkos::View<size_t**>> value_offsets_;
   Teuchos::RCP<Vector> u_overlap_, r_overlap_;
 };
 

@@ -2,8 +2,8 @@
 // differences; objectivity; small-strain moduli; smoothness across the equal-eigenvalue series.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <random>
 
 #include "material/elastic_ogden.hpp"
@@ -93,8 +93,9 @@ ElasticOgden::Response response_by_ad(const ElasticOgden& m, const double c[3]) 
 
 TEST(ElasticOgden, ClosedFormResponseEqualsNestedAutomaticDifferentiation) {
   ElasticOgden m;
-  std::vector<std::array<double, 3>> cs = {{1.0, 1.0, 0.0}, {1.2, 1.2, 0.0}, {1.1, 1.1 + 1e-9, 0.0},
-                                           {1.0, 0.9, 0.01}, {0.7, 1.4, 0.3}, {1.05, 1.0, 0.02}};
+  std::vector<std::array<double, 3>> cs = {{1.0, 1.0, 0.0},        {1.2, 1.2, 0.0},
+                                           {1.1, 1.1 + 1e-9, 0.0}, {1.0, 0.9, 0.01},
+                                           {0.7, 1.4, 0.3},        {1.05, 1.0, 0.02}};
   for (const Mat2& F : random_deformations(20)) {
     std::array<double, 3> c;
     cauchy_green(F, c.data());
