@@ -4,6 +4,7 @@
 
 #include "basis/degree_dispatch.hpp"
 #include "element/mechanics.hpp"
+#include "util/profiling_region.hpp"
 
 namespace slipscale::assembly {
 
@@ -138,6 +139,7 @@ void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View
 void FESystem::assemble_mechanics(const std::vector<material::ElasticOgden>& materials,
                                   const Vector& u, Vector& R, bool with_matrix) {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: element assembly"));
+  util::ProfilingRegion region("slipscale::assembly::assemble_mechanics");
   TEUCHOS_TEST_FOR_EXCEPTION(static_cast<int>(materials.size()) != disc_.num_bodies(),
                              std::invalid_argument,
                              "FESystem::assemble_mechanics: one material per body required");

@@ -7,6 +7,8 @@
 #include <MueLu_CreateTpetraPreconditioner.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
+#include "util/profiling_region.hpp"
+
 namespace slipscale::solvers {
 
 using Teuchos::RCP;
@@ -91,6 +93,7 @@ void LinearSolver::set_near_nullspace(RCP<MultiVector> ns, RCP<MultiVector> coor
 
 void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: linear setup"));
+  util::ProfilingRegion region("slipscale::solvers::linear_setup");
   Impl& s = *impl_;
   if (s.type == "KLU2") {
     RCP<CrsMatrix> M = A;
@@ -142,6 +145,7 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
 
 LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: linear solve"));
+  util::ProfilingRegion region("slipscale::solvers::linear_solve");
   Impl& s = *impl_;
   LinearSolveResult res;
   TEUCHOS_TEST_FOR_EXCEPTION(s.A.is_null(), std::logic_error,

@@ -56,12 +56,16 @@ NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vecto
     }
     u.assign(trial);
     ++res.iterations;
+    norm = trial_norm;
+    res.residual_norms.push_back(norm);
+    if (converged(norm)) {
+      res.converged = true;
+      return res;
+    }
     if (!problem.residual_and_jacobian(u, R, K)) {
       res.message = "residual cannot be evaluated after an accepted step";
       return res;
     }
-    norm = R.norm2();
-    res.residual_norms.push_back(norm);
   }
   if (converged(norm)) {
     res.converged = true;

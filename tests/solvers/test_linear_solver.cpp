@@ -23,7 +23,7 @@ Teuchos::RCP<CrsMatrix> laplacian(Teuchos::RCP<const Map> map) {
   return A;
 }
 
-void check(const std::string& type) {
+void check(const std::string& type, const std::string& method = "CG") {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(400, 0, comm));
   auto A = laplacian(map);
@@ -32,7 +32,7 @@ void check(const std::string& type) {
   A->apply(ones, b);
   Teuchos::ParameterList p;
   p.set("type", type);
-  p.sublist("Belos").set("method", "CG");
+  p.sublist("Belos").set("method", method);
   p.sublist("Belos").set("Convergence Tolerance", 1e-12);
   p.sublist("MueLu").set("verbosity", "none");
   solvers::LinearSolver ls(p);
