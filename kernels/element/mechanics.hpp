@@ -5,6 +5,8 @@
 
 #include <Kokkos_Macros.hpp>
 
+#include "material/kinematics.hpp"
+
 namespace slipscale::element {
 
 /// \brief Inputs of one quadrature point of an element with NB basis functions.
@@ -28,14 +30,13 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const Material& mat, const Mechanics
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i)
       for (int J = 0; J < 2; ++J) F[i][J] += u[A][i] * q.dNdX[A][J];
-  const double c[3] = {F[0][0] * F[0][0] + F[1][0] * F[1][0], F[0][1] * F[0][1] + F[1][1] * F[1][1],
-                       F[0][0] * F[0][1] + F[1][0] * F[1][1]};
+  double c[3];
+  material::right_cauchy_green(F, c);
   typename Material::Response r;
   mat.response(c, r);
   const double S[2][2] = {{r.S[0], r.S[2]}, {r.S[2], r.S[1]}};
   double Pk[2][2];
-  for (int i = 0; i < 2; ++i)
-    for (int J = 0; J < 2; ++J) Pk[i][J] = F[i][0] * S[0][J] + F[i][1] * S[1][J];
+  material::first_piola(F, r.S, Pk);
   const double w = q.weight;
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i)

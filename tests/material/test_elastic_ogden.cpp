@@ -7,6 +7,7 @@
 #include <random>
 
 #include "material/elastic_ogden.hpp"
+#include "material/kinematics.hpp"
 
 namespace {
 
@@ -17,9 +18,7 @@ struct Mat2 {
 };
 
 void cauchy_green(const Mat2& F, double c[3]) {
-  c[0] = F.a[0][0] * F.a[0][0] + F.a[1][0] * F.a[1][0];
-  c[1] = F.a[0][1] * F.a[0][1] + F.a[1][1] * F.a[1][1];
-  c[2] = F.a[0][0] * F.a[0][1] + F.a[1][0] * F.a[1][1];
+  slipscale::material::right_cauchy_green(F.a, c);
 }
 
 double energy(const ElasticOgden& m, const Mat2& F) {
@@ -34,10 +33,8 @@ Mat2 piola(const ElasticOgden& m, const Mat2& F) {
   cauchy_green(F, c);
   ElasticOgden::Response r;
   m.response(c, r);
-  const double S[2][2] = {{r.S[0], r.S[2]}, {r.S[2], r.S[1]}};
   Mat2 P{};
-  for (int i = 0; i < 2; ++i)
-    for (int J = 0; J < 2; ++J) P.a[i][J] = F.a[i][0] * S[0][J] + F.a[i][1] * S[1][J];
+  slipscale::material::first_piola(F.a, r.S, P.a);
   return P;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "material/kinematics.hpp"
 #include "single_body.hpp"
 
 namespace {
@@ -29,13 +30,11 @@ void piola_at(const material::ElasticOgden& m, double x, double y, double P[2][2
   double u[2], g[2][2];
   exact(x, y, u, g);
   const double F[2][2] = {{1 + g[0][0], g[0][1]}, {g[1][0], 1 + g[1][1]}};
-  const double c[3] = {F[0][0] * F[0][0] + F[1][0] * F[1][0], F[0][1] * F[0][1] + F[1][1] * F[1][1],
-                       F[0][0] * F[0][1] + F[1][0] * F[1][1]};
+  double c[3];
+  material::right_cauchy_green(F, c);
   material::ElasticOgden::Response r;
   m.response(c, r);
-  const double S[2][2] = {{r.S[0], r.S[2]}, {r.S[2], r.S[1]}};
-  for (int i = 0; i < 2; ++i)
-    for (int J = 0; J < 2; ++J) P[i][J] = F[i][0] * S[0][J] + F[i][1] * S[1][J];
+  material::first_piola(F, r.S, P);
 }
 
 // b = −Div P by fourth-order central differences (error ~1e-12, far below the FE errors).

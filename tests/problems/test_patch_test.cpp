@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "material/kinematics.hpp"
 #include "problems/compression.hpp"
 #include "single_body.hpp"
 
@@ -61,17 +62,15 @@ TEST(PatchTest, UniaxialStrainCompressionOfARoughBlockIsExact) {
     for (size_t k = 0; k < grad.size() / 4; ++k) {
       const double F[2][2] = {{1 + grad[4 * k], grad[4 * k + 1]},
                               {grad[4 * k + 2], 1 + grad[4 * k + 3]}};
-      const double cc[3] = {F[0][0] * F[0][0] + F[1][0] * F[1][0],
-                            F[0][1] * F[0][1] + F[1][1] * F[1][1],
-                            F[0][0] * F[0][1] + F[1][0] * F[1][1]};
+      double cc[3], Pq[2][2];
+      material::right_cauchy_green(F, cc);
       material::ElasticOgden::Response rq;
       m.response(cc, rq);
-      const double S[2][2] = {{rq.S[0], rq.S[2]}, {rq.S[2], rq.S[1]}};
+      material::first_piola(F, rq.S, Pq);
       for (int i = 0; i < 2; ++i)
         for (int J = 0; J < 2; ++J) {
-          const double Pq = F[i][0] * S[0][J] + F[i][1] * S[1][J];
           const double ex = (i == 0 && J == 0) ? P11 : (i == 1 && J == 1) ? P22 : 0.0;
-          err_p = std::max(err_p, std::abs(Pq - ex));
+          err_p = std::max(err_p, std::abs(Pq[i][J] - ex));
         }
     }
     EXPECT_LT(err_p, 1e-10 * p) << "P=" << P;
