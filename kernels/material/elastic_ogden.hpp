@@ -17,13 +17,16 @@ struct ElasticOgden {
   double mu = 5.0;      ///< μ_oe, small-strain shear modulus
   double kappa = 60.0;  ///< κ_oe, small-strain bulk modulus
   OgdenSeries ogden;
+  double thermal = 0.0;  ///< κ_oe α_oe ϑ: thermal-expansion energy −3 κα ϑ ln J (DESIGN.md §1.4)
 
   /// \brief Stored energy per unit reference volume.
   template <class T>
   KOKKOS_INLINE_FUNCTION T energy(const T c[3]) const {
     const PlaneInvariants<T> inv(c);
     const T one = 1.0;
-    return kappa * psi_vol(inv.zeta) + mu * psi_dev(ogden, inv, one);
+    using std::log;
+    return kappa * psi_vol(inv.zeta) + mu * psi_dev(ogden, inv, one) -
+           1.5 * thermal * log(inv.zeta);
   }
 
   struct Response {
@@ -42,15 +45,18 @@ struct ElasticOgden {
     const double h = 0.5 * (c[0] - c[1]);
     const double D = h * h + c[2] * c[2];
     // f(ζ, m, D) and its derivatives; index 0 = ζ, 1 = m, 2 = D.
-    double f = 0.25 * kappa * (zeta - std::log(zeta) - 1.0);
-    double g[3] = {0.25 * kappa * (1.0 - 1.0 / zeta), 0.0, 0.0};
-    double H[3][3] = {{0.25 * kappa / (zeta * zeta), 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    // −3κα ϑ ln J = −(3/2) κα ϑ ln ζ joins the volumetric part.
+    double f = 0.25 * kappa * (zeta - std::log(zeta) - 1.0) - 1.5 * thermal * std::log(zeta);
+    double g[3] = {0.25 * kappa * (1.0 - 1.0 / zeta) - 1.5 * thermal / zeta, 0.0, 0.0};
+    double H[3][3] = {{(0.25 * kappa + 1.5 * thermal) / (zeta * zeta), 0.0, 0.0},
+                      {0.0, 0.0, 0.0},
+                      {0.0, 0.0, 0.0}};
     for (int p = 0; p < OgdenSeries::num_terms; ++p) {
       const double w = mu * ogden.gamma[p] / ogden.beta[p];
       const double a = -ogden.beta[p] / 6.0;
-      const TracePower t = trace_power_derivatives(m, D, 0.5 * ogden.beta[p]);
+      const TracePower<double> t = trace_power_derivatives(m, D, 0.5 * ogden.beta[p]);
       const double za = std::pow(zeta, a), za1 = a * za / zeta, za2 = (a - 1) * za1 / zeta;
-      const double T1 = t.T + 1.0;
+      const double T1 = t.T0 + 1.0;
       f += w * (za * T1 - 3.0);
       g[0] += w * za1 * T1;
       g[1] += w * za * t.Tm;

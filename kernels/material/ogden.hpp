@@ -48,46 +48,51 @@ KOKKOS_INLINE_FUNCTION T trace_power_2x2(const T& m, const T& D, double s) {
 
 /// \brief tr(B^s) of a 2×2 SPD matrix and its first and second derivatives with respect to the
 /// half trace m and the discriminant D (see trace_power_2x2), in closed form.
+template <class T = double>
 struct TracePower {
-  double T, Tm, TD, Tmm, TmD, TDD;
+  T T0, Tm, TD, Tmm, TmD, TDD;
 };
 
 /// \brief TracePower at (m, D) for exponent s. Near equal eigenvalues (D/m² < 1e-2) the
 /// series T = 2 Σ_k C(s,2k) m^{s−2k} D^k is differentiated term by term (10 terms: truncation
 /// (1e-2)^8 even for T_DD); above, the divided differences of x₁ = m + √D, x₂ = m − √D are used.
-KOKKOS_INLINE_FUNCTION TracePower trace_power_derivatives(double m, double D, double s) {
-  TracePower t{};
-  if (D < 1e-2 * m * m) {
+template <class T>
+KOKKOS_INLINE_FUNCTION TracePower<T> trace_power_derivatives(const T& m, const T& D, double s) {
+  using std::pow;
+  using std::sqrt;
+  TracePower<T> t{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const double mv = Sacado::ScalarValue<T>::eval(m), Dv = Sacado::ScalarValue<T>::eval(D);
+  if (Dv < 1e-2 * mv * mv) {
     constexpr int K = 9;
-    double coef = 1.0;                 // C(s, 2k)
-    const double ms = std::pow(m, s);  // m^{s}
-    const double im2 = 1.0 / (m * m);
-    double mk = ms;               // m^{s−2k}
-    double Dk = 1.0;              // D^k
-    double Dk1 = 0.0, Dk2 = 0.0;  // D^{k−1}, D^{k−2}
+    double coef = 1.0;  // C(s, 2k)
+    const T im = 1.0 / m;
+    T mk = pow(m, s);  // m^{s−2k}
+    T Dk = 1.0;        // D^k
+    T Dk1 = 0.0;       // D^{k−1}
+    T Dk2 = 0.0;       // D^{k−2}
     for (int k = 0; k <= K; ++k) {
       if (k > 0) coef *= (s - 2 * k + 2) * (s - 2 * k + 1) / ((2.0 * k - 1.0) * 2.0 * k);
       const double e = s - 2 * k;
-      t.T += 2 * coef * mk * Dk;
-      t.Tm += 2 * coef * e * mk / m * Dk;
-      t.Tmm += 2 * coef * e * (e - 1) * mk / (m * m) * Dk;
+      t.T0 += 2 * coef * mk * Dk;
+      t.Tm += 2 * coef * e * mk * im * Dk;
+      t.Tmm += 2 * coef * e * (e - 1) * mk * im * im * Dk;
       if (k >= 1) {
         t.TD += 2 * coef * k * mk * Dk1;
-        t.TmD += 2 * coef * k * e * mk / m * Dk1;
+        t.TmD += 2 * coef * k * e * mk * im * Dk1;
       }
       if (k >= 2) t.TDD += 2 * coef * k * (k - 1) * mk * Dk2;
       Dk2 = Dk1;
       Dk1 = Dk;
       Dk *= D;
-      mk *= im2;
+      mk *= im * im;
     }
     return t;
   }
-  const double r = std::sqrt(D);
-  const double x1 = m + r, x2 = m - r;
-  const double p1 = std::pow(x1, s - 2), p2 = std::pow(x2, s - 2);  // x^{s−2}
-  const double q1 = p1 * x1, q2 = p2 * x2;                          // x^{s−1}
-  t.T = q1 * x1 + q2 * x2;
+  const T r = sqrt(D);
+  const T x1 = m + r, x2 = m - r;
+  const T p1 = pow(x1, s - 2), p2 = pow(x2, s - 2);  // x^{s−2}
+  const T q1 = p1 * x1, q2 = p2 * x2;                // x^{s−1}
+  t.T0 = q1 * x1 + q2 * x2;
   t.Tm = s * (q1 + q2);
   t.TD = s * (q1 - q2) / (2 * r);
   t.Tmm = s * (s - 1) * (p1 + p2);

@@ -1,0 +1,410 @@
+#pragma once
+/// \file thermo_viscoelastic.hpp
+/// \brief Finite thermo-viscoelasticity with Mullins-type damage (paper §5.1, Appendix A;
+/// DESIGN.md §1.4): standard-linear-solid split ψ = ψ_e(b, θ, G_e) + ψ_v(b_e, θ, G_v) (5.1),
+/// Ogden deviatoric and Ψ^vol volumetric functions (A.1), temperature factor f(θ) (5.3), (A.2),
+/// thermal expansion −3κα ϑ ln J, Reese–Govindjee viscous flow (A.4) by the exponential map,
+/// WLF viscosity (A.7) and Simo damage (A.3). Device-callable.
+///
+/// Everything is written in material form on the in-plane components c = (C₁₁, C₂₂, C₁₂) of
+/// C = FᵀF (C₃₃ = 1) and the viscous internal variable C_v⁻¹ = (V₁₁, V₂₂, V₁₂; V₃₃): b_e =
+/// F C_v⁻¹ Fᵀ has the eigenvalues of C C_v⁻¹, and the exponential-map update of b_e is the
+/// isotropic function b_e = α I + β b_e^tr, i.e. C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹. Stresses come from
+/// closed-form energy gradients; the algorithmic tangent ∂S/∂C of the whole update (local Newton
+/// included, through one extra Newton step in Sacado arithmetic at the converged point) from
+/// forward AD with three derivative directions.
+
+#include <Sacado.hpp>
+#include <cmath>
+
+#include "material/elastic_ogden.hpp"
+#include "material/ogden.hpp"
+
+namespace slipscale::material {
+
+/// \brief Normalized energies of one branch and their gradients ∂/∂c at fixed C_v⁻¹:
+/// Ψ^vol(ζ), Ψ^dev(b^iso) (A.1) and ln ζ, with ζ = det b and the in-plane eigenvalues of C V
+/// (V = I, v₃₃ = 1 for the elastic branch).
+template <class T>
+struct BranchEnergy {
+  T psi_vol, psi_dev;
+  T g_vol[3], g_dev[3], g_ln[3];
+};
+
+template <class T, class TV>
+KOKKOS_INLINE_FUNCTION BranchEnergy<T> branch_energy(const OgdenSeries& o, const T c[3],
+                                                     const TV V[3], const TV& v33) {
+  using std::log;
+  using std::pow;
+  BranchEnergy<T> e;
+  const TV dV = V[0] * V[1] - V[2] * V[2];
+  const T zeta2 = (c[0] * c[1] - c[2] * c[2]) * dV;
+  const T zeta = zeta2 * v33;
+  const T m = 0.5 * (c[0] * V[0] + c[1] * V[1] + 2.0 * c[2] * V[2]);
+  T D = m * m - zeta2;
+  if (Sacado::ScalarValue<T>::eval(D) < 0.0) D = 0.0 * D;  // round-off at equal eigenvalues
+  const T dz2[3] = {dV * c[1], dV * c[0], -2.0 * dV * c[2]};
+  const T dm[3] = {0.5 * V[0], 0.5 * V[1], V[2]};
+  e.psi_vol = 0.25 * (zeta - log(zeta) - 1.0);
+  T fz = 0.0, fm = 0.0, fD = 0.0;  // ∂Ψ^dev/∂(ζ, m, D)
+  e.psi_dev = 0.0;
+  for (int p = 0; p < OgdenSeries::num_terms; ++p) {
+    const double w = o.gamma[p] / o.beta[p];
+    const double a = -o.beta[p] / 6.0, s = 0.5 * o.beta[p];
+    const TracePower<T> t = trace_power_derivatives(m, D, s);
+    const T za = pow(zeta, a);
+    const T sum = t.T0 + pow(v33, s);
+    e.psi_dev += w * (za * sum - 3.0);
+    fz += w * a * za / zeta * sum;
+    fm += w * za * t.Tm;
+    fD += w * za * t.TD;
+  }
+  const T dvol = 0.25 * (1.0 - 1.0 / zeta);
+  for (int i = 0; i < 3; ++i) {
+    const T dz = v33 * dz2[i];
+    const T dD = 2.0 * m * dm[i] - dz2[i];
+    e.g_vol[i] = dvol * dz;
+    e.g_dev[i] = fz * dz + fm * dm[i] + fD * dD;
+    e.g_ln[i] = dz / zeta;
+  }
+  return e;
+}
+
+/// \brief Simo (1987) damage function G(Ξ) = G∞ + (1 − G∞)(1 − e^{−Ξ/α})/(Ξ/α).
+struct DamageModel {
+  double g_inf = 0.2;  ///< G∞ₓ (Table 1)
+  double alpha = 0.1;  ///< α (√MPa), DESIGN.md §1.4
+
+  template <class T>
+  KOKKOS_INLINE_FUNCTION T factor(const T& xi) const {
+    using std::exp;
+    const T x = xi / alpha;
+    // (1 − e^{−x})/x, by its series near 0.
+    T h;
+    if (Sacado::ScalarValue<T>::eval(x) < 1e-4)
+      h = 1.0 - 0.5 * x + x * x / 6.0;
+    else
+      h = (1.0 - exp(-x)) / x;
+    return g_inf + (1.0 - g_inf) * h;
+  }
+};
+
+/// \brief Material parameters of one body (DESIGN.md §1.4, Table 1).
+struct ThermoViscoelastic {
+  double mu_e = 5.0, kappa_e = 60.0;  ///< elastic branch μ_oe, κ_oe (MPa)
+  double mu_v = 25.0, kappa_v = 300.0;  ///< viscous branch μ_ov, κ_ov (MPa); μ_ov = 0: elastic body
+  double alpha = 1e-5;                  ///< α_ox (1/K), both branches
+  OgdenSeries ogden;
+  double theta0 = 293.15;       ///< θ₀ (K)
+  double g_a = 1.0, g_b = 0.0;  ///< g(θ) = b (θ/θ₀)^a (A.2)
+  double eta0 = 0.25;           ///< η(θ₀) (MPa·µs): relaxation time η/μ_ov = 10⁻² T₀
+  double theta_g = 223.15;      ///< θ_g (K)
+  double wlf_c1 = 17.4, wlf_c2 = 51.6;
+  bool damage = false;
+  DamageModel damage_e, damage_v;
+
+  KOKKOS_INLINE_FUNCTION bool viscous() const { return mu_v > 0.0; }
+
+  /// \brief f(θ) = θ/θ₀ + g(θ) − g(θ₀) − ϑ g′(θ₀) (5.3) and f′(θ).
+  KOKKOS_INLINE_FUNCTION double f(double theta) const {
+    const double r = theta / theta0;
+    return r + g_b * (std::pow(r, g_a) - 1.0) - (theta - theta0) * g_b * g_a / theta0;
+  }
+  KOKKOS_INLINE_FUNCTION double df(double theta) const {
+    const double r = theta / theta0;
+    return 1.0 / theta0 + g_b * g_a / theta0 * (std::pow(r, g_a - 1.0) - 1.0);
+  }
+  /// \brief WLF shift log₁₀ a = −C₁ ϑ_g/(C₂ + ϑ_g), ϑ_g = θ − θ_g (A.7).
+  KOKKOS_INLINE_FUNCTION double log10_shift(double theta) const {
+    const double tg = theta - theta_g;
+    return -wlf_c1 * tg / (wlf_c2 + tg);
+  }
+  /// \brief η(θ) = η(θ₀) a(θ)/a(θ₀).
+  KOKKOS_INLINE_FUNCTION double eta(double theta) const {
+    return eta0 * std::pow(10.0, log10_shift(theta) - log10_shift(theta0));
+  }
+
+  /// \brief History at a point: C_v⁻¹ (identity at rest), damage maxima Ξ, and C of the last
+  /// committed step (for the rates of the heating terms).
+  struct State {
+    double V[3] = {1.0, 1.0, 0.0};
+    double v33 = 1.0;
+    double xi_e = 0.0, xi_v = 0.0;
+    double c[3] = {1.0, 1.0, 0.0};
+  };
+
+  struct Response {
+    double psi;        ///< stored energy ψ_e + ψ_v (mechanical part)
+    double S[3];       ///< (S₁₁, S₂₂, S₁₂)
+    double D[3][3];    ///< algorithmic tangent δS = 𝔻 (δE₁₁, δE₂₂, 2δE₁₂)
+    double viscous;    ///< 𝒱 = τ_v^dev : τ_v^dev / (2η) ≥ 0 (A.5)
+    double damage;     ///< 𝒟 = −ψ̄_e Ġ_e − ψ̄_v Ġ_v ≥ 0 (A.6), backward difference
+    double heating_e;  ///< H_e = −θ ∂τ_e/∂θ : d (5.14)
+    double heating_v;  ///< H_v = −θ ∂τ_v/∂θ : d_e (5.14)
+  };
+
+  /// \brief The exponential-map flow in principal logarithmic elastic strains (A.4): solves
+  /// ε = ε^tr − k τ^dev(ε), k = Δt/(2η), with τ^dev from the Ogden series and modulus
+  /// `scale` = f G μ_ov, by Newton; the general 3D principal form (tests use it directly).
+  KOKKOS_INLINE_FUNCTION void principal_flow(const double eps_trial[3], double k, double scale,
+                                             double eps[3]) const {
+    double tau[3], J[3][3];
+    for (int a = 0; a < 3; ++a) eps[a] = eps_trial[a];
+    for (int it = 0; it < 50; ++it) {
+      deviatoric_tau(eps, scale, tau, J);
+      double res[3], A[3][3], nrm = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        res[a] = eps[a] - eps_trial[a] + k * tau[a];
+        nrm += res[a] * res[a];
+        for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
+      }
+      if (std::sqrt(nrm) < 1e-15) break;
+      double Ainv[3][3];
+      invert3(A, Ainv);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) eps[a] -= Ainv[a][b] * res[b];
+    }
+  }
+
+  /// \brief Inverse of a 3×3 matrix by cofactors.
+  KOKKOS_INLINE_FUNCTION static void invert3(const double A[3][3], double Ainv[3][3]) {
+    const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                       A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                       A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const int a1 = (b + 1) % 3, a2 = (b + 2) % 3, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+        Ainv[a][b] = (A[a1][b1] * A[a2][b2] - A[a1][b2] * A[a2][b1]) / det;
+      }
+  }
+
+  /// \brief Stored energy at c for a given state (internal variables held fixed).
+  KOKKOS_INLINE_FUNCTION double energy(const double c[3], double theta, const State& s) const {
+    const double fth = f(theta), vth = theta - theta0;
+    const double I[3] = {1.0, 1.0, 0.0}, one = 1.0;
+    const BranchEnergy<double> be = branch_energy(ogden, c, I, one);
+    const double Ge = damage ? damage_e.factor(s.xi_e) : 1.0;
+    double psi = fth * (kappa_e * be.psi_vol + Ge * mu_e * be.psi_dev) -
+                 1.5 * kappa_e * alpha * vth * std::log(c[0] * c[1] - c[2] * c[2]);
+    if (viscous()) {
+      const BranchEnergy<double> bv = branch_energy(ogden, c, s.V, s.v33);
+      const double Gv = damage ? damage_v.factor(s.xi_v) : 1.0;
+      const double zeta = (c[0] * c[1] - c[2] * c[2]) * (s.V[0] * s.V[1] - s.V[2] * s.V[2]) * s.v33;
+      psi += fth * (kappa_v * bv.psi_vol + Gv * mu_v * bv.psi_dev) -
+             1.5 * kappa_v * alpha * vth * std::log(zeta);
+    }
+    return psi;
+  }
+
+  /// \brief One time step at a point: c = C_{n+1}, temperature θ, step Δt, committed state
+  /// `old`; writes the trial state `next` and every constitutive output.
+  KOKKOS_INLINE_FUNCTION void update(const double c[3], double theta, double dt, const State& old,
+                                     State& next, Response& r) const;
+
+  using Fad = Sacado::Fad::SFad<double, 3>;
+
+ private:
+  KOKKOS_INLINE_FUNCTION void viscous_flow(const Fad c[3], const State& old, double k, Fad V[3],
+                                           Fad& v33, double eps[3]) const;
+  KOKKOS_INLINE_FUNCTION void deviatoric_tau(const double eps[3], double scale, double tau[3],
+                                             double J[3][3]) const;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+/// τ_A^dev = scale Σ_p γ_p (E_pA − ⅓ Σ_i E_pi), E_pA = exp(β_p ε̄_A), and its Jacobian
+/// ∂τ_A/∂ε_B, for principal logarithmic strains ε (ε̄ = ε − ⅓ Σ ε).
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[3], double scale,
+                                                               double tau[3],
+                                                               double J[3][3]) const {
+  const double mean = (eps[0] + eps[1] + eps[2]) / 3.0;
+  for (int A = 0; A < 3; ++A) {
+    tau[A] = 0.0;
+    for (int B = 0; B < 3; ++B) J[A][B] = 0.0;
+  }
+  for (int p = 0; p < OgdenSeries::num_terms; ++p) {
+    const double b = ogden.beta[p], g = ogden.gamma[p];
+    double E[3];
+    for (int A = 0; A < 3; ++A) E[A] = std::exp(b * (eps[A] - mean));
+    const double Em = (E[0] + E[1] + E[2]) / 3.0;
+    for (int A = 0; A < 3; ++A) {
+      tau[A] += scale * g * (E[A] - Em);
+      for (int B = 0; B < 3; ++B)
+        J[A][B] += scale * g * b * (E[A] * ((A == B) - 1.0 / 3.0) - (E[B] - Em) / 3.0);
+    }
+  }
+}
+
+/// Exponential-map update ε = ε^tr − Δt/(2η) τ^dev(ε) with k = Δt/(2η) (A.4), in principal
+/// logarithmic strains of b_e (local Newton in double, then one Newton step in Fad so that the
+/// result carries exact derivatives with respect to c), and the new C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹.
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], const State& old,
+                                                             double k, Fad V[3], Fad& v33,
+                                                             double eps_out[3]) const {
+  using std::exp;
+  using std::log;
+  using std::sqrt;
+  const double* Vn = old.V;
+  // Trial eigenvalues of C C_v,n⁻¹ (in plane) and V₃₃.
+  const Fad m = 0.5 * (c[0] * Vn[0] + c[1] * Vn[1] + 2.0 * c[2] * Vn[2]);
+  const Fad det = (c[0] * c[1] - c[2] * c[2]) * (Vn[0] * Vn[1] - Vn[2] * Vn[2]);
+  Fad D = m * m - det;
+  const bool separated = D.val() > 1e-10 * m.val() * m.val();
+  Fad x1, x2;
+  if (separated) {
+    const Fad r = sqrt(D);
+    x1 = m + r;
+    x2 = m - r;
+  } else {
+    x1 = m;  // coincident in-plane eigenvalues: the symmetric point
+    x2 = m;
+  }
+  Fad etr[3] = {0.5 * log(x1), 0.5 * log(x2), Fad(0.5 * std::log(old.v33))};
+  // Local Newton in double.
+  double e[3] = {etr[0].val(), etr[1].val(), etr[2].val()};
+  double tau[3], J[3][3], A[3][3], Ainv[3][3];
+  for (int it = 0; it < 50; ++it) {
+    deviatoric_tau(e, 1.0, tau, J);
+    double res[3], nrm = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      res[a] = e[a] - etr[a].val() + k * tau[a];
+      nrm += res[a] * res[a];
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
+    invert3(A, Ainv);
+    if (std::sqrt(nrm) < 1e-14) break;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) e[a] -= Ainv[a][b] * res[b];
+  }
+  // One Newton step in Fad at the converged point: exact derivatives dε/dc.
+  Fad ef[3];
+  {
+    deviatoric_tau(e, 1.0, tau, J);
+    Fad res[3];
+    for (int a = 0; a < 3; ++a) res[a] = e[a] - etr[a] + k * tau[a];
+    for (int a = 0; a < 3; ++a) {
+      ef[a] = e[a];
+      for (int b = 0; b < 3; ++b) ef[a] -= Ainv[a][b] * res[b];
+    }
+  }
+  for (int a = 0; a < 3; ++a) eps_out[a] = e[a];
+  const Fad y1 = exp(2.0 * ef[0]), y2 = exp(2.0 * ef[1]);
+  Fad alpha_, beta_;
+  if (separated) {
+    beta_ = (y1 - y2) / (x1 - x2);
+    alpha_ = (x1 * y2 - x2 * y1) / (x1 - x2);
+  } else {
+    // Limit of the divided difference: ∂y₁/∂x₁ − ∂y₂/∂x₁, dy_A/dx_B = (y_A/x_B) [A⁻¹]_AB.
+    const double b = (y1.val() * Ainv[0][0] - y2.val() * Ainv[1][0]) / x1.val();
+    beta_ = b;
+    alpha_ = 0.5 * (y1 + y2) - b * m;
+  }
+  const Fad detC = c[0] * c[1] - c[2] * c[2];
+  const Fad Ci[3] = {c[1] / detC, c[0] / detC, -c[2] / detC};
+  for (int i = 0; i < 3; ++i) V[i] = alpha_ * Ci[i] + beta_ * Vn[i];
+  v33 = exp(2.0 * ef[2]);
+}
+
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], double theta, double dt,
+                                                       const State& old, State& next,
+                                                       Response& r) const {
+  const double fth = f(theta), dfth = df(theta), vth = theta - theta0;
+  const double fs[3] = {2.0, 2.0, 1.0};  // S_i = fs_i ∂ψ/∂c_i (C₁₂ = C₂₁ one variable)
+  // Ė contracted with a Voigt S: S : ½Ċ = ½ (S₁ ċ₁ + S₂ ċ₂ + 2 S₁₂ ċ₁₂).
+  const double cdot[3] = {(cin[0] - old.c[0]) / dt, (cin[1] - old.c[1]) / dt,
+                          (cin[2] - old.c[2]) / dt};
+  auto power = [&](const double S[3]) {
+    return 0.5 * (S[0] * cdot[0] + S[1] * cdot[1] + 2.0 * S[2] * cdot[2]);
+  };
+  next = old;
+  for (int i = 0; i < 3; ++i) next.c[i] = cin[i];
+  r.viscous = r.damage = r.heating_v = 0.0;
+  double dS_dtheta_e[3];
+  // --- Elastic branch.
+  if (!damage) {
+    const ElasticOgden el{fth * mu_e, fth * kappa_e, ogden, kappa_e * alpha * vth};
+    ElasticOgden::Response er;
+    el.response(cin, er);
+    r.psi = er.psi;
+    for (int i = 0; i < 3; ++i) {
+      r.S[i] = er.S[i];
+      for (int j = 0; j < 3; ++j) r.D[i][j] = er.D[i][j];
+    }
+    // ∂S_e/∂θ = f′ S_mech − 3κα C⁻¹, S_mech = (S_e − S_th)/f, S_th = −3κα ϑ C⁻¹.
+    const double detC = cin[0] * cin[1] - cin[2] * cin[2];
+    const double Ci[3] = {cin[1] / detC, cin[0] / detC, -cin[2] / detC};
+    for (int i = 0; i < 3; ++i) {
+      const double Sth = -3.0 * kappa_e * alpha * vth * Ci[i];
+      dS_dtheta_e[i] = dfth / fth * (er.S[i] - Sth) - 3.0 * kappa_e * alpha * Ci[i];
+    }
+  } else {
+    Fad c[3];
+    for (int i = 0; i < 3; ++i) c[i] = Fad(3, i, cin[i]);
+    const double I[3] = {1.0, 1.0, 0.0}, one = 1.0;
+    const BranchEnergy<Fad> be = branch_energy(ogden, c, I, one);
+    const Fad psibar = fth * mu_e * be.psi_dev;  // undamaged deviatoric energy (5.8)
+    Fad xi = psibar.val() > 0.0 ? sqrt(2.0 * psibar) : Fad(0.0);
+    if (xi.val() < old.xi_e) xi = old.xi_e;
+    next.xi_e = xi.val();
+    const Fad G = damage_e.factor(xi);
+    r.psi = fth * kappa_e * be.psi_vol.val() + G.val() * psibar.val() -
+            1.5 * kappa_e * alpha * vth * std::log(cin[0] * cin[1] - cin[2] * cin[2]);
+    const double Gn = damage_e.factor(old.xi_e);
+    r.damage += psibar.val() * (Gn - G.val()) / dt;
+    for (int i = 0; i < 3; ++i) {
+      const Fad S = fs[i] * (fth * kappa_e * be.g_vol[i] + G * fth * mu_e * be.g_dev[i] -
+                             1.5 * kappa_e * alpha * vth * be.g_ln[i]);
+      r.S[i] = S.val();
+      for (int j = 0; j < 3; ++j) r.D[i][j] = S.dx(j) * fs[j];
+      dS_dtheta_e[i] =
+          fs[i] * (dfth * (kappa_e * be.g_vol[i].val() + G.val() * mu_e * be.g_dev[i].val()) -
+                   1.5 * kappa_e * alpha * be.g_ln[i].val());
+    }
+  }
+  r.heating_e = -theta * power(dS_dtheta_e);
+  if (!viscous()) return;
+  // --- Viscous branch: flow with the damage factor of the last step (explicit in G_v).
+  const double eta_th = eta(theta);
+  const double Gv_n = damage ? damage_v.factor(old.xi_v) : 1.0;
+  const double scale = fth * Gv_n * mu_v;  // τ^dev = scale · Σ γ (E − ⅓ΣE)
+  Fad c[3];
+  for (int i = 0; i < 3; ++i) c[i] = Fad(3, i, cin[i]);
+  Fad V[3], v33;
+  double eps[3];
+  viscous_flow(c, old, dt / (2.0 * eta_th) * scale, V, v33, eps);
+  for (int i = 0; i < 3; ++i) next.V[i] = V[i].val();
+  next.v33 = v33.val();
+  const BranchEnergy<Fad> bv = branch_energy(ogden, c, V, v33);
+  const Fad psibar = fth * mu_v * bv.psi_dev;
+  Fad Gv = 1.0;
+  if (damage) {
+    Fad xi = psibar.val() > 0.0 ? sqrt(2.0 * psibar) : Fad(0.0);
+    if (xi.val() < old.xi_v) xi = old.xi_v;
+    next.xi_v = xi.val();
+    Gv = damage_v.factor(xi);
+    r.damage += psibar.val() * (Gv_n - Gv.val()) / dt;
+  }
+  const double zeta_v = (cin[0] * cin[1] - cin[2] * cin[2]) *
+                        (next.V[0] * next.V[1] - next.V[2] * next.V[2]) * next.v33;
+  r.psi += fth * kappa_v * bv.psi_vol.val() + Gv.val() * psibar.val() -
+           1.5 * kappa_v * alpha * vth * std::log(zeta_v);
+  double dS_dtheta_v[3];
+  for (int i = 0; i < 3; ++i) {
+    const Fad S = fs[i] * (fth * kappa_v * bv.g_vol[i] + Gv * fth * mu_v * bv.g_dev[i] -
+                           1.5 * kappa_v * alpha * vth * bv.g_ln[i]);
+    r.S[i] += S.val();
+    for (int j = 0; j < 3; ++j) r.D[i][j] += S.dx(j) * fs[j];
+    dS_dtheta_v[i] =
+        fs[i] * (dfth * (kappa_v * bv.g_vol[i].val() + Gv.val() * mu_v * bv.g_dev[i].val()) -
+                 1.5 * kappa_v * alpha * bv.g_ln[i].val());
+  }
+  // 𝒱 from the converged principal deviatoric stresses (the flow used Gv_n).
+  double tau[3], J[3][3];
+  deviatoric_tau(eps, scale, tau, J);
+  r.viscous = (tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / (2.0 * eta_th);
+  // H_v = −θ (∂S_v/∂θ|_{C_v} : Ė − ∂τ_v/∂θ : τ_v^dev/(2η)); ∂τ^dev/∂θ = (f′/f) τ^dev.
+  r.heating_v = -theta * (power(dS_dtheta_v) - dfth / fth * r.viscous);
+}
+
+}  // namespace slipscale::material
