@@ -19,7 +19,8 @@ fig, ax = plt.subplots(figsize=(5.5, 4))
 ax.plot(p, [-float(r["slave_mean_uy"]) for r in rows], "o-", label="slave (rough, bonded)")
 ax.plot(p, [-float(r["master_mean_uy"]) for r in rows], "s-", label="master (FE)")
 exact = summary["results"]["master_uy_uniaxial_exact"]
-ax.plot([p[-1]], [-exact], "k*", ms=12, label="master, exact uniaxial strain")
+ax.plot(p, [-float(r["master_uy_homogeneous"]) for r in rows], "k+", ms=10,
+        label="master, exact homogeneous")
 ax.set_xlabel(r"pressure $\bar t_N$ (MPa)")
 ax.set_ylabel(r"compression $-\langle u_y\rangle$ (µm)")
 ax.set_title(f"scene {summary['scene']}")

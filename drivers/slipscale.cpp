@@ -4,7 +4,8 @@
 // This program runs one scene. Until contact exists (the next issues), the scene's problem is
 // `compression`: each body of the two-body sample is compressed by the scene's pressure, the
 // slave bonded at its rough face to a rigid foundation of the same shape, the master clamped
-// at its outer face; the master's response is checked against the exact uniaxial-strain value.
+// at its outer face; the master's response is checked against the exact homogeneous
+// (uniaxial-strain) response of one material point integrated with the same time steps.
 //
 //   slipscale run drivers/scenes/default.yaml
 //   slipscale run drivers/scenes/default.yaml --out /tmp/r --set loading.pressure=2.0
@@ -94,25 +95,53 @@ int main(int argc, char* argv[]) {
     fs::create_directories(out_dir);
     {
       std::ofstream csv(out_dir + "/series.csv");
-      csv << "step,pressure,newton_its,linear_its,slave_mean_uy,master_mean_uy\n";
+      csv << "step,t,pressure,newton_its,linear_its,slave_mean_uy,master_mean_uy,"
+             "master_uy_homogeneous,V1,V2,He1,Hv1,He2,Hv2\n";
       csv.precision(12);
+      const double L = scene.sample.length, dt = scene.ramp_time / scene.ramp_steps;
       for (size_t s = 0; s < res.steps.size(); ++s) {
         const auto& st = res.steps[s];
-        csv << s + 1 << "," << st.pressure << "," << st.newton_iterations << ","
-            << st.linear_iterations << "," << st.slave_mean_uy << "," << st.master_mean_uy << "\n";
+        csv << s + 1 << "," << (s + 1) * dt << "," << st.pressure << "," << st.newton_iterations
+            << "," << st.linear_iterations << "," << st.slave_mean_uy << "," << st.master_mean_uy
+            << "," << st.master_uy_homogeneous << "," << st.integrals[0].viscous / L << ","
+            << st.integrals[1].viscous / L << "," << st.integrals[0].heating_e / L << ","
+            << st.integrals[0].heating_v / L << "," << st.integrals[1].heating_e / L << ","
+            << st.integrals[1].heating_v / L << "\n";
       }
     }
     nlohmann::json j;
     j["scene"] = scene.name;
     j["problem"] = scene.problem;
-    j["modeled"] = {{"mechanics", "finite-strain elastic Ogden branch, both bodies"},
-                    {"skipped",
-                     {{"contact", "not implemented yet: bodies compressed separately"},
-                      {"viscosity", "elastic branch only"},
-                      {"thermal", "not implemented yet"}}}};
+    nlohmann::json bodies = nlohmann::json::array();
+    for (size_t b = 0; b < scene.materials.size(); ++b) {
+      const auto& m = scene.materials[b];
+      bodies.push_back({{"body", b == 0 ? "slave" : "master"},
+                        {"viscous", m.law.viscous()},
+                        {"damage", m.law.damage},
+                        {"theta_K", m.theta},
+                        {"state", m.law.has_state() ? "C_v^-1 and damage maxima per point"
+                                                    : "none (elastic, undamaged)"}});
+    }
+    j["modeled"] = {
+        {"mechanics", "finite-strain thermo-viscoelasticity with damage (DESIGN.md §1.4)"},
+        {"bodies", bodies},
+        {"skipped",
+         {{"contact", "not implemented yet: bodies compressed separately"},
+          {"thermal", "not implemented yet"}}}};
     const auto& last =
         res.steps.empty() ? slipscale::problems::CompressionStep{} : res.steps.back();
+    // Body integrals per unit projected length L at the end of the ramp.
+    nlohmann::json per_body = nlohmann::json::array();
+    for (const auto& I : last.integrals) {
+      const double L = scene.sample.length;
+      per_body.push_back({{"V", I.viscous / L},
+                          {"D", I.damage / L},
+                          {"He", I.heating_e / L},
+                          {"Hv", I.heating_v / L},
+                          {"psi", I.energy / L}});
+    }
     j["results"] = {{"pressure", last.pressure},
+                    {"body_integrals_per_length", per_body},
                     {"slave_mean_uy", last.slave_mean_uy},
                     {"master_mean_uy", last.master_mean_uy},
                     {"master_uy_uniaxial_exact", res.master_uy_uniaxial},
@@ -140,8 +169,10 @@ int main(int argc, char* argv[]) {
               << "  slave  mean outer-face displacement u_y = " << res.steps.back().slave_mean_uy
               << "\n"
               << "  master mean surface displacement    u_y = " << res.steps.back().master_mean_uy
-              << "  (exact uniaxial strain " << res.master_uy_uniaxial << ", rel. diff " << rel
-              << ")\n"
+              << "  (exact homogeneous " << res.master_uy_uniaxial << ", rel. diff " << rel << ")\n"
+              << "  <V> per length: slave "
+              << res.steps.back().integrals[0].viscous / scene.sample.length << ", master "
+              << res.steps.back().integrals[1].viscous / scene.sample.length << "\n"
               << std::setprecision(15) << "SUMMARY scene=" << scene.name
               << " slave_uy=" << res.steps.back().slave_mean_uy
               << " master_uy=" << res.steps.back().master_mean_uy << "\n"

@@ -24,7 +24,7 @@ struct Setup {
   geometry::Sample sample;
   std::unique_ptr<assembly::Discretization> disc;
   std::unique_ptr<assembly::FESystem> sys;
-  std::vector<material::ElasticOgden> mats{2};
+  std::vector<assembly::BodyMaterial> mats{2};
   std::unique_ptr<Vector> u, R;
   long long qp = 0;
   double flops_per_qp = 0.0;
@@ -38,8 +38,10 @@ struct Setup {
     disc.reset(new assembly::Discretization({&sample.bodies[0], &sample.bodies[1]}, comm->getSize(),
                                             comm->getRank()));
     sys.reset(new assembly::FESystem(*disc, comm));
-    mats[1].mu = 0.625;
-    mats[1].kappa = 7.5;
+    // Elastic Ogden bodies (the foundation's benchmark) unless `viscous`.
+    mats[1].law.mu_e = 0.625;
+    mats[1].law.kappa_e = 7.5;
+    for (auto& m : mats) m.law.mu_v = 0.0;
     u.reset(new Vector(sys->owned_map()));
     R.reset(new Vector(sys->owned_map()));
     u->randomize(-0.01, 0.01);
@@ -53,7 +55,7 @@ struct Setup {
 void BM_Assembly(benchmark::State& state) {
   Setup s(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
           static_cast<int>(state.range(2)));
-  for (auto _ : state) s.sys->assemble_mechanics(s.mats, *s.u, *s.R, true);
+  for (auto _ : state) s.sys->assemble_mechanics(s.mats, 0.01, *s.u, *s.R, true);
   state.counters["elements"] = static_cast<double>(s.disc->num_elements());
   state.counters["dofs"] = static_cast<double>(s.disc->num_dofs());
   state.counters["qp/s"] = benchmark::Counter(static_cast<double>(s.qp) * state.iterations(),
@@ -99,6 +101,60 @@ void BM_MaterialPoint(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MaterialPoint)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// Full thermo-viscoelastic update (exponential map + local Newton + algorithmic tangent by AD)
+// at 4096 points: arg 0 = viscoelastic, 1 = viscoelastic with damage, 2 = elastic branch only.
+void BM_ViscoelasticPoint(benchmark::State& state) {
+  using State = material::ThermoViscoelastic::State;
+  const int n = 4096;
+  Kokkos::View<double* [3]> c("c", n);
+  Kokkos::View<State*> old("old", n), next("next", n);
+  auto ch = Kokkos::create_mirror_view(c);
+  std::mt19937 gen(1);
+  std::uniform_real_distribution<double> d(-0.1, 0.1);
+  for (int i = 0; i < n; ++i) {
+    ch(i, 0) = 1.0 + d(gen);
+    ch(i, 1) = 1.0 + d(gen);
+    ch(i, 2) = 0.5 * d(gen);
+  }
+  Kokkos::deep_copy(c, ch);
+  material::ThermoViscoelastic m;
+  m.damage = state.range(0) == 1;
+  if (state.range(0) == 2) m.mu_v = 0.0;
+  for (auto _ : state) {
+    double sum = 0.0;
+    Kokkos::parallel_reduce(
+        "slipscale::perf::viscoelastic_point", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const int i, double& acc) {
+          const double ci[3] = {c(i, 0), c(i, 1), c(i, 2)}, c0[3] = {1.0, 1.0, 0.0};
+          State s;
+          material::ThermoViscoelastic::Response r;
+          m.update(ci, c0, 300.0, 0.01, old(i), s, r);
+          next(i) = s;
+          acc += r.S[0] + r.D[0][0];
+        },
+        sum);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["points/s"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ViscoelasticPoint)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// Assembly of the default sample with the default viscoelastic law (both bodies).
+void BM_AssemblyViscoelastic(benchmark::State& state) {
+  Setup s(4, 15, 9);
+  for (auto& m : s.mats) m.law.mu_v = 5.0 * m.law.mu_e;
+  for (auto _ : state) s.sys->assemble_mechanics(s.mats, 0.01, *s.u, *s.R, true);
+  state.counters["qp/s"] = benchmark::Counter(static_cast<double>(s.qp) * state.iterations(),
+                                              benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_AssemblyViscoelastic)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

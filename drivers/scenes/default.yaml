@@ -1,5 +1,6 @@
 # Default sample of the paper's Table 1 (DESIGN.md §1): unilateral cosine roughness on the
-# slave, quartic B-splines, 15 x 9 elements per body, t_N = 1 MPa (10 bar).
+# slave, quartic B-splines, 15 x 9 elements per body, t_N = 1 MPa (10 bar) ramped over 1 T0,
+# both bodies viscoelastic.
 # Until contact exists, `slipscale run` compresses each body separately (problem: compression).
 name: default
 problem: compression
@@ -12,11 +13,16 @@ roughness:
   type: unilateral      # slave z = -sqrt(2) sigma cos(2 pi x / L0)
   wavelength: 10.0      # L0
   rms: 1.5              # sigma(1) = 3 L0 / 20
-material:
-  slave:  {mu_oe: 5.0}  # kappa_oe defaults to 12 mu_oe
-  master: {}            # mu_oe = slave / 8, kappa_oe = 12 mu_oe
+material:               # thermo-viscoelastic Ogden law of DESIGN.md §1.4, Table 1
+  theta0_C: 20.0        # reference temperature
+  slave:                # kappa = 12 mu; mu_ov = 5 mu_oe; eta = 1e-2 T0 mu_ov
+    mu_oe: 5.0
+    damage: false
+  master: {}            # mu_oe = slave / 8, the rest computed the same way
 loading:
   pressure: 1.0         # MPa
+  velocity: 10.0        # m/s: T0 = L0 / v = 1 µs
+  ramp_time: 1.0        # T0
   ramp_steps: 5
 solver:
   linear:

@@ -18,25 +18,31 @@ struct MechanicsPoint {
   double body_force[2];  ///< b per unit reference volume
 };
 
-/// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i and,
-/// when Ke is not null, to the upper triangle of the tangent
-/// K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (row-major, size 2NB × 2NB).
-/// Material: any type with response(c, Response&) giving S and 𝔻 in Voigt form.
-template <int NB, class Material>
-KOKKOS_INLINE_FUNCTION void mechanics_point(const Material& mat, const MechanicsPoint<NB>& q,
-                                            const double (*u)[2], double* Re, double* Ke) {
-  constexpr int nd = 2 * NB;
-  double F[2][2] = {{1.0, 0.0}, {0.0, 1.0}};
+/// \brief Deformation gradient F = I + Σ_A u_A ⊗ ∇N_A at the point.
+template <int NB>
+KOKKOS_INLINE_FUNCTION void deformation_gradient(const MechanicsPoint<NB>& q, const double (*u)[2],
+                                                 double F[2][2]) {
+  F[0][0] = F[1][1] = 1.0;
+  F[0][1] = F[1][0] = 0.0;
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i)
       for (int J = 0; J < 2; ++J) F[i][J] += u[A][i] * q.dNdX[A][J];
-  double c[3];
-  material::right_cauchy_green(F, c);
-  typename Material::Response r;
-  mat.response(c, r);
-  const double S[2][2] = {{r.S[0], r.S[2]}, {r.S[2], r.S[1]}};
+}
+
+/// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i and,
+/// when Ke is not null, to the tangent K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (row-major,
+/// 2NB × 2NB), given the material's second Piola–Kirchhoff stress S and tangent 𝔻 (Voigt 11,
+/// 22, 12) at F. Symmetric: only the upper triangle is formed (complete it with
+/// symmetrize_from_upper); an algorithmic tangent that is not symmetric (damage of a viscous
+/// branch) needs Symmetric = false.
+template <int NB, bool Symmetric = true>
+KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const double F[2][2],
+                                            const double Sv[3], const double (*Dm)[3], double* Re,
+                                            double* Ke) {
+  constexpr int nd = 2 * NB;
+  const double S[2][2] = {{Sv[0], Sv[2]}, {Sv[2], Sv[1]}};
   double Pk[2][2];
-  material::first_piola(F, r.S, Pk);
+  material::first_piola(F, Sv, Pk);
   const double w = q.weight;
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i)
@@ -55,22 +61,24 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const Material& mat, const Mechanics
     }
   for (int I = 0; I < 3; ++I)
     for (int a = 0; a < nd; ++a)
-      DB[I][a] = w * (r.D[I][0] * B[0][a] + r.D[I][1] * B[1][a] + r.D[I][2] * B[2][a]);
+      DB[I][a] = w * (Dm[I][0] * B[0][a] + Dm[I][1] * B[1][a] + Dm[I][2] * B[2][a]);
   double SG[2][NB];  // w S ∇N_B
   for (int J = 0; J < 2; ++J)
     for (int Bn = 0; Bn < NB; ++Bn)
       SG[J][Bn] = w * (S[J][0] * q.dNdX[Bn][0] + S[J][1] * q.dNdX[Bn][1]);
   for (int A = 0; A < NB; ++A) {
     double g[NB];  // geometric stiffness ∇N_A · wS∇N_B
-    for (int Bn = A; Bn < NB; ++Bn) g[Bn] = q.dNdX[A][0] * SG[0][Bn] + q.dNdX[A][1] * SG[1][Bn];
+    for (int Bn = Symmetric ? A : 0; Bn < NB; ++Bn)
+      g[Bn] = q.dNdX[A][0] * SG[0][Bn] + q.dNdX[A][1] * SG[1][Bn];
     for (int i = 0; i < 2; ++i) {
       const int a = 2 * A + i;
       const double b0 = B[0][a], b1 = B[1][a], b2 = B[2][a];
       double* row = Ke + a * nd;
       // Upper triangle of the material part from column 2A (the (2A+1, 2A) entry is below the
-      // diagonal; symmetrize_from_upper overwrites it).
-      for (int b = 2 * A; b < nd; ++b) row[b] += b0 * DB[0][b] + b1 * DB[1][b] + b2 * DB[2][b];
-      for (int Bn = A; Bn < NB; ++Bn) row[2 * Bn + i] += g[Bn];
+      // diagonal; symmetrize_from_upper overwrites it), or the whole row.
+      const int first = Symmetric ? A : 0;
+      for (int b = 2 * first; b < nd; ++b) row[b] += b0 * DB[0][b] + b1 * DB[1][b] + b2 * DB[2][b];
+      for (int Bn = first; Bn < NB; ++Bn) row[2 * Bn + i] += g[Bn];
     }
   }
 }

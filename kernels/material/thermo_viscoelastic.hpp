@@ -40,8 +40,12 @@ KOKKOS_INLINE_FUNCTION BranchEnergy<T> branch_energy(const OgdenSeries& o, const
   const TV dV = V[0] * V[1] - V[2] * V[2];
   const T zeta2 = (c[0] * c[1] - c[2] * c[2]) * dV;
   const T zeta = zeta2 * v33;
-  const T m = 0.5 * (c[0] * V[0] + c[1] * V[1] + 2.0 * c[2] * V[2]);
-  T D = m * m - zeta2;
+  // Eigenvalues of M = C V: m ± √D with D = ((M₁₁ − M₂₂)/2)² + M₁₂ M₂₁ (no cancellation of
+  // m² − det M near equal eigenvalues).
+  const T M11 = c[0] * V[0] + c[2] * V[2], M22 = c[2] * V[2] + c[1] * V[1];
+  const T M12 = c[0] * V[2] + c[2] * V[1], M21 = c[2] * V[0] + c[1] * V[2];
+  const T m = 0.5 * (M11 + M22);
+  T D = 0.25 * (M11 - M22) * (M11 - M22) + M12 * M21;
   if (Sacado::ScalarValue<T>::eval(D) < 0.0) D = 0.0 * D;  // round-off at equal eigenvalues
   const T dz2[3] = {dV * c[1], dV * c[0], -2.0 * dV * c[2]};
   const T dm[3] = {0.5 * V[0], 0.5 * V[1], V[2]};
@@ -124,14 +128,17 @@ struct ThermoViscoelastic {
     return eta0 * std::pow(10.0, log10_shift(theta) - log10_shift(theta0));
   }
 
-  /// \brief History at a point: C_v⁻¹ (identity at rest), damage maxima Ξ, and C of the last
-  /// committed step (for the rates of the heating terms).
+  /// \brief History at a point: C_v⁻¹ (identity at rest) and the damage maxima Ξ. A body
+  /// that models neither viscosity nor damage keeps no state.
   struct State {
     double V[3] = {1.0, 1.0, 0.0};
     double v33 = 1.0;
     double xi_e = 0.0, xi_v = 0.0;
-    double c[3] = {1.0, 1.0, 0.0};
   };
+  KOKKOS_INLINE_FUNCTION bool has_state() const { return viscous() || damage; }
+  /// \brief Whether the algorithmic tangent is symmetric: not when a viscous branch is damaged
+  /// (G_v depends on the updated C_v⁻¹, so 𝔻 gains a non-symmetric rank-one term).
+  KOKKOS_INLINE_FUNCTION bool symmetric_tangent() const { return !(viscous() && damage); }
 
   struct Response {
     double psi;        ///< stored energy ψ_e + ψ_v (mechanical part)
@@ -196,10 +203,11 @@ struct ThermoViscoelastic {
     return psi;
   }
 
-  /// \brief One time step at a point: c = C_{n+1}, temperature θ, step Δt, committed state
-  /// `old`; writes the trial state `next` and every constitutive output.
-  KOKKOS_INLINE_FUNCTION void update(const double c[3], double theta, double dt, const State& old,
-                                     State& next, Response& r) const;
+  /// \brief One time step at a point: c = C_{n+1}, c_old = C_n (for the rates of the heating
+  /// terms), temperature θ, step Δt, committed state `old`; writes the trial state `next` and
+  /// every constitutive output.
+  KOKKOS_INLINE_FUNCTION void update(const double c[3], const double c_old[3], double theta,
+                                     double dt, const State& old, State& next, Response& r) const;
 
   using Fad = Sacado::Fad::SFad<double, 3>;
 
@@ -246,9 +254,10 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
   using std::sqrt;
   const double* Vn = old.V;
   // Trial eigenvalues of C C_v,n⁻¹ (in plane) and V₃₃.
-  const Fad m = 0.5 * (c[0] * Vn[0] + c[1] * Vn[1] + 2.0 * c[2] * Vn[2]);
-  const Fad det = (c[0] * c[1] - c[2] * c[2]) * (Vn[0] * Vn[1] - Vn[2] * Vn[2]);
-  Fad D = m * m - det;
+  const Fad M11 = c[0] * Vn[0] + c[2] * Vn[2], M22 = c[2] * Vn[2] + c[1] * Vn[1];
+  const Fad M12 = c[0] * Vn[2] + c[2] * Vn[1], M21 = c[2] * Vn[0] + c[1] * Vn[2];
+  const Fad m = 0.5 * (M11 + M22);
+  Fad D = 0.25 * (M11 - M22) * (M11 - M22) + M12 * M21;  // no m² − det cancellation
   const bool separated = D.val() > 1e-10 * m.val() * m.val();
   Fad x1, x2;
   if (separated) {
@@ -273,7 +282,7 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
     invert3(A, Ainv);
-    if (std::sqrt(nrm) < 1e-14) break;
+    if (std::sqrt(nrm) < 1e-15) break;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) e[a] -= Ainv[a][b] * res[b];
   }
@@ -306,19 +315,18 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
   v33 = exp(2.0 * ef[2]);
 }
 
-KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], double theta, double dt,
-                                                       const State& old, State& next,
-                                                       Response& r) const {
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], const double c_old[3],
+                                                       double theta, double dt, const State& old,
+                                                       State& next, Response& r) const {
   const double fth = f(theta), dfth = df(theta), vth = theta - theta0;
   const double fs[3] = {2.0, 2.0, 1.0};  // S_i = fs_i ∂ψ/∂c_i (C₁₂ = C₂₁ one variable)
   // Ė contracted with a Voigt S: S : ½Ċ = ½ (S₁ ċ₁ + S₂ ċ₂ + 2 S₁₂ ċ₁₂).
-  const double cdot[3] = {(cin[0] - old.c[0]) / dt, (cin[1] - old.c[1]) / dt,
-                          (cin[2] - old.c[2]) / dt};
+  const double cdot[3] = {(cin[0] - c_old[0]) / dt, (cin[1] - c_old[1]) / dt,
+                          (cin[2] - c_old[2]) / dt};
   auto power = [&](const double S[3]) {
     return 0.5 * (S[0] * cdot[0] + S[1] * cdot[1] + 2.0 * S[2] * cdot[2]);
   };
   next = old;
-  for (int i = 0; i < 3; ++i) next.c[i] = cin[i];
   r.viscous = r.damage = r.heating_v = 0.0;
   double dS_dtheta_e[3];
   // --- Elastic branch.

@@ -1,5 +1,6 @@
 #include "assembly/fe_system.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
 #include "basis/degree_dispatch.hpp"
@@ -83,6 +84,16 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
   matrix_->endAssembly();
   u_overlap_ = rcp(new Vector(overlap_map_));
   r_overlap_ = rcp(new Vector(overlap_map_));
+  u_committed_overlap_ = rcp(new Vector(overlap_map_));
+  committed_.resize(quad_.size());
+  trial_.resize(quad_.size());
+  integrals_.resize(quad_.size());
+}
+
+void FESystem::commit(const Vector& u) {
+  to_overlap(u, *u_committed_overlap_);
+  for (size_t b = 0; b < quad_.size(); ++b)
+    if (trial_[b].extent(0) > 0) Kokkos::deep_copy(committed_[b], trial_[b]);
 }
 
 void FESystem::to_overlap(const Vector& owned, Vector& overlap) const {
@@ -91,30 +102,43 @@ void FESystem::to_overlap(const Vector& owned, Vector& overlap) const {
 
 namespace {
 
-/// Launch the mechanics kernel over one body's elements.
-template <int P, class Material>
-void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View<LO**> rl,
-                      Kokkos::View<size_t**> off,
+/// Launch the mechanics kernel over one body's elements: gather, material update per point
+/// into the trial state, element residual/tangent, atomic scatter, body integrals.
+template <int P, bool Symmetric>
+void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double dt,
+                      Kokkos::View<LO**> rl, Kokkos::View<size_t**> off,
                       typename Vector::dual_view_type::t_dev::const_type u,
+                      typename Vector::dual_view_type::t_dev::const_type u_old,
                       typename Vector::dual_view_type::t_dev r,
-                      typename CrsMatrix::local_matrix_device_type K, bool with_matrix) {
+                      typename CrsMatrix::local_matrix_device_type K,
+                      Kokkos::View<material::ThermoViscoelastic::State**> committed,
+                      Kokkos::View<material::ThermoViscoelastic::State**> trial,
+                      Kokkos::View<double[5]> sums, bool with_matrix) {
+  using State = material::ThermoViscoelastic::State;
   constexpr int NB = (P + 1) * (P + 1);
   constexpr int nd = 2 * NB;
   const bool has_force = q.body_force.extent(0) > 0;
+  const bool has_state = committed.extent(0) > 0;
   const auto N = q.N;
   const auto dNdX = q.dNdX;
   const auto weight = q.weight;
   const auto bf = q.body_force;
   const int nq = q.points;
+  const material::ThermoViscoelastic law = mat.law;
+  const double theta = mat.theta;
   Kokkos::parallel_for(
       "slipscale::assembly::mechanics", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
       KOKKOS_LAMBDA(const int l) {
-        double ue[NB][2];
-        for (int a = 0; a < nd; ++a) ue[a / 2][a % 2] = u(rl(l, a), 0);
+        double ue[NB][2], uo[NB][2];
+        for (int a = 0; a < nd; ++a) {
+          ue[a / 2][a % 2] = u(rl(l, a), 0);
+          uo[a / 2][a % 2] = u_old(rl(l, a), 0);
+        }
         double Re[nd] = {};
         double Ke[nd * nd];
         if (with_matrix)
           for (int k = 0; k < nd * nd; ++k) Ke[k] = 0.0;
+        double acc[5] = {};
         element::MechanicsPoint<NB> pt;
         for (int iq = 0; iq < nq; ++iq) {
           for (int A = 0; A < NB; ++A) {
@@ -125,24 +149,57 @@ void launch_mechanics(const BodyQuadrature& q, const Material& mat, Kokkos::View
           pt.weight = weight(l, iq);
           pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
           pt.body_force[1] = has_force ? bf(l, iq, 1) : 0.0;
-          element::mechanics_point<NB>(mat, pt, ue, Re, with_matrix ? Ke : nullptr);
+          double F[2][2], Fo[2][2], c[3], co[3];
+          element::deformation_gradient<NB>(pt, ue, F);
+          element::deformation_gradient<NB>(pt, uo, Fo);
+          material::right_cauchy_green(F, c);
+          material::right_cauchy_green(Fo, co);
+          const State old = has_state ? committed(l, iq) : State{};
+          State next;
+          material::ThermoViscoelastic::Response mr;
+          law.update(c, co, theta, dt, old, next, mr);
+          if (has_state) trial(l, iq) = next;
+          element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
+                                                  with_matrix ? Ke : nullptr);
+          acc[0] += pt.weight * mr.viscous;
+          acc[1] += pt.weight * mr.damage;
+          acc[2] += pt.weight * mr.heating_e;
+          acc[3] += pt.weight * mr.heating_v;
+          acc[4] += pt.weight * mr.psi;
         }
+        for (int k = 0; k < 5; ++k) Kokkos::atomic_add(&sums(k), acc[k]);
         for (int a = 0; a < nd; ++a) Kokkos::atomic_add(&r(rl(l, a), 0), Re[a]);
         if (!with_matrix) return;
-        element::symmetrize_from_upper<nd>(Ke);
+        if (Symmetric) element::symmetrize_from_upper<nd>(Ke);
         for (int k = 0; k < nd * nd; ++k) Kokkos::atomic_add(&K.values(off(l, k)), Ke[k]);
       });
 }
 
 }  // namespace
 
-void FESystem::assemble_mechanics(const std::vector<material::ElasticOgden>& materials,
+void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, double dt,
                                   const Vector& u, Vector& R, bool with_matrix) {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: element assembly"));
   util::ProfilingRegion region("slipscale::assembly::assemble_mechanics");
   TEUCHOS_TEST_FOR_EXCEPTION(static_cast<int>(materials.size()) != disc_.num_bodies(),
                              std::invalid_argument,
                              "FESystem::assemble_mechanics: one material per body required");
+  TEUCHOS_TEST_FOR_EXCEPTION(!(dt > 0.0), std::invalid_argument,
+                             "FESystem::assemble_mechanics: time step must be positive");
+  using State = material::ThermoViscoelastic::State;
+  for (size_t b = 0; b < quad_.size(); ++b) {
+    const bool needs = materials[b].law.has_state();
+    if (needs && committed_[b].extent(0) == 0) {
+      // First use: the reference state (identity C_v⁻¹, no damage) at every point.
+      committed_[b] = Kokkos::View<State**>("slipscale::assembly::state", quad_[b].num_elements(),
+                                            quad_[b].points);
+      trial_[b] = Kokkos::View<State**>("slipscale::assembly::trial_state", quad_[b].num_elements(),
+                                        quad_[b].points);
+      Kokkos::deep_copy(committed_[b], State{});
+    } else if (!needs) {
+      committed_[b] = trial_[b] = Kokkos::View<State**>();
+    }
+  }
   to_overlap(u, *u_overlap_);
   r_overlap_->putScalar(0.0);
   if (with_matrix) {
@@ -151,15 +208,27 @@ void FESystem::assemble_mechanics(const std::vector<material::ElasticOgden>& mat
   }
   {
     auto uv = u_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    auto uo = u_committed_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
     auto rv = r_overlap_->getLocalViewDevice(Tpetra::Access::ReadWrite);
     typename CrsMatrix::local_matrix_device_type K;
     if (with_matrix) K = matrix_->getLocalMatrixDevice();
-    for (size_t b = 0; b < quad_.size(); ++b)
+    for (size_t b = 0; b < quad_.size(); ++b) {
+      Kokkos::View<double[5]> sums("slipscale::assembly::integrals");
       basis::with_degree(quad_[b].degree, [&](auto p) {
-        launch_mechanics<decltype(p)::value>(quad_[b], materials[b], row_lids_[b],
-                                             value_offsets_[b], uv, rv, K, with_matrix);
+        constexpr int P = decltype(p)::value;
+        if (materials[b].law.symmetric_tangent())
+          launch_mechanics<P, true>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b], uv,
+                                    uo, rv, K, committed_[b], trial_[b], sums, with_matrix);
+        else
+          launch_mechanics<P, false>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b],
+                                     uv, uo, rv, K, committed_[b], trial_[b], sums, with_matrix);
       });
-    Kokkos::fence();
+      auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
+      double local[5], global[5];
+      for (int k = 0; k < 5; ++k) local[k] = h(k);
+      Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 5, local, global);
+      integrals_[b] = {global[0], global[1], global[2], global[3], global[4]};
+    }
   }
   if (with_matrix) matrix_->endAssembly();
   R.putScalar(0.0);

@@ -5,10 +5,10 @@
 
 #include <vector>
 
+#include "assembly/body_material.hpp"
 #include "assembly/body_quadrature.hpp"
 #include "assembly/discretization.hpp"
 #include "assembly/tpetra_types.hpp"
-#include "material/elastic_ogden.hpp"
 
 namespace slipscale::assembly {
 
@@ -25,10 +25,20 @@ class FESystem {
   std::vector<BodyQuadrature>& quadrature() { return quad_; }
   const std::vector<BodyQuadrature>& quadrature() const { return quad_; }
 
-  /// \brief Internal-minus-body force residual R(u) of every body (owned vector) and, when K is
-  /// requested, the consistent tangent (owned matrix, fill complete). u is owned.
-  void assemble_mechanics(const std::vector<material::ElasticOgden>& materials, const Vector& u,
+  /// \brief Internal-minus-body force residual R(u) of every body (owned vector) and, when
+  /// requested, the consistent (algorithmic) tangent (owned matrix, fill complete), for the
+  /// time step of length dt from the committed state; u is owned. Every material point is
+  /// updated into the trial state and the body integrals are recomputed.
+  void assemble_mechanics(const std::vector<BodyMaterial>& materials, double dt, const Vector& u,
                           Vector& R, bool with_matrix);
+  /// \brief Accept the step: trial state and u become the committed ones.
+  void commit(const Vector& u);
+  /// \brief Body integrals of the last assembly (summed over ranks).
+  const std::vector<BodyIntegrals>& integrals() const { return integrals_; }
+  /// \brief Committed state of body b's points, (l, q); empty when the body keeps none.
+  Kokkos::View<material::ThermoViscoelastic::State**> committed_state(int b) const {
+    return committed_[b];
+  }
 
   /// \brief Owned-to-overlap import of a vector (e.g. for evaluation at quadrature points).
   void to_overlap(const Vector& owned, Vector& overlap) const;
@@ -46,7 +56,9 @@ class FESystem {
   // Per body: (l, a nd + b) → position of element entry (a, b) in the values of the matrix
   // while it is filled (owned+shared rows): the scatter is one atomic add per entry.
   std::vector<Kokkos::View<size_t**>> value_offsets_;
-  Teuchos::RCP<Vector> u_overlap_, r_overlap_;
+  Teuchos::RCP<Vector> u_overlap_, r_overlap_, u_committed_overlap_;
+  std::vector<Kokkos::View<material::ThermoViscoelastic::State**>> committed_, trial_;
+  std::vector<BodyIntegrals> integrals_;
 };
 
 }  // namespace slipscale::assembly

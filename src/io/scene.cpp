@@ -101,9 +101,84 @@ const std::vector<Key>& schema() {
        "random: shortest wavelength L₀/ratio"},
       {"roughness.seed", Type::integer, "1", 0, 4.0e18, false, {}, "random: realization"},
       {"material", Type::map, "", -inf, inf, false, {}, "bulk material (DESIGN.md §1.4)"},
+      {"material.theta0_C",
+       Type::real,
+       "20.0",
+       -273.15,
+       inf,
+       true,
+       {},
+       "reference temperature θ₀ (°C)"},
       {"material.slave", Type::map, "", -inf, inf, false, {}, "slave material"},
       {"material.slave.mu_oe", Type::real, "5.0", 0, inf, true, {}, "μ_oe (MPa)"},
       {"material.slave.kappa_oe", Type::real, "", 0, inf, true, {}, "κ_oe (MPa), default 12 μ_oe"},
+      {"material.slave.mu_ov",
+       Type::real,
+       "",
+       0,
+       inf,
+       false,
+       {},
+       "μ_ov (MPa), default 5 μ_oe; 0 makes the body elastic"},
+      {"material.slave.kappa_ov", Type::real, "", 0, inf, false, {}, "κ_ov (MPa), default 12 μ_ov"},
+      {"material.slave.eta",
+       Type::real,
+       "",
+       0,
+       inf,
+       true,
+       {},
+       "η(θ₀) (MPa·µs), default 10⁻² T₀ μ_ov"},
+      {"material.slave.alpha",
+       Type::real,
+       "1.0e-5",
+       0,
+       1.0e-2,
+       false,
+       {},
+       "linear thermal expansion α_ox (1/K)"},
+      {"material.slave.f_a",
+       Type::real,
+       "1.0",
+       -inf,
+       inf,
+       false,
+       {},
+       "a of g(θ) = b (θ/θ₀)^a (A.2)"},
+      {"material.slave.f_b",
+       Type::real,
+       "0.0",
+       -inf,
+       inf,
+       false,
+       {},
+       "b of g(θ) = b (θ/θ₀)^a (A.2)"},
+      {"material.slave.theta_g_C",
+       Type::real,
+       "-50.0",
+       -273.15,
+       inf,
+       true,
+       {},
+       "glass transition θ_g (°C)"},
+      {"material.slave.temperature_C",
+       Type::real,
+       "",
+       -273.15,
+       inf,
+       true,
+       {},
+       "θ̄ (°C), default θ₀"},
+      {"material.slave.damage",
+       Type::boolean,
+       "false",
+       -inf,
+       inf,
+       false,
+       {},
+       "Simo damage on both branches"},
+      {"material.slave.damage_g_inf", Type::real, "0.2", 0, 1, false, {}, "G∞"},
+      {"material.slave.damage_alpha", Type::real, "0.1", 0, inf, true, {}, "α (√MPa)"},
       {"material.master", Type::map, "", -inf, inf, false, {}, "master material"},
       {"material.master.mu_oe",
        Type::real,
@@ -114,8 +189,91 @@ const std::vector<Key>& schema() {
        {},
        "μ_oe (MPa), default slave μ_oe / 8"},
       {"material.master.kappa_oe", Type::real, "", 0, inf, true, {}, "κ_oe (MPa), default 12 μ_oe"},
+      {"material.master.mu_ov",
+       Type::real,
+       "",
+       0,
+       inf,
+       false,
+       {},
+       "μ_ov (MPa), default 5 μ_oe; 0 makes the body elastic"},
+      {"material.master.kappa_ov",
+       Type::real,
+       "",
+       0,
+       inf,
+       false,
+       {},
+       "κ_ov (MPa), default 12 μ_ov"},
+      {"material.master.eta",
+       Type::real,
+       "",
+       0,
+       inf,
+       true,
+       {},
+       "η(θ₀) (MPa·µs), default 10⁻² T₀ μ_ov"},
+      {"material.master.alpha",
+       Type::real,
+       "1.0e-5",
+       0,
+       1.0e-2,
+       false,
+       {},
+       "linear thermal expansion α_ox (1/K)"},
+      {"material.master.f_a",
+       Type::real,
+       "1.0",
+       -inf,
+       inf,
+       false,
+       {},
+       "a of g(θ) = b (θ/θ₀)^a (A.2)"},
+      {"material.master.f_b",
+       Type::real,
+       "0.0",
+       -inf,
+       inf,
+       false,
+       {},
+       "b of g(θ) = b (θ/θ₀)^a (A.2)"},
+      {"material.master.theta_g_C",
+       Type::real,
+       "-50.0",
+       -273.15,
+       inf,
+       true,
+       {},
+       "glass transition θ_g (°C)"},
+      {"material.master.temperature_C",
+       Type::real,
+       "",
+       -273.15,
+       inf,
+       true,
+       {},
+       "θ̄ (°C), default θ₀"},
+      {"material.master.damage",
+       Type::boolean,
+       "false",
+       -inf,
+       inf,
+       false,
+       {},
+       "Simo damage on both branches"},
+      {"material.master.damage_g_inf", Type::real, "0.2", 0, 1, false, {}, "G∞"},
+      {"material.master.damage_alpha", Type::real, "0.1", 0, inf, true, {}, "α (√MPa)"},
       {"loading", Type::map, "", -inf, inf, false, {}, "macroscopic loading"},
       {"loading.pressure", Type::real, "1.0", 0, inf, false, {}, "t̄_N (MPa)"},
+      {"loading.velocity",
+       Type::real,
+       "10.0",
+       0,
+       inf,
+       true,
+       {},
+       "v̄_T (m/s = µm/µs); sets T₀ = L₀/v̄_T"},
+      {"loading.ramp_time", Type::real, "1.0", 0, inf, true, {}, "compression ramp (T₀)"},
       {"loading.ramp_steps",
        Type::integer,
        "10",
@@ -393,14 +551,45 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   r.hurst = rp.get<double>("hurst");
   r.shortest_wavelength_ratio = rp.get<double>("shortest_wavelength_ratio");
   r.seed = static_cast<std::uint64_t>(rp.get<long long>("seed"));
-  auto& mp = p.sublist("material");
-  material::ElasticOgden slave, master;
-  slave.mu = mp.sublist("slave").get<double>("mu_oe");
-  slave.kappa = mp.sublist("slave").get<double>("kappa_oe", 12.0 * slave.mu);
-  master.mu = mp.sublist("master").get<double>("mu_oe", slave.mu / 8.0);
-  master.kappa = mp.sublist("master").get<double>("kappa_oe", 12.0 * master.mu);
-  s.materials = {slave, master};
   s.pressure = p.sublist("loading").get<double>("pressure");
+  s.velocity = p.sublist("loading").get<double>("velocity");
+  s.T0 = r.wavelength / s.velocity;
+  s.ramp_time = p.sublist("loading").get<double>("ramp_time") * s.T0;
+  auto& mp = p.sublist("material");
+  const double theta0 = mp.get<double>("theta0_C") + 273.15;
+  const double slave_mu = mp.sublist("slave").get<double>("mu_oe");
+  for (const char* body : {"slave", "master"}) {
+    auto& bp = mp.sublist(body);
+    const std::string pre = std::string("material.") + body + ".";
+    assembly::BodyMaterial bm;
+    material::ThermoViscoelastic& m = bm.law;
+    m.theta0 = theta0;
+    m.mu_e = bp.get<double>("mu_oe", slave_mu / 8.0);
+    m.kappa_e = bp.get<double>("kappa_oe", 12.0 * m.mu_e);
+    m.mu_v = bp.get<double>("mu_ov", 5.0 * m.mu_e);
+    m.kappa_v = bp.get<double>("kappa_ov", 12.0 * m.mu_v);
+    m.eta0 = bp.get<double>("eta", 1e-2 * s.T0 * m.mu_v);
+    m.alpha = bp.get<double>("alpha");
+    m.g_a = bp.get<double>("f_a");
+    m.g_b = bp.get<double>("f_b");
+    m.theta_g = bp.get<double>("theta_g_C") + 273.15;
+    m.damage = bp.get<bool>("damage");
+    m.damage_e.g_inf = m.damage_v.g_inf = bp.get<double>("damage_g_inf");
+    m.damage_e.alpha = m.damage_v.alpha = bp.get<double>("damage_alpha");
+    bm.theta = bp.get<double>("temperature_C", theta0 - 273.15) + 273.15;
+    if (!(bm.theta > m.theta_g))
+      throw SceneError("scene '" + s.name + "': key '" + pre +
+                       "temperature_C' = " + std::to_string(bm.theta - 273.15) +
+                       ": must lie above theta_g_C = " + std::to_string(m.theta_g - 273.15) +
+                       " (WLF)");
+    if (m.viscous() && !(m.eta0 > 0.0))
+      throw SceneError("scene '" + s.name + "': key '" + pre +
+                       "eta' must be positive for a viscous body");
+    if (!(m.f(bm.theta) > 0.0))
+      throw SceneError("scene '" + s.name + "': keys '" + pre + "f_a', '" + pre +
+                       "f_b' give a non-positive temperature factor f(θ̄); allowed: f(θ̄) > 0");
+    s.materials.push_back(bm);
+  }
   s.ramp_steps = p.sublist("loading").get<int>("ramp_steps");
   s.linear_solver = p.sublist("solver").sublist("linear");
   if (!s.linear_solver.isParameter("type")) s.linear_solver.set("type", "KLU2");

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "assembly/body_material.hpp"
 #include "geometry/sample.hpp"
-#include "material/elastic_ogden.hpp"
 
 namespace slipscale::io {
 
@@ -25,8 +25,11 @@ struct Scene {
   std::string name;
   std::string problem;  ///< what `slipscale run` computes
   geometry::SampleSpec sample;
-  std::vector<material::ElasticOgden> materials;  ///< [0] slave, [1] master
+  std::vector<assembly::BodyMaterial> materials;  ///< [0] slave, [1] master
   double pressure = 1.0;                          ///< t̄_N (MPa)
+  double velocity = 10.0;                         ///< v̄_T (m/s)
+  double T0 = 1.0;                                ///< T₀ = L₀/v̄_T (µs)
+  double ramp_time = 1.0;                         ///< duration of the compression ramp (µs)
   int ramp_steps = 10;
   Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
   int newton_max_iterations = 25;

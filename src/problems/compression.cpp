@@ -12,20 +12,31 @@
 
 namespace slipscale::problems {
 
-double uniaxial_strain_stretch(const material::ElasticOgden& m, double p) {
-  double lam = 1.0;
-  for (int it = 0; it < 100; ++it) {
+std::vector<double> uniaxial_strain_history(const assembly::BodyMaterial& m,
+                                            const std::vector<double>& pressures, double dt) {
+  using State = material::ThermoViscoelastic::State;
+  std::vector<double> out;
+  State old;
+  double lam = 1.0, lam_old = 1.0;
+  for (double p : pressures) {
+    State next;
+    material::ThermoViscoelastic::Response r;
+    const double c_old[3] = {1.0, lam_old * lam_old, 0.0};
+    for (int it = 0; it < 30; ++it) {
+      const double c[3] = {1.0, lam * lam, 0.0};
+      m.law.update(c, c_old, m.theta, dt, old, next, r);
+      // P₂₂ = λ S₂₂; dP₂₂/dλ = S₂₂ + λ² 𝔻₂₂ (δE₂₂ = λ δλ).
+      const double step = (lam * r.S[1] + p) / (r.S[1] + lam * lam * r.D[1][1]);
+      lam -= step;
+      if (std::abs(step) < 1e-14 * lam) break;  // the update's round-off floor
+    }
     const double c[3] = {1.0, lam * lam, 0.0};
-    material::ElasticOgden::Response r;
-    m.response(c, r);
-    const double P22 = lam * r.S[1];
-    // dP22/dλ = S22 + λ · ∂S22/∂C22 · 2λ = S22 + λ² 𝔻₂₂ (δE22 = λ δλ)
-    const double dP = r.S[1] + lam * lam * r.D[1][1];
-    const double step = (P22 + p) / dP;
-    lam -= step;
-    if (std::abs(step) < 1e-15) break;
+    m.law.update(c, c_old, m.theta, dt, old, next, r);
+    old = next;
+    lam_old = lam;
+    out.push_back(lam);
   }
-  return lam;
+  return out;
 }
 
 namespace {
@@ -83,7 +94,13 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
   nopt.absolute_tolerance = scene.newton_absolute_tolerance;
   nopt.line_search = scene.newton_line_search;
 
-  // 4. Ramp.
+  // 4. Ramp over scene.ramp_time: one time step per load step.
+  const double dt = scene.ramp_time / scene.ramp_steps;
+  prob.set_time_step(dt);
+  std::vector<double> pressures;
+  for (int s = 1; s <= scene.ramp_steps; ++s)
+    pressures.push_back(scene.pressure * s / scene.ramp_steps);
+  const std::vector<double> lam = uniaxial_strain_history(scene.materials[1], pressures, dt);
   Vector u(sys.owned_map()), f(sys.owned_map());
   const bool root = comm->getRank() == 0;
   if (log && root) *log << "step  pressure    newton  linear  slave <u_y>top   master <u_y>top\n";
@@ -99,12 +116,15 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
     st.residual_norms = nr.residual_norms;
     st.slave_mean_uy = face_mean(disc, u, 0, Face::top, 1, *comm);
     st.master_mean_uy = face_mean(disc, u, 1, Face::top, 1, *comm);
+    st.master_uy_homogeneous = (lam[s - 1] - 1.0) * scene.sample.height;
+    st.integrals = sys.integrals();
     out.steps.push_back(st);
     if (log && root)
       *log << std::setw(4) << s << std::setw(10) << st.pressure << std::setw(9)
            << st.newton_iterations << std::setw(8) << st.linear_iterations << std::setw(17)
            << std::setprecision(8) << st.slave_mean_uy << std::setw(18) << st.master_mean_uy
            << std::setprecision(6) << "\n";
+    if (nr.converged) prob.commit(u);
     if (!nr.converged) {
       out.message = "step " + std::to_string(s) + ": Newton failed: " + nr.message;
       out.wall_seconds =
@@ -112,8 +132,7 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
       return out;
     }
   }
-  const double lam = uniaxial_strain_stretch(scene.materials[1], scene.pressure);
-  out.master_uy_uniaxial = (lam - 1.0) * scene.sample.height;
+  out.master_uy_uniaxial = out.steps.back().master_uy_homogeneous;
   out.converged = true;
   if (gather_displacement) {
     std::vector<double> local(disc.num_dofs(), 0.0);

@@ -17,16 +17,18 @@ struct CompressionStep {
   double pressure = 0.0;
   int newton_iterations = 0;
   int linear_iterations = 0;
-  double slave_mean_uy = 0.0;   ///< mean vertical displacement of the slave's outer face
-  double master_mean_uy = 0.0;  ///< mean vertical displacement of the master's surface
+  double slave_mean_uy = 0.0;          ///< mean vertical displacement of the slave's outer face
+  double master_mean_uy = 0.0;         ///< mean vertical displacement of the master's surface
+  double master_uy_homogeneous = 0.0;  ///< exact value for a flat master (same time steps)
   std::vector<double> residual_norms;
+  std::vector<assembly::BodyIntegrals> integrals;  ///< per body, at the end of the step
 };
 
 struct CompressionResult {
   bool converged = false;
   std::string message;
   std::vector<CompressionStep> steps;
-  double master_uy_uniaxial = 0.0;  ///< exact uniaxial-strain value for a flat master
+  double master_uy_uniaxial = 0.0;  ///< exact uniaxial-strain value for a flat master, last step
   double wall_seconds = 0.0;
   long long num_dofs = 0;
   /// Final displacement in natural dof order (2 (body node offset + cp) + component), on every
@@ -34,8 +36,11 @@ struct CompressionResult {
   std::vector<double> displacement;
 };
 
-/// \brief Exact uniaxial-strain stretch λ of a plane-strain block with P₂₂(diag(1, λ)) = −p.
-double uniaxial_strain_stretch(const material::ElasticOgden& m, double pressure);
+/// \brief Exact homogeneous response of a block in uniaxial strain F = diag(1, λ) under the
+/// pressure history p_n with steps dt: one material point integrated with the same update as the
+/// finite elements, λ_n from P₂₂ = −p_n by Newton. Returns λ_n.
+std::vector<double> uniaxial_strain_history(const assembly::BodyMaterial& m,
+                                            const std::vector<double>& pressures, double dt);
 
 /// \brief Ramp the pressure over scene.ramp_steps steps; Newton per step.
 CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Comm> comm,

@@ -10,7 +10,7 @@ using Teuchos::RCP;
 using Teuchos::rcp;
 
 MechanicsProblem::MechanicsProblem(assembly::FESystem& system,
-                                   std::vector<material::ElasticOgden> materials)
+                                   std::vector<assembly::BodyMaterial> materials)
     : sys_(system), materials_(std::move(materials)) {
   mask_ = rcp(new Vector(sys_.owned_map()));
   values_ = rcp(new Vector(sys_.owned_map()));
@@ -46,7 +46,7 @@ void MechanicsProblem::eliminate_rows(Vector& R) const {
 }
 
 bool MechanicsProblem::residual(const Vector& u, Vector& R) {
-  sys_.assemble_mechanics(materials_, u, R, false);
+  sys_.assemble_mechanics(materials_, dt_, u, R, false);
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
   return std::isfinite(R.norm2());
@@ -86,7 +86,7 @@ void MechanicsProblem::eliminate_in_matrix() {
 }
 
 bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<CrsMatrix>& K) {
-  sys_.assemble_mechanics(materials_, u, R, true);
+  sys_.assemble_mechanics(materials_, dt_, u, R, true);
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
   eliminate_in_matrix();

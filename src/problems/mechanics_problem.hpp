@@ -18,10 +18,15 @@ enum class Face { bottom = 0, top = 1 };
 /// into u by apply_dirichlet before a solve, so Newton increments vanish there.
 class MechanicsProblem : public solvers::NonlinearProblem {
  public:
-  MechanicsProblem(assembly::FESystem& system, std::vector<material::ElasticOgden> materials);
+  MechanicsProblem(assembly::FESystem& system, std::vector<assembly::BodyMaterial> materials);
 
   assembly::FESystem& system() { return sys_; }
-  const std::vector<material::ElasticOgden>& materials() const { return materials_; }
+  const std::vector<assembly::BodyMaterial>& materials() const { return materials_; }
+  /// \brief Length of the time step that the next residual evaluations integrate over.
+  void set_time_step(double dt) { dt_ = dt; }
+  double time_step() const { return dt_; }
+  /// \brief Accept the converged step (material state and displacement).
+  void commit(const Vector& u) { sys_.commit(u); }
 
   /// \brief Remove all prescribed dofs.
   void clear_dirichlet();
@@ -49,7 +54,8 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   void eliminate_rows(Vector& R) const;
   void eliminate_in_matrix();
   assembly::FESystem& sys_;
-  std::vector<material::ElasticOgden> materials_;
+  std::vector<assembly::BodyMaterial> materials_;
+  double dt_ = 1.0;
   Teuchos::RCP<Vector> mask_, values_, f_ext_;
   Teuchos::RCP<const Import> col_importer_;
   Teuchos::RCP<Vector> col_mask_;

@@ -6,16 +6,16 @@
 #include <random>
 
 #include "assembly/fe_system.hpp"
-#include "element/mechanics.hpp"
 #include "geometry/sample.hpp"
+#include "reference_point.hpp"
 
 namespace {
 
 using namespace slipscale;
 
 template <int NB>
-void reference_element(const assembly::BodyQuadrature& qh, int l, const material::ElasticOgden& mat,
-                       const std::vector<double>& uglob, std::vector<double>& K,
+void reference_element(const assembly::BodyQuadrature& qh, int l, const assembly::BodyMaterial& mat,
+                       double dt, const std::vector<double>& uglob, std::vector<double>& K,
                        std::vector<double>& R, int ndof) {
   constexpr int nd = 2 * NB;
   auto N = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), qh.N);
@@ -26,18 +26,16 @@ void reference_element(const assembly::BodyQuadrature& qh, int l, const material
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i) ue[A][i] = uglob[2 * nodes(l, A) + i];
   std::vector<double> Ke(nd * nd, 0.0), Re(nd, 0.0);
+  // The same operator as the assembly: upper triangle mirrored for a symmetric tangent.
+  const bool sym = mat.law.symmetric_tangent();
   for (int q = 0; q < qh.points; ++q) {
-    element::MechanicsPoint<NB> pt;
-    for (int A = 0; A < NB; ++A) {
-      pt.N[A] = N(l, q, A);
-      pt.dNdX[A][0] = dN(l, q, A, 0);
-      pt.dNdX[A][1] = dN(l, q, A, 1);
-    }
-    pt.weight = w(l, q);
-    pt.body_force[0] = pt.body_force[1] = 0.0;
-    element::mechanics_point<NB>(mat, pt, ue, Re.data(), Ke.data());
+    const auto pt = test_support::point_at<NB>(N, dN, w, l, q);
+    if (sym)
+      test_support::reference_point<NB, true>(mat, dt, pt, ue, Re.data(), Ke.data());
+    else
+      test_support::reference_point<NB, false>(mat, dt, pt, ue, Re.data(), Ke.data());
   }
-  element::symmetrize_from_upper<nd>(Ke.data());
+  if (sym) element::symmetrize_from_upper<nd>(Ke.data());
   for (int a = 0; a < nd; ++a) {
     const int ga = 2 * nodes(l, a / 2) + a % 2;
     R[ga] += Re[a];
@@ -57,9 +55,15 @@ TEST(Assembly, KokkosEqualsSerialReference) {
   std::vector<const geometry::Patch*> bodies{&sample.bodies[0], &sample.bodies[1]};
   assembly::Discretization disc(bodies, comm->getSize(), comm->getRank());
   assembly::FESystem sys(disc, comm);
-  std::vector<material::ElasticOgden> mats(2);
-  mats[1].mu = 0.625;
-  mats[1].kappa = 7.5;
+  // Full law: viscoelastic slave with damage at 30 °C, viscoelastic master at θ₀.
+  std::vector<assembly::BodyMaterial> mats(2);
+  mats[0].law.damage = true;
+  mats[0].theta = 303.15;
+  mats[1].law.mu_e = 0.625;
+  mats[1].law.kappa_e = 7.5;
+  mats[1].law.mu_v = 3.125;
+  mats[1].law.kappa_v = 37.5;
+  const double dt = 0.01;
 
   // A smooth, non-trivial displacement field, the same on every rank.
   const int ndof = disc.num_dofs();
@@ -72,7 +76,7 @@ TEST(Assembly, KokkosEqualsSerialReference) {
   auto natural = [&](GO g) { return 2 * disc.natural(static_cast<int>(g / 2)) + g % 2; };
   for (size_t l = 0; l < sys.owned_map()->getNodeNumElements(); ++l)
     u.replaceLocalValue(l, ug[natural(sys.owned_map()->getGlobalElement(l))]);
-  sys.assemble_mechanics(mats, u, R, true);
+  sys.assemble_mechanics(mats, dt, u, R, true);
 
   // Reference: dense, all elements, plain loops, natural numbering (one rank).
   assembly::Discretization all(bodies, 1, 0);
@@ -80,8 +84,8 @@ TEST(Assembly, KokkosEqualsSerialReference) {
   for (int b = 0; b < 2; ++b) {
     const auto q = assembly::build_body_quadrature(all, b);
     for (int l = 0; l < q.num_elements(); ++l) {
-      if (q.degree == 3) reference_element<16>(q, l, mats[b], ug, Kref, Rref, ndof);
-      if (q.degree == 2) reference_element<9>(q, l, mats[b], ug, Kref, Rref, ndof);
+      if (q.degree == 3) reference_element<16>(q, l, mats[b], dt, ug, Kref, Rref, ndof);
+      if (q.degree == 2) reference_element<9>(q, l, mats[b], dt, ug, Kref, Rref, ndof);
     }
   }
   auto K = sys.matrix();

@@ -1,5 +1,6 @@
 // The element tangent equals the central finite-difference derivative of the element residual,
-// for every degree, on elements of a rough (curved) patch, with a body force.
+// for every degree, on elements of a rough (curved) patch, with a body force, for the full
+// thermo-viscoelastic law with damage (algorithmic tangent) and for an elastic body.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,21 +8,19 @@
 
 #include "assembly/body_quadrature.hpp"
 #include "basis/degree_dispatch.hpp"
-#include "element/mechanics.hpp"
 #include "geometry/sample.hpp"
-#include "material/elastic_ogden.hpp"
+#include "reference_point.hpp"
 
 namespace {
 
 using namespace slipscale;
 
 template <int P>
-void check_element(const assembly::BodyQuadrature& q, int l) {
+void check_element(const assembly::BodyQuadrature& q, int l, const assembly::BodyMaterial& mat) {
   constexpr int NB = (P + 1) * (P + 1), nd = 2 * NB;
   auto N = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.N);
   auto dN = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.dNdX);
   auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.weight);
-  material::ElasticOgden mat;
   std::mt19937 gen(5 + l);
   std::uniform_real_distribution<double> d(-0.08, 0.08);
   double u[NB][2];
@@ -30,19 +29,9 @@ void check_element(const assembly::BodyQuadrature& q, int l) {
     for (int a = 0; a < nd; ++a) R[a] = 0.0;
     if (K)
       for (int a = 0; a < nd * nd; ++a) K[a] = 0.0;
-    for (int iq = 0; iq < q.points; ++iq) {
-      element::MechanicsPoint<NB> pt;
-      for (int A = 0; A < NB; ++A) {
-        pt.N[A] = N(l, iq, A);
-        pt.dNdX[A][0] = dN(l, iq, A, 0);
-        pt.dNdX[A][1] = dN(l, iq, A, 1);
-      }
-      pt.weight = w(l, iq);
-      pt.body_force[0] = 0.3;
-      pt.body_force[1] = -0.7;
-      element::mechanics_point<NB>(mat, pt, uu, R, K);
-    }
-    if (K) element::symmetrize_from_upper<nd>(K);
+    for (int iq = 0; iq < q.points; ++iq)
+      test_support::reference_point<NB>(
+          mat, 0.01, test_support::point_at<NB>(N, dN, w, l, iq, 0.3, -0.7), uu, R, K);
   };
   std::vector<double> R(nd), K(nd * nd), Rp(nd), Rm(nd);
   element(u, R.data(), K.data());
@@ -73,8 +62,14 @@ TEST(ElementTangent, MatchesFiniteDifferencesOfTheResidual) {
     const geometry::Sample s = geometry::build_sample(spec);
     assembly::Discretization d({&s.bodies[0]}, 1, 0);
     const auto q = assembly::build_body_quadrature(d, 0);
-    for (int l : {0, 4, q.num_elements() - 1})
-      basis::with_degree(P, [&](auto pc) { check_element<decltype(pc)::value>(q, l); });
+    // The full law (viscous branch, damage, off θ₀) and the elastic body.
+    assembly::BodyMaterial visco, elastic;
+    visco.law.damage = true;
+    visco.theta = 310.0;
+    elastic.law.mu_v = 0.0;
+    for (const auto* m : {&visco, &elastic})
+      for (int l : {0, 4, q.num_elements() - 1})
+        basis::with_degree(P, [&](auto pc) { check_element<decltype(pc)::value>(q, l, *m); });
   }
 }
 

@@ -32,10 +32,23 @@ TEST(Scene, DefaultsAndDerivedValues) {
   EXPECT_EQ(s.sample.slave.degree, 4);
   EXPECT_EQ(s.sample.slave.nx, 15);
   EXPECT_EQ(s.sample.slave.ny, 9);
-  EXPECT_DOUBLE_EQ(s.materials[0].mu, 5.0);
-  EXPECT_DOUBLE_EQ(s.materials[0].kappa, 60.0);
-  EXPECT_DOUBLE_EQ(s.materials[1].mu, 5.0 / 8.0);
-  EXPECT_DOUBLE_EQ(s.materials[1].kappa, 7.5);
+  // Table 1: μ_ov = 5 μ_oe, κ = 12 μ, master μ_oe / 8, η(θ₀) = 10⁻² T₀ μ_ov, T₀ = L₀/v̄_T = 1.
+  const auto& m0 = s.materials[0].law;
+  const auto& m1 = s.materials[1].law;
+  EXPECT_DOUBLE_EQ(m0.mu_e, 5.0);
+  EXPECT_DOUBLE_EQ(m0.kappa_e, 60.0);
+  EXPECT_DOUBLE_EQ(m0.mu_v, 25.0);
+  EXPECT_DOUBLE_EQ(m0.kappa_v, 300.0);
+  EXPECT_DOUBLE_EQ(m1.mu_e, 5.0 / 8.0);
+  EXPECT_DOUBLE_EQ(m1.kappa_e, 7.5);
+  EXPECT_DOUBLE_EQ(m1.mu_v, 25.0 / 8.0);
+  EXPECT_DOUBLE_EQ(s.T0, 1.0);
+  EXPECT_DOUBLE_EQ(m0.eta0, 0.25);
+  EXPECT_DOUBLE_EQ(m1.eta0, 0.25 / 8.0);
+  EXPECT_DOUBLE_EQ(m0.theta0, 293.15);
+  EXPECT_DOUBLE_EQ(s.materials[0].theta, 293.15);
+  EXPECT_DOUBLE_EQ(m0.theta_g, 223.15);
+  EXPECT_FALSE(m0.damage);
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "KLU2");
 }
 
@@ -70,6 +83,22 @@ TEST(Scene, WrongTypes) {
                   "key 'solver.linear.type' = MUMPS: not allowed; allowed: KLU2, Belos");
   expect_contains(message_of("solver: {newton: {line_search: maybe}}"),
                   "key 'solver.newton.line_search' = maybe: not true or false");
+}
+
+TEST(Scene, MaterialKeys) {
+  const auto s = parse_scene(
+      "material: {slave: {mu_ov: 0, temperature_C: 45, damage: true}, master: {eta: 0.5}}",
+      "x.yaml");
+  EXPECT_FALSE(s.materials[0].law.viscous());
+  EXPECT_TRUE(s.materials[0].law.damage);
+  EXPECT_DOUBLE_EQ(s.materials[0].theta, 318.15);
+  EXPECT_DOUBLE_EQ(s.materials[1].law.eta0, 0.5);
+  expect_contains(message_of("material: {master: {temperature_C: -60}}"),
+                  "key 'material.master.temperature_C' = -60.0");
+  expect_contains(message_of("material: {slave: {mu_ov: -1}}"),
+                  "key 'material.slave.mu_ov' = -1: out of range; allowed: >= 0");
+  expect_contains(message_of("material: {slave: {damage_g_inf: 2}}"),
+                  "key 'material.slave.damage_g_inf' = 2: out of range; allowed: [0, 1]");
 }
 
 TEST(Scene, CrossKeyChecks) {

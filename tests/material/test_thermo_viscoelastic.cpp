@@ -48,7 +48,7 @@ TEST(ThermoViscoelastic, RestStateHasZeroStressAndEnergy) {
     State s, n;
     Response r;
     const double c[3] = {1.0, 1.0, 0.0};
-    m.update(c, m.theta0, 0.01, s, n, r);
+    m.update(c, c, m.theta0, 0.01, s, n, r);
     EXPECT_NEAR(r.psi, 0.0, 1e-14);
     for (double v : r.S) EXPECT_NEAR(v, 0.0, 1e-13);
     EXPECT_NEAR(r.viscous, 0.0, 1e-14);
@@ -61,10 +61,12 @@ TEST(ThermoViscoelastic, StressIsEnergyDerivativeAtFixedInternalVariables) {
     for (double theta : {273.15, 293.15, 318.15}) {
       const auto m = make(dmg);
       State s;
+      std::array<double, 3> cold{1.0, 1.0, 0.0};
       for (const auto& c : random_path(12, 3, 0.08)) {
         State n;
         Response r;
-        m.update(c.data(), theta, 0.01, s, n, r);
+        m.update(c.data(), cold.data(), theta, 0.01, s, n, r);
+        cold = c;
         // ψ(c) with C_v⁻¹ and the damage maxima of the updated state held fixed.
         const double h = 1e-6, fs[3] = {2.0, 2.0, 1.0};
         for (int j = 0; j < 3; ++j) {
@@ -86,10 +88,11 @@ TEST(ThermoViscoelastic, AlgorithmicTangentIsDerivativeOfUpdatedStress) {
     for (double theta : {273.15, 293.15, 318.15}) {
       const auto m = make(dmg);
       State s;
+      std::array<double, 3> cold{1.0, 1.0, 0.0};
       for (const auto& c : random_path(10, 5, 0.08)) {
         State n;
         Response r;
-        m.update(c.data(), theta, 0.01, s, n, r);
+        m.update(c.data(), cold.data(), theta, 0.01, s, n, r);
         const double h = 1e-6, fs[3] = {2.0, 2.0, 1.0};
         for (int j = 0; j < 3; ++j) {
           double cp[3] = {c[0], c[1], c[2]}, cm[3] = {c[0], c[1], c[2]};
@@ -97,15 +100,16 @@ TEST(ThermoViscoelastic, AlgorithmicTangentIsDerivativeOfUpdatedStress) {
           cm[j] -= h;
           State np, nm;
           Response rp, rm;
-          m.update(cp, theta, 0.01, s, np, rp);
-          m.update(cm, theta, 0.01, s, nm, rm);
+          m.update(cp, cold.data(), theta, 0.01, s, np, rp);
+          m.update(cm, cold.data(), theta, 0.01, s, nm, rm);
           for (int i = 0; i < 3; ++i) {
             // 𝔻 acts on (δE₁₁, δE₂₂, 2δE₁₂) = (½δc₁, ½δc₂, δc₁₂).
             const double fd = (rp.S[i] - rm.S[i]) / (2 * h) * fs[j];
-            EXPECT_NEAR(r.D[i][j], fd, 1e-6 * std::max(1.0, std::abs(fd)))
+            EXPECT_NEAR(r.D[i][j], fd, 1e-7 * std::max(1.0, std::abs(fd)))
                 << "damage " << dmg << " θ " << theta << " (" << i << "," << j << ")";
           }
         }
+        cold = c;
         s = n;
       }
     }
@@ -125,8 +129,9 @@ TEST(ThermoViscoelastic, ObjectiveBecauseMaterialForm) {
   slipscale::material::right_cauchy_green(QF, c2);
   State s, n1, n2;
   Response r1, r2;
-  m.update(c1, 300.0, 0.01, s, n1, r1);
-  m.update(c2, 300.0, 0.01, s, n2, r2);
+  const double c0[3] = {1.0, 1.0, 0.0};
+  m.update(c1, c0, 300.0, 0.01, s, n1, r1);
+  m.update(c2, c0, 300.0, 0.01, s, n2, r2);
   EXPECT_NEAR(r1.psi, r2.psi, 1e-12);
   EXPECT_NEAR(r1.viscous, r2.viscous, 1e-10);
   EXPECT_NEAR(r1.heating_e, r2.heating_e, 1e-10);
@@ -143,10 +148,12 @@ TEST(ThermoViscoelastic, DissipationsAreNonNegativeAndDamageIsMonotone) {
   const auto m = make(true);
   State s;
   double Ge = 1.0, Gv = 1.0;
+  std::array<double, 3> cold{1.0, 1.0, 0.0};
   for (const auto& c : random_path(300, 9, 0.06)) {
     State n;
     Response r;
-    m.update(c.data(), 300.0, 0.01, s, n, r);
+    m.update(c.data(), cold.data(), 300.0, 0.01, s, n, r);
+    cold = c;
     EXPECT_GE(r.viscous, 0.0);
     EXPECT_GE(r.damage, -1e-14);
     const double ge = m.damage_e.factor(n.xi_e), gv = m.damage_v.factor(n.xi_v);
@@ -233,7 +240,7 @@ TEST(ThermoViscoelastic, StandardLinearSolidDissipationPerCycle) {
   const int per_cycle = 4000, cycles = 6;
   const double dt = 2 * M_PI / omega / per_cycle;
   State st;
-  double W = 0.0;
+  double W = 0.0, cold[3] = {1.0, 1.0, 0.0};
   for (int k = 1; k <= per_cycle * cycles; ++k) {
     const double g = g0 * std::sin(omega * k * dt);
     const double F[2][2] = {{1.0, g}, {0.0, 1.0}};
@@ -241,7 +248,8 @@ TEST(ThermoViscoelastic, StandardLinearSolidDissipationPerCycle) {
     slipscale::material::right_cauchy_green(F, c);
     State n;
     Response r;
-    m.update(c, m.theta0, dt, st, n, r);
+    m.update(c, cold, m.theta0, dt, st, n, r);
+    for (int i = 0; i < 3; ++i) cold[i] = c[i];
     if (k > per_cycle * (cycles - 1)) W += r.viscous * dt;
     st = n;
   }
@@ -269,10 +277,39 @@ TEST(ThermoViscoelastic, TemperatureFactorAndElasticBody) {
   m.mu_v = 0.0;  // elastic body: no viscous state evolves, no viscous dissipation
   State s, n;
   Response r;
-  const double c[3] = {1.2, 0.9, 0.1};
-  m.update(c, 300.0, 0.01, s, n, r);
+  const double c[3] = {1.2, 0.9, 0.1}, c0[3] = {1.0, 1.0, 0.0};
+  m.update(c, c0, 300.0, 0.01, s, n, r);
+  EXPECT_FALSE(m.has_state());
   EXPECT_EQ(n.V[0], 1.0);
   EXPECT_EQ(r.viscous, 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ThermoViscoelastic, TangentSymmetricUnlessTheViscousBranchIsDamaged) {
+  for (bool dmg : {false, true}) {
+    auto m = make(dmg);
+    double worst = 0.0;
+    std::array<double, 3> cold{1.0, 1.0, 0.0};
+    State s;
+    for (const auto& c : random_path(50, 21, 0.08)) {
+      State n;
+      Response r;
+      m.update(c.data(), cold.data(), 300.0, 0.01, s, n, r);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          worst = std::max(worst, std::abs(r.D[i][j] - r.D[j][i]) / std::abs(r.D[0][0]));
+      cold = c;
+      s = n;
+    }
+    EXPECT_EQ(m.symmetric_tangent(), !dmg);
+    if (dmg)
+      EXPECT_GT(worst, 1e-6);  // the rank-one damage term of the viscous branch
+    else
+      EXPECT_LT(worst, 1e-10);  // local-Newton round-off only
+  }
 }
 
 }  // namespace

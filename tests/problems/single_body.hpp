@@ -13,7 +13,7 @@ struct SingleBody {
   std::unique_ptr<assembly::FESystem> sys;
   std::unique_ptr<problems::MechanicsProblem> prob;
 
-  SingleBody(const geometry::Patch& p, const material::ElasticOgden& m,
+  SingleBody(const geometry::Patch& p, const assembly::BodyMaterial& m,
              Teuchos::RCP<const Comm> comm) {
     patch.reset(new geometry::Patch(p));
     disc.reset(new assembly::Discretization({patch.get()}, comm->getSize(), comm->getRank()));

@@ -23,7 +23,7 @@ sample:
 roughness: {type: bilateral}
 loading: {pressure: 1.0, ramp_steps: 2}
 solver:
-  newton: {relative_tolerance: 1.0e-12}
+  newton: {relative_tolerance: 1.0e-11}  # the viscous update's round-off floor is ~2e-12
   linear:
     type: )" + solver +
                      R"(
@@ -76,7 +76,8 @@ TEST(Compression, FlatMasterIsExactAndNewtonIsQuadratic) {
   EXPECT_NEAR(f.steps.back().master_mean_uy, f.master_uy_uniaxial,
               1e-10 * std::abs(f.master_uy_uniaxial));
   // Residual histories (printed for the log) and the observed order on the last iteration
-  // pair above round-off: q = log(r_{k+1}/r_0) / log(r_k/r_0).
+  // pair clear of the round-off floor (~5e-12 relative with the viscous law):
+  // q = log(r_{k+1}/r_0) / log(r_k/r_0).
   for (const auto& st : r.steps) {
     const auto& h = st.residual_norms;
     if (comm->getRank() == 0) {
@@ -87,7 +88,7 @@ TEST(Compression, FlatMasterIsExactAndNewtonIsQuadratic) {
     ASSERT_GE(h.size(), 3u);
     double q = 0.0;
     for (size_t k = 1; k + 1 < h.size(); ++k)
-      if (h[k + 1] / h[0] > 1e-15) q = std::log(h[k + 1] / h[0]) / std::log(h[k] / h[0]);
+      if (h[k + 1] / h[0] > 1e-10) q = std::log(h[k + 1] / h[0]) / std::log(h[k] / h[0]);
     EXPECT_GT(q, 1.8);
   }
 }

@@ -57,7 +57,11 @@ double l2_error(int P, int n, Teuchos::RCP<const Comm> comm) {
   m.kappa = 10.0;
   const auto flat = geometry::FourierProfile::flat(1.0);
   geometry::Patch patch(P, n, n, 1.0, {flat, 0.0}, {flat, 1.0});
-  test_support::SingleBody sb(patch, m, comm);
+  assembly::BodyMaterial bm;  // the same law: elastic body at θ₀
+  bm.law.mu_e = m.mu;
+  bm.law.kappa_e = m.kappa;
+  bm.law.mu_v = 0.0;
+  test_support::SingleBody sb(patch, bm, comm);
   auto& prob = *sb.prob;
   for (auto face : {problems::Face::bottom, problems::Face::top})
     for (int c = 0; c < 2; ++c) prob.prescribe_face(0, face, c, [](double, double) { return 0.0; });
