@@ -269,8 +269,11 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
     x2 = m;
   }
   Fad etr[3] = {0.5 * log(x1), 0.5 * log(x2), Fad(0.5 * std::log(old.v33))};
-  // Local Newton in double.
-  double e[3] = {etr[0].val(), etr[1].val(), etr[2].val()};
+  // Local Newton in double, from the small-strain backward-Euler solution
+  // ε^dev = ε^dev,tr / (1 + 2k) (τ^dev ≈ 2 ε^dev for the normalized series).
+  const double mean_tr = (etr[0].val() + etr[1].val() + etr[2].val()) / 3.0;
+  double e[3];
+  for (int a = 0; a < 3; ++a) e[a] = mean_tr + (etr[a].val() - mean_tr) / (1.0 + 2.0 * k);
   double tau[3], J[3][3], A[3][3], Ainv[3][3];
   for (int it = 0; it < 50; ++it) {
     deviatoric_tau(e, 1.0, tau, J);
