@@ -49,19 +49,42 @@ KOKKOS_INLINE_FUNCTION BranchEnergy<T> branch_energy(const OgdenSeries& o, const
   if (Sacado::ScalarValue<T>::eval(D) < 0.0) D = 0.0 * D;  // round-off at equal eigenvalues
   const T dz2[3] = {dV * c[1], dV * c[0], -2.0 * dV * c[2]};
   const T dm[3] = {0.5 * V[0], 0.5 * V[1], V[2]};
-  e.psi_vol = 0.25 * (zeta - log(zeta) - 1.0);
+  // Powers through logarithms computed once: x^e = exp(e ln x) (one exp per power, also for
+  // the derivative parts in Sacado arithmetic). T_p = tr(M^s) and ∂T_p/∂(m, D) as in
+  // trace_power_derivatives, first derivatives only.
+  const T lz = log(zeta), lv = log(v33);
+  e.psi_vol = 0.25 * (zeta - lz - 1.0);
+  const double mv = Sacado::ScalarValue<T>::eval(m), Dv = Sacado::ScalarValue<T>::eval(D);
+  const bool series = Dv < 1e-2 * mv * mv;
+  T r = 0.0, l1 = 0.0, l2 = 0.0, lm = 0.0;
+  if (series) {
+    lm = log(m);
+  } else {
+    r = sqrt(D);
+    l1 = log(m + r);
+    l2 = log(m - r);
+  }
   T fz = 0.0, fm = 0.0, fD = 0.0;  // ∂Ψ^dev/∂(ζ, m, D)
   e.psi_dev = 0.0;
   for (int p = 0; p < OgdenSeries::num_terms; ++p) {
     const double w = o.gamma[p] / o.beta[p];
     const double a = -o.beta[p] / 6.0, s = 0.5 * o.beta[p];
-    const TracePower<T> t = trace_power_derivatives(m, D, s);
-    const T za = pow(zeta, a);
-    const T sum = t.T0 + pow(v33, s);
+    T T0, Tm, TD;
+    if (series) {
+      TracePower<T> t = trace_power_derivatives(m, D, s);
+      T0 = t.T0, Tm = t.Tm, TD = t.TD;
+    } else {
+      const T q1 = exp((s - 1.0) * l1), q2 = exp((s - 1.0) * l2);  // x^{s−1}
+      T0 = q1 * (m + r) + q2 * (m - r);
+      Tm = s * (q1 + q2);
+      TD = s * (q1 - q2) / (2.0 * r);
+    }
+    const T za = exp(a * lz);
+    const T sum = T0 + exp(s * lv);
     e.psi_dev += w * (za * sum - 3.0);
     fz += w * a * za / zeta * sum;
-    fm += w * za * t.Tm;
-    fD += w * za * t.TD;
+    fm += w * za * Tm;
+    fD += w * za * TD;
   }
   const T dvol = 0.25 * (1.0 - 1.0 / zeta);
   for (int i = 0; i < 3; ++i) {
@@ -213,7 +236,7 @@ struct ThermoViscoelastic {
 
  private:
   KOKKOS_INLINE_FUNCTION void viscous_flow(const Fad c[3], const State& old, double k, Fad V[3],
-                                           Fad& v33, double eps[3]) const;
+                                           Fad& v33, double eps[3], double tau_unit[3]) const;
   KOKKOS_INLINE_FUNCTION void deviatoric_tau(const double eps[3], double scale, double tau[3],
                                              double J[3][3]) const;
 };
@@ -248,7 +271,8 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[
 /// result carries exact derivatives with respect to c), and the new C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹.
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], const State& old,
                                                              double k, Fad V[3], Fad& v33,
-                                                             double eps_out[3]) const {
+                                                             double eps_out[3],
+                                                             double tau_out[3]) const {
   using std::exp;
   using std::log;
   using std::sqrt;
@@ -275,7 +299,8 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
   double e[3];
   for (int a = 0; a < 3; ++a) e[a] = mean_tr + (etr[a].val() - mean_tr) / (1.0 + 2.0 * k);
   double tau[3], J[3][3], A[3][3], Ainv[3][3];
-  for (int it = 0; it < 50; ++it) {
+  bool converged = false;
+  for (int it = 0; it < 50 && !converged; ++it) {
     deviatoric_tau(e, 1.0, tau, J);
     double res[3], nrm = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -285,14 +310,21 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
     invert3(A, Ainv);
-    if (std::sqrt(nrm) < 1e-15) break;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) e[a] -= Ainv[a][b] * res[b];
+    converged = std::sqrt(nrm) < 1e-15;
+    if (!converged)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) e[a] -= Ainv[a][b] * res[b];
   }
-  // One Newton step in Fad at the converged point: exact derivatives dε/dc.
+  if (!converged) {  // iteration limit: τ, A⁻¹ at the final iterate
+    deviatoric_tau(e, 1.0, tau, J);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
+    invert3(A, Ainv);
+  }
+  // One Newton step in Fad at the converged point (τ, A⁻¹ from the last iteration there):
+  // exact derivatives dε/dc.
   Fad ef[3];
   {
-    deviatoric_tau(e, 1.0, tau, J);
     Fad res[3];
     for (int a = 0; a < 3; ++a) res[a] = e[a] - etr[a] + k * tau[a];
     for (int a = 0; a < 3; ++a) {
@@ -300,7 +332,10 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
       for (int b = 0; b < 3; ++b) ef[a] -= Ainv[a][b] * res[b];
     }
   }
-  for (int a = 0; a < 3; ++a) eps_out[a] = e[a];
+  for (int a = 0; a < 3; ++a) {
+    eps_out[a] = e[a];
+    tau_out[a] = tau[a];
+  }
   const Fad y1 = exp(2.0 * ef[0]), y2 = exp(2.0 * ef[1]);
   Fad alpha_, beta_;
   if (separated) {
@@ -382,8 +417,8 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], cons
   Fad c[3];
   for (int i = 0; i < 3; ++i) c[i] = Fad(3, i, cin[i]);
   Fad V[3], v33;
-  double eps[3];
-  viscous_flow(c, old, dt / (2.0 * eta_th) * scale, V, v33, eps);
+  double eps[3], tau_unit[3];
+  viscous_flow(c, old, dt / (2.0 * eta_th) * scale, V, v33, eps, tau_unit);
   for (int i = 0; i < 3; ++i) next.V[i] = V[i].val();
   next.v33 = v33.val();
   const BranchEnergy<Fad> bv = branch_energy(ogden, c, V, v33);
@@ -410,9 +445,9 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], cons
         fs[i] * (dfth * (kappa_v * bv.g_vol[i].val() + Gv.val() * mu_v * bv.g_dev[i].val()) -
                  1.5 * kappa_v * alpha * bv.g_ln[i].val());
   }
-  // 𝒱 from the converged principal deviatoric stresses (the flow used Gv_n).
-  double tau[3], J[3][3];
-  deviatoric_tau(eps, scale, tau, J);
+  // 𝒱 from the converged principal deviatoric stresses τ = scale · τ̂ (the flow used Gv_n).
+  double tau[3];
+  for (int a = 0; a < 3; ++a) tau[a] = scale * tau_unit[a];
   r.viscous = (tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / (2.0 * eta_th);
   // H_v = −θ (∂S_v/∂θ|_{C_v} : Ė − ∂τ_v/∂θ : τ_v^dev/(2η)); ∂τ^dev/∂θ = (f′/f) τ^dev.
   r.heating_v = -theta * (power(dS_dtheta_v) - dfth / fth * r.viscous);
