@@ -71,8 +71,25 @@ KOKKOS_INLINE_FUNCTION BranchEnergy<T> branch_energy(const OgdenSeries& o, const
     const double a = -o.beta[p] / 6.0, s = 0.5 * o.beta[p];
     T T0, Tm, TD;
     if (series) {
-      TracePower<T> t = trace_power_derivatives(m, D, s);
-      T0 = t.T0, Tm = t.Tm, TD = t.TD;
+      // 2 Σ_k C(s,2k) m^{s−2k} D^k and its m, D derivatives (first order only), with as many
+      // terms as x = D/m² needs for x^{K−1} < 1e-17 (at most 9: x < 1e-2).
+      const double x = Dv / (mv * mv);
+      const int K =
+          x > 0.0 ? static_cast<int>(std::fmin(8.0, 1.0 + std::ceil(-17.0 / std::log10(x)))) : 1;
+      T0 = 0.0, Tm = 0.0, TD = 0.0;
+      double coef = 1.0;
+      T mk = exp(s * lm), Dk = 1.0, Dk1 = 0.0;
+      const T im = 1.0 / m, im2 = im * im;
+      for (int k = 0; k <= K; ++k) {
+        if (k > 0) coef *= (s - 2 * k + 2) * (s - 2 * k + 1) / ((2.0 * k - 1.0) * 2.0 * k);
+        const T term = 2.0 * coef * mk;
+        T0 += term * Dk;
+        Tm += (s - 2 * k) * term * im * Dk;
+        if (k >= 1) TD += k * term * Dk1;
+        Dk1 = Dk;
+        Dk *= D;
+        mk *= im2;
+      }
     } else {
       const T q1 = exp((s - 1.0) * l1), q2 = exp((s - 1.0) * l2);  // x^{s−1}
       T0 = q1 * (m + r) + q2 * (m - r);
