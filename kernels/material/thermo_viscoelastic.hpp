@@ -213,6 +213,11 @@ struct ThermoViscoelastic {
     }
   }
 
+  /// \brief Principal deviatoric Kirchhoff stress of the Ogden series at principal
+  /// logarithmic strains ε, τ_A = scale Σ_p γ_p (E_pA − ⅓ Σ_i E_pi), and ∂τ_A/∂ε_B.
+  KOKKOS_INLINE_FUNCTION void deviatoric_tau(const double eps[3], double scale, double tau[3],
+                                             double J[3][3]) const;
+
   /// \brief Inverse of a 3×3 matrix by cofactors.
   KOKKOS_INLINE_FUNCTION static void invert3(const double A[3][3], double Ainv[3][3]) {
     const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
@@ -254,8 +259,6 @@ struct ThermoViscoelastic {
  private:
   KOKKOS_INLINE_FUNCTION void viscous_flow(const Fad c[3], const State& old, double k, Fad V[3],
                                            Fad& v33, double eps[3], double tau_unit[3]) const;
-  KOKKOS_INLINE_FUNCTION void deviatoric_tau(const double eps[3], double scale, double tau[3],
-                                             double J[3][3]) const;
 };
 
 // ---------------------------------------------------------------------------------------------

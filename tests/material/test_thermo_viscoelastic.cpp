@@ -200,7 +200,14 @@ TEST(ThermoViscoelastic, ExactFiniteStrainRelaxationFirstOrderInTime) {
       m.principal_flow(eps, dt / (2 * eta), mu, next);  // total stretch held: trial = previous
       for (int a = 0; a < 3; ++a) eps[a] = next[a];
     }
-    errors.push_back(std::abs(std::exp(eps[0]) - exact_branch_stretch(lam, mu, eta, T)));
+    const double u_exact = exact_branch_stretch(lam, mu, eta, T);
+    errors.push_back(std::abs(std::exp(eps[0]) - u_exact));
+    // Branch stress: σ₁₁ − σ₂₂ = μ_n (u² − 1/u) for the incompressible neo-Hookean branch, so
+    // it converges with u.
+    double tau[3], J[3][3];
+    m.deviatoric_tau(eps, mu, tau, J);
+    const double u = std::exp(eps[0]);
+    EXPECT_NEAR(tau[0] - tau[1], mu * (u * u - 1.0 / u), 1e-12);
     // Incompressible and symmetric in the lateral directions, by construction of the flow.
     EXPECT_NEAR(eps[0] + eps[1] + eps[2], 0.0, 1e-14);
     EXPECT_NEAR(eps[1], eps[2], 1e-14);
