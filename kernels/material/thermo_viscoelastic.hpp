@@ -176,6 +176,19 @@ struct ThermoViscoelastic {
     double xi_e = 0.0, xi_v = 0.0;
   };
   KOKKOS_INLINE_FUNCTION bool has_state() const { return viscous() || damage; }
+  /// \brief Doubles of history a point stores: C_v⁻¹ (4) if viscous, Ξ_e, Ξ_v (2) if damaged.
+  KOKKOS_INLINE_FUNCTION int state_size() const { return (viscous() ? 4 : 0) + (damage ? 2 : 0); }
+  /// \brief Pack/unpack only what the body models (see state_size).
+  KOKKOS_INLINE_FUNCTION void pack_state(const State& s, double* out) const {
+    int k = 0;
+    if (viscous()) out[k++] = s.V[0], out[k++] = s.V[1], out[k++] = s.V[2], out[k++] = s.v33;
+    if (damage) out[k++] = s.xi_e, out[k++] = s.xi_v;
+  }
+  KOKKOS_INLINE_FUNCTION void unpack_state(const double* in, State& s) const {
+    int k = 0;
+    if (viscous()) s.V[0] = in[k++], s.V[1] = in[k++], s.V[2] = in[k++], s.v33 = in[k++];
+    if (damage) s.xi_e = in[k++], s.xi_v = in[k++];
+  }
   /// \brief Whether the algorithmic tangent is symmetric: not when a viscous branch is damaged
   /// (G_v depends on the updated C_v⁻¹, so 𝔻 gains a non-symmetric rank-one term).
   KOKKOS_INLINE_FUNCTION bool symmetric_tangent() const { return !(viscous() && damage); }

@@ -111,8 +111,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
                       typename Vector::dual_view_type::t_dev::const_type u_old,
                       typename Vector::dual_view_type::t_dev r,
                       typename CrsMatrix::local_matrix_device_type K,
-                      Kokkos::View<material::ThermoViscoelastic::State**> committed,
-                      Kokkos::View<material::ThermoViscoelastic::State**> trial,
+                      Kokkos::View<double***> committed, Kokkos::View<double***> trial,
                       Kokkos::View<double[5]> sums, bool with_matrix) {
   using State = material::ThermoViscoelastic::State;
   constexpr int NB = (P + 1) * (P + 1);
@@ -154,11 +153,11 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           element::deformation_gradient<NB>(pt, uo, Fo);
           material::right_cauchy_green(F, c);
           material::right_cauchy_green(Fo, co);
-          const State old = has_state ? committed(l, iq) : State{};
-          State next;
+          State old, next;
+          if (has_state) law.unpack_state(&committed(l, iq, 0), old);
           material::ThermoViscoelastic::Response mr;
           law.update(c, co, theta, dt, old, next, mr);
-          if (has_state) trial(l, iq) = next;
+          if (has_state) law.pack_state(next, &trial(l, iq, 0));
           element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
                                                   with_matrix ? Ke : nullptr);
           acc[0] += pt.weight * mr.viscous;
@@ -186,18 +185,22 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
                              "FESystem::assemble_mechanics: one material per body required");
   TEUCHOS_TEST_FOR_EXCEPTION(!(dt > 0.0), std::invalid_argument,
                              "FESystem::assemble_mechanics: time step must be positive");
-  using State = material::ThermoViscoelastic::State;
   for (size_t b = 0; b < quad_.size(); ++b) {
-    const bool needs = materials[b].law.has_state();
-    if (needs && committed_[b].extent(0) == 0) {
+    const auto& law = materials[b].law;
+    const size_t ns = law.state_size();
+    if (ns > 0 && committed_[b].extent(2) != ns) {
       // First use: the reference state (identity C_v⁻¹, no damage) at every point.
-      committed_[b] = Kokkos::View<State**>("slipscale::assembly::state", quad_[b].num_elements(),
-                                            quad_[b].points);
-      trial_[b] = Kokkos::View<State**>("slipscale::assembly::trial_state", quad_[b].num_elements(),
-                                        quad_[b].points);
-      Kokkos::deep_copy(committed_[b], State{});
-    } else if (!needs) {
-      committed_[b] = trial_[b] = Kokkos::View<State**>();
+      committed_[b] = Kokkos::View<double***>("slipscale::assembly::state", quad_[b].num_elements(),
+                                              quad_[b].points, ns);
+      trial_[b] = Kokkos::View<double***>("slipscale::assembly::trial_state",
+                                          quad_[b].num_elements(), quad_[b].points, ns);
+      auto h = Kokkos::create_mirror_view(committed_[b]);
+      for (size_t l = 0; l < h.extent(0); ++l)
+        for (size_t q = 0; q < h.extent(1); ++q)
+          law.pack_state(material::ThermoViscoelastic::State{}, &h(l, q, 0));
+      Kokkos::deep_copy(committed_[b], h);
+    } else if (ns == 0) {
+      committed_[b] = trial_[b] = Kokkos::View<double***>();
     }
   }
   to_overlap(u, *u_overlap_);

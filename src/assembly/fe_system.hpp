@@ -35,10 +35,9 @@ class FESystem {
   void commit(const Vector& u);
   /// \brief Body integrals of the last assembly (summed over ranks).
   const std::vector<BodyIntegrals>& integrals() const { return integrals_; }
-  /// \brief Committed state of body b's points, (l, q); empty when the body keeps none.
-  Kokkos::View<material::ThermoViscoelastic::State**> committed_state(int b) const {
-    return committed_[b];
-  }
+  /// \brief Committed history of body b's points, (l, q, k) with k < law.state_size(): only
+  /// what the body models; empty when it keeps none.
+  Kokkos::View<double***> committed_state(int b) const { return committed_[b]; }
 
   /// \brief Owned-to-overlap import of a vector (e.g. for evaluation at quadrature points).
   void to_overlap(const Vector& owned, Vector& overlap) const;
@@ -57,7 +56,7 @@ class FESystem {
   // while it is filled (owned+shared rows): the scatter is one atomic add per entry.
   std::vector<Kokkos::View<size_t**>> value_offsets_;
   Teuchos::RCP<Vector> u_overlap_, r_overlap_, u_committed_overlap_;
-  std::vector<Kokkos::View<material::ThermoViscoelastic::State**>> committed_, trial_;
+  std::vector<Kokkos::View<double***>> committed_, trial_;
   std::vector<BodyIntegrals> integrals_;
 };
 

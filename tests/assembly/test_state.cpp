@@ -31,6 +31,7 @@ TEST(MaterialState, TrialCommitAndNoStateForElasticBodies) {
   sys.commit(u1);
   EXPECT_EQ(sys.committed_state(0).extent(0), size_t(sys.quadrature()[0].num_elements()));
   EXPECT_EQ(sys.committed_state(0).extent(1), size_t(sys.quadrature()[0].points));
+  EXPECT_EQ(sys.committed_state(0).extent(2), 4u);  // C_v⁻¹ only: undamaged
   EXPECT_EQ(sys.committed_state(1).extent(0), 0u);  // elastic, undamaged: no state
   sys.assemble_mechanics(mats, dt, u2, Ra, false);
   sys.assemble_mechanics(mats, dt, u3, Rb, true);  // a rejected trial
@@ -45,6 +46,10 @@ TEST(MaterialState, TrialCommitAndNoStateForElasticBodies) {
   EXPECT_GT(d.normInf(), 1e-6 * Ra.normInf());
   EXPECT_GT(sys.integrals()[0].viscous, 0.0);
   EXPECT_EQ(sys.integrals()[1].viscous, 0.0);
+  // An elastic body with damage keeps the damage maxima only.
+  mats[1].law.damage = true;
+  sys.assemble_mechanics(mats, dt, u2, Rb, false);
+  EXPECT_EQ(sys.committed_state(1).extent(2), 2u);
 }
 
 }  // namespace
