@@ -81,10 +81,32 @@ int main(int argc, char* argv[]) {
               << slipscale::ExecSpace().concurrency() << "\n";
   }
 
-  // 4. Build the samples, assemble, solve the load ramp.
+  // 4. Build the samples, assemble, solve the load ramp; series.csv is written (and flushed)
+  //    step by step, so a run that stops keeps what it did.
+  if (root) fs::create_directories(out_dir);
+  std::ofstream csv;
+  const double L = scene.sample.length;
+  if (root) {
+    csv.open(out_dir + "/series.csv");
+    csv << "step,t,pressure,newton_its,linear_its,cutbacks,slave_mean_uy,master_mean_uy,"
+           "master_uy_homogeneous,V1,V2,He1,Hv1,He2,Hv2\n";
+    csv.precision(12);
+  }
+  int step = 0;
+  auto write_step = [&](const slipscale::problems::CompressionStep& st) {
+    ++step;
+    if (!root) return;
+    csv << step << "," << step * scene.ramp_time / scene.ramp_steps << "," << st.pressure << ","
+        << st.newton_iterations << "," << st.linear_iterations << "," << st.cutbacks << ","
+        << st.slave_mean_uy << "," << st.master_mean_uy << "," << st.master_uy_homogeneous << ","
+        << st.integrals[0].viscous / L << "," << st.integrals[1].viscous / L << ","
+        << st.integrals[0].heating_e / L << "," << st.integrals[0].heating_v / L << ","
+        << st.integrals[1].heating_e / L << "," << st.integrals[1].heating_v / L << std::endl;
+  };
   slipscale::problems::CompressionResult res;
   try {
-    res = slipscale::problems::run_compression(scene, comm, root ? &std::cout : nullptr);
+    res = slipscale::problems::run_compression(scene, comm, root ? &std::cout : nullptr, false,
+                                               write_step);
   } catch (const std::exception& e) {
     if (root) std::cerr << "slipscale: run failed: " << e.what() << "\n";
     return 1;
@@ -92,23 +114,6 @@ int main(int argc, char* argv[]) {
 
   // 5. Write outputs (rank 0).
   if (root) {
-    fs::create_directories(out_dir);
-    {
-      std::ofstream csv(out_dir + "/series.csv");
-      csv << "step,t,pressure,newton_its,linear_its,slave_mean_uy,master_mean_uy,"
-             "master_uy_homogeneous,V1,V2,He1,Hv1,He2,Hv2\n";
-      csv.precision(12);
-      const double L = scene.sample.length, dt = scene.ramp_time / scene.ramp_steps;
-      for (size_t s = 0; s < res.steps.size(); ++s) {
-        const auto& st = res.steps[s];
-        csv << s + 1 << "," << (s + 1) * dt << "," << st.pressure << "," << st.newton_iterations
-            << "," << st.linear_iterations << "," << st.slave_mean_uy << "," << st.master_mean_uy
-            << "," << st.master_uy_homogeneous << "," << st.integrals[0].viscous / L << ","
-            << st.integrals[1].viscous / L << "," << st.integrals[0].heating_e / L << ","
-            << st.integrals[0].heating_v / L << "," << st.integrals[1].heating_e / L << ","
-            << st.integrals[1].heating_v / L << "\n";
-      }
-    }
     nlohmann::json j;
     j["scene"] = scene.name;
     j["problem"] = scene.problem;

@@ -296,6 +296,14 @@ const std::vector<Key>& schema() {
       {"solver.newton.relative_tolerance", Type::real, "1e-10", 0, 1, true, {}, ""},
       {"solver.newton.absolute_tolerance", Type::real, "1e-12", 0, inf, false, {}, ""},
       {"solver.newton.line_search", Type::boolean, "true", -inf, inf, false, {}, ""},
+      {"solver.newton.max_cutbacks",
+       Type::integer,
+       "4",
+       0,
+       30,
+       false,
+       {},
+       "step halvings after a Newton failure before the run stops"},
   };
   return keys;
 }
@@ -602,6 +610,7 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   s.newton_relative_tolerance = np.get<double>("relative_tolerance");
   s.newton_absolute_tolerance = np.get<double>("absolute_tolerance");
   s.newton_line_search = np.get<bool>("line_search");
+  s.newton_max_cutbacks = np.get<int>("max_cutbacks");
   // Cross-key consistency.
   if (r.type == "unilateral" || r.type == "bilateral") {
     const double ratio = s.sample.length / r.wavelength;

@@ -36,6 +36,7 @@ struct Scene {
   double newton_relative_tolerance = 1e-10;
   double newton_absolute_tolerance = 1e-12;
   bool newton_line_search = true;
+  int newton_max_cutbacks = 4;
   Teuchos::ParameterList parameters;  ///< the whole validated scene with defaults
 };
 

@@ -4,6 +4,7 @@
 /// scene's pressure, the slave bonded by its rough face to a rigid foundation of the same shape,
 /// the master (flat or rough) clamped at its outer face with the pressure on its surface.
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct CompressionStep {
   double slave_mean_uy = 0.0;          ///< mean vertical displacement of the slave's outer face
   double master_mean_uy = 0.0;         ///< mean vertical displacement of the master's surface
   double master_uy_homogeneous = 0.0;  ///< exact value for a flat master (same time steps)
+  int cutbacks = 0;                    ///< times the step was halved after a Newton failure
   std::vector<double> residual_norms;
   std::vector<assembly::BodyIntegrals> integrals;  ///< per body, at the end of the step
 };
@@ -41,9 +43,16 @@ struct CompressionResult {
 /// finite elements, λ_n from P₂₂ = −p_n by Newton. Returns λ_n.
 std::vector<double> uniaxial_strain_history(const assembly::BodyMaterial& m,
                                             const std::vector<double>& pressures, double dt);
+/// \brief One step of that history from λ_n = lam_old and the point's state (updated).
+double uniaxial_strain_step(const assembly::BodyMaterial& m, double p, double dt,
+                            material::ThermoViscoelastic::State& state, double lam_old);
 
-/// \brief Ramp the pressure over scene.ramp_steps steps; Newton per step.
+/// \brief Ramp the pressure over scene.ramp_steps steps; Newton per step. A Newton failure
+/// restores the last converged state and halves the step (pressure and time increment), at most
+/// scene.newton_max_cutbacks times in a row; then the run stops with the reason, the steps done
+/// so far kept. `on_step` (if given) sees every finished step as it completes (e.g. to write it).
 CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
-                                  std::ostream* log, bool gather_displacement = false);
+                                  std::ostream* log, bool gather_displacement = false,
+                                  const std::function<void(const CompressionStep&)>& on_step = {});
 
 }  // namespace slipscale::problems

@@ -94,3 +94,37 @@ TEST(Compression, FlatMasterIsExactAndNewtonIsQuadratic) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Compression, NewtonFailureCutsTheStepBackThenStopsWithItsReason) {
+  auto comm = Tpetra::getDefaultComm();
+  const std::string text = R"(
+sample:
+  slave:  {degree: 3, elements: [8, 4]}
+  master: {degree: 2, elements: [9, 5]}
+material: {slave: {mu_ov: 0}, master: {mu_ov: 0}}
+loading: {pressure: 3.0, ramp_steps: 1}
+)";
+  // Three iterations are not enough for the whole step: it is halved until they are.
+  const auto ok = problems::run_compression(
+      io::parse_scene(text, "cut.yaml",
+                      {"solver.newton.max_iterations=3", "solver.newton.relative_tolerance=1e-8"}),
+      comm, nullptr);
+  ASSERT_TRUE(ok.converged) << ok.message;
+  EXPECT_GT(ok.steps.back().cutbacks, 0);
+  EXPECT_NEAR(ok.steps.back().pressure, 3.0, 1e-14);
+  EXPECT_NEAR(ok.steps.back().master_mean_uy, ok.master_uy_uniaxial,
+              1e-6 * std::abs(ok.master_uy_uniaxial));
+  // Two are never enough: after the allowed cutbacks the run stops and says why.
+  const auto bad = problems::run_compression(
+      io::parse_scene(text, "cut.yaml",
+                      {"solver.newton.max_iterations=2", "solver.newton.relative_tolerance=1e-8"}),
+      comm, nullptr);
+  EXPECT_FALSE(bad.converged);
+  EXPECT_NE(bad.message.find("Newton failed after 4 step cutbacks"), std::string::npos)
+      << bad.message;
+  EXPECT_NE(bad.message.find("no convergence in 2 iterations"), std::string::npos) << bad.message;
+}
+
+}  // namespace
