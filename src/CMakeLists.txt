@@ -17,6 +17,8 @@ add_library(slipscale
   problems/mechanics_problem.cpp
   io/scene.cpp
   problems/compression.cpp
+  contact/surface_curve.cpp
+  contact/mortar_segments.cpp
 )
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)

@@ -1,0 +1,49 @@
+#include "contact/mortar_segments.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace slipscale::contact {
+
+std::vector<MortarSegment> mortar_segments(const SurfaceCurve& slave, const SurfaceCurve& master) {
+  const double L = slave.length();
+  const double hs = L / slave.num_spans(), hm = master.length() / master.num_spans();
+  std::vector<double> cuts;
+  for (int k = 0; k <= slave.num_spans(); ++k) cuts.push_back(slave.knot(k));
+  // The master knots that can face the slave period: x range of the slave with a margin.
+  double xmin = 1e300, xmax = -1e300;
+  for (int k = 0; k <= 4 * slave.num_spans(); ++k) {
+    const double x = slave.eval(0.25 * k * hs).x;
+    xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+  }
+  const long k0 = static_cast<long>(std::floor((xmin - 2 * hm) / hm)) - master.degree();
+  const long k1 = static_cast<long>(std::ceil((xmax + 2 * hm) / hm)) + master.degree();
+  for (long k = k0; k <= k1; ++k) {
+    const auto m = master.eval(master.knot(k));
+    const auto pr = slave.project(m.x, m.y);
+    if (!pr.converged) continue;
+    if (pr.xi > 0.0 && pr.xi < L) cuts.push_back(pr.xi);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<double> unique;
+  for (double c : cuts)
+    if (unique.empty() || c - unique.back() > 1e-12 * hs) unique.push_back(c);
+  std::vector<MortarSegment> segs;
+  for (size_t i = 0; i + 1 < unique.size(); ++i) {
+    MortarSegment s;
+    s.eta0 = unique[i];
+    s.eta1 = unique[i + 1];
+    s.slave_span =
+        std::min(slave.num_spans() - 1, static_cast<int>(std::floor(0.5 * (s.eta0 + s.eta1) / hs)));
+    const auto mid = slave.eval(0.5 * (s.eta0 + s.eta1));
+    const auto pr = master.project(mid.x, mid.y);
+    if (!pr.converged)
+      throw std::runtime_error("mortar_segments: projection onto the master did not converge");
+    s.master_span = static_cast<long>(std::floor(pr.xi / hm));
+    segs.push_back(s);
+  }
+  return segs;
+}
+
+}  // namespace slipscale::contact

@@ -1,0 +1,53 @@
+#pragma once
+/// \file surface_curve.hpp
+/// \brief A deformed contact face of a patch as a periodic B-spline curve, its periodic images,
+/// and closest-point projection onto it (DESIGN.md §1.2 large sliding, §1.5).
+
+#include <array>
+#include <vector>
+
+#include "geometry/patch.hpp"
+
+namespace slipscale::contact {
+
+/// \brief Face of a patch: η = 0 (bottom) or η = 1 (top).
+enum class Side { bottom, top };
+
+/// \brief x(ξ) = ξ + Σ_i N_i(ξ) u_x,i, y(ξ) = Σ_i N_i(ξ) (Y_i + u_y,i) over the face's control
+/// row, for every real ξ: x(ξ + kL) = x(ξ) + kL, y(ξ + kL) = y(ξ) — the curve and all its
+/// periodic images, so a slave point that has slid any distance finds the master beneath it.
+class SurfaceCurve {
+ public:
+  /// \param ux, uy displacements of the face's control points (index i of the row)
+  SurfaceCurve(const geometry::Patch& patch, Side side, const std::vector<double>& ux,
+               const std::vector<double>& uy);
+
+  struct Point {
+    double x, y;    ///< position
+    double tx, ty;  ///< tangent dx/dξ
+  };
+  Point eval(double xi) const;
+  double length() const { return kv_.extent(); }
+  int degree() const { return kv_.degree(); }
+  int num_spans() const { return kv_.num_spans(); }
+  /// \brief Knot ξ_k = k h (all images: any integer k).
+  double knot(long k) const { return k * kv_.span_width(); }
+
+  /// \brief Closest point of the curve (any image) to p, by Gauss–Newton on
+  /// (c(ξ) − p)·c′(ξ) = 0 from the best of a sampling of the image nearest p. Returns ξ in the
+  /// image that contains it (not wrapped), the signed distance along the left normal
+  /// n = (−t_y, t_x)/|t| (positive above a curve running in +x), and whether it converged.
+  struct Projection {
+    double xi;
+    double distance;
+    std::array<double, 2> normal;
+    bool converged;
+  };
+  Projection project(double px, double py) const;
+
+ private:
+  geometry::KnotVector kv_;
+  std::vector<double> cx_, cy_;  // u_x,i and Y_i + u_y,i
+};
+
+}  // namespace slipscale::contact
