@@ -19,6 +19,7 @@ add_library(slipscale
   problems/compression.cpp
   contact/surface_curve.cpp
   contact/mortar_segments.cpp
+  contact/weighted_gap.cpp
 )
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)

@@ -31,6 +31,13 @@ SurfaceCurve::Point SurfaceCurve::eval(double xi) const {
   return p;
 }
 
+int SurfaceCurve::basis(double xi, int* index, double* N) const {
+  double dN[5];
+  const int e = geometry::evaluate_basis(kv_, xi, N, dN);
+  for (int a = 0; a <= kv_.degree(); ++a) index[a] = kv_.wrap(kv_.first_basis(e) + a);
+  return kv_.degree() + 1;
+}
+
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
   const double L = length(), h = kv_.span_width();
   // Sample one period around px (x(ξ) is ξ plus a bounded periodic displacement).

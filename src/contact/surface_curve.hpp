@@ -27,6 +27,8 @@ class SurfaceCurve {
     double tx, ty;  ///< tangent dx/dξ
   };
   Point eval(double xi) const;
+  /// \brief The P+1 non-zero basis functions at ξ and the face control points they belong to.
+  int basis(double xi, int* index, double* N) const;
   double length() const { return kv_.extent(); }
   int degree() const { return kv_.degree(); }
   int num_spans() const { return kv_.num_spans(); }

@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "basis/quadrature.hpp"
 #include "contact/mortar_segments.hpp"
+#include "contact/weighted_gap.hpp"
 #include "geometry/sample.hpp"
 
 namespace {
@@ -73,6 +75,59 @@ TEST(MortarSegments, PartitionTheSlavePeriodFacingOneMasterSpanEach) {
     EXPECT_NEAR(covered, spec.length, 1e-12);
     // 8 slave spans cut by the 5 master knots of a period (none coincide for these slides).
     EXPECT_EQ(segs.size(), slide == 0.0 ? 12u : 13u) << "slide " << slide;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+using namespace slipscale;
+
+TEST(WeightedGaps, ExactForAFlatOffsetAndForARoughSlaveOverAFlatMaster) {
+  geometry::SampleSpec spec;
+  spec.slave = {3, 10, 3};
+  spec.master = {2, 7, 3};
+  for (const char* type : {"flat", "unilateral"}) {
+    spec.roughness.type = type;
+    const auto s = geometry::build_sample(spec);
+    const auto& sp = s.bodies[0];
+    const auto& mp = s.bodies[1];
+    const contact::SurfaceCurve master(mp, contact::Side::top,
+                                       std::vector<double>(mp.num_cp_x(), 0.0),
+                                       std::vector<double>(mp.num_cp_x(), 0.0));
+    const double delta = 0.02;  // lift the slave off the master
+    for (double slide : {0.0, spec.length, 2.6}) {
+      const contact::SurfaceCurve slave(sp, contact::Side::bottom,
+                                        std::vector<double>(sp.num_cp_x(), slide),
+                                        std::vector<double>(sp.num_cp_x(), delta));
+      const auto segs = contact::mortar_segments(slave, master);
+      const auto wg = contact::weighted_gaps(slave, master, segs, 8);
+      // Reference: span-by-span Gauss integration on the slave alone (the master is y = 0).
+      std::vector<double> gref(sp.num_cp_x(), 0.0), wref(sp.num_cp_x(), 0.0);
+      const double h = spec.length / spec.slave.nx;
+      for (int e = 0; e < spec.slave.nx; ++e)
+        for (int q = 0; q < 8; ++q) {
+          double t, w;
+          basis::gauss_legendre(8, q, t, w);
+          const double eta = (e + t) * h;
+          const auto p = slave.eval(eta);
+          const double dg = w * h * std::sqrt(p.tx * p.tx + p.ty * p.ty);
+          int idx[5];
+          double N[5];
+          const int n = slave.basis(eta, idx, N);
+          for (int a = 0; a < n; ++a) gref[idx[a]] += N[a] * p.y * dg, wref[idx[a]] += N[a] * dg;
+        }
+      for (int A = 0; A < sp.num_cp_x(); ++A) {
+        EXPECT_GT(wg.weight[A], 0.0);
+        EXPECT_NEAR(wg.weight[A], wref[A], 1e-12) << type << " slide " << slide;
+        EXPECT_NEAR(wg.gap[A], gref[A], 1e-12) << type << " slide " << slide;
+        if (std::string(type) == "flat") {
+          EXPECT_NEAR(wg.weight[A], h, 1e-13);  // ∫ N_A dx of a uniform periodic B-spline
+          EXPECT_NEAR(wg.gap[A], delta * h, 1e-13);
+        }
+      }
+    }
   }
 }
 
