@@ -47,6 +47,62 @@ struct BSpline {
   }
 };
 
+/// \brief Values, first and second derivatives of the P+1 functions of a span (Piegl & Tiller
+/// A2.3 with two derivatives); d2N is zero for P = 1. Only +, −, ×, ÷ on x: any scalar type
+/// (e.g. Sacado) gets exact derivatives with respect to x.
+template <int P, class T = double>
+KOKKOS_INLINE_FUNCTION void bspline_second_derivatives(const double* knots, const T& x, T* N, T* dN,
+                                                       T* d2N) {
+  T ndu[P + 1][P + 1];
+  T left[P + 1];
+  T right[P + 1];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= P; ++j) {
+    left[j] = x - knots[P - j];
+    right[j] = knots[P - 1 + j] - x;
+    T saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const T temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+  constexpr int n = P < 2 ? P : 2;
+  for (int r = 0; r <= P; ++r) {
+    N[r] = ndu[r][P];
+    T a[2][P + 1];
+    int s1 = 0, s2 = 1;
+    a[0][0] = 1.0;
+    T ders[3] = {ndu[r][P], 0.0, 0.0};
+    for (int k = 1; k <= n; ++k) {
+      T d = 0.0;
+      const int rk = r - k, pk = P - k;
+      if (r >= k) {
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        d = a[s2][0] * ndu[rk][pk];
+      }
+      const int j1 = rk >= -1 ? 1 : -rk;
+      const int j2 = (r - 1 <= pk) ? k - 1 : P - r;
+      for (int j = j1; j <= j2; ++j) {
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        d += a[s2][j] * ndu[rk + j][pk];
+      }
+      if (r <= pk) {
+        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+        d += a[s2][k] * ndu[r][pk];
+      }
+      ders[k] = d;
+      const int t = s1;
+      s1 = s2;
+      s2 = t;
+    }
+    dN[r] = P * ders[1];
+    d2N[r] = P * (P - 1) * ders[2];
+  }
+}
+
 /// \brief Tensor-product basis on one element: N_A(ξ,η) = N_a(ξ) M_b(η), A = a + (P+1) b.
 template <int P>
 struct TensorBasis {

@@ -99,6 +99,29 @@ TEST_P(BSplineTest, DerivativesMatchFiniteDifferences) {
     }
 }
 
+TEST_P(BSplineTest, SecondDerivativesMatchFiniteDifferencesOfTheFirst) {
+  const auto [P, periodic] = GetParam();
+  KnotVector kv(P, 6, 2.0, periodic);
+  const double h = 1e-6;
+  for (int e = 0; e < kv.num_spans(); ++e)
+    for (double s : {0.2, 0.55, 0.8}) {
+      const double t = kv.span_begin(e) + s * kv.span_width();
+      double N[5], dN[5], d2N[5], Np[5], dNp[5], Nm[5], dNm[5], N1[5], dN1[5];
+      slipscale::basis::with_degree(P, [&](auto pc) {
+        constexpr int PP = decltype(pc)::value;
+        slipscale::basis::bspline_second_derivatives<PP>(kv.span_knots(e), t, N, dN, d2N);
+        slipscale::basis::BSpline<PP>::eval(kv.span_knots(e), t + h, Np, dNp);
+        slipscale::basis::BSpline<PP>::eval(kv.span_knots(e), t - h, Nm, dNm);
+        slipscale::basis::BSpline<PP>::eval(kv.span_knots(e), t, N1, dN1);
+      });
+      for (int a = 0; a <= P; ++a) {
+        EXPECT_NEAR(N[a], N1[a], 1e-15);
+        EXPECT_NEAR(dN[a], dN1[a], 1e-13);
+        EXPECT_NEAR(d2N[a], (dNp[a] - dNm[a]) / (2 * h), 1e-6 * std::max(1.0, std::abs(d2N[a])));
+      }
+    }
+}
+
 TEST_P(BSplineTest, ReproducesLinearFieldsExactly) {
   const auto [P, periodic] = GetParam();
   KnotVector kv(P, 9, 4.0, periodic);

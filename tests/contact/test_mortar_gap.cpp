@@ -1,0 +1,123 @@
+// Mortar segment gap integrand: exact for a flat offset; Sacado derivatives with respect to the
+// control points of both spans equal finite differences (the consistent linearization).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "contact/mortar_gap.hpp"
+
+namespace {
+
+using namespace slipscale;
+constexpr int PS = 2, PM = 3;
+constexpr int nd = 2 * (PS + 1) + 2 * (PM + 1);
+
+// Uniform knots of span 0 ([0, h]) and the Greville abscissae of its functions (unwrapped).
+struct Span {
+  double knots[8];
+  double greville[5];
+  Span(int P, double h, double shift) {
+    for (int k = 0; k < 2 * P; ++k) knots[k] = (k - P + 1) * h + shift;
+    for (int a = 0; a <= P; ++a) greville[a] = (a - P + 0.5 * (P + 1)) * h + shift;
+  }
+};
+
+template <class T>
+void evaluate(const Span& s, const Span& m, const T* dofs, double eta0, double eta1, T* gap,
+              T* weight) {
+  contact::SegmentInput<PS, PM, T> in;
+  in.knots_s = s.knots;
+  in.knots_m = m.knots;
+  int k = 0;
+  for (int a = 0; a <= PS; ++a)
+    for (int i = 0; i < 2; ++i) in.xs[a][i] = dofs[k++];
+  for (int b = 0; b <= PM; ++b)
+    for (int i = 0; i < 2; ++i) in.xm[b][i] = dofs[k++];
+  in.eta0 = eta0;
+  in.eta1 = eta1;
+  in.xi_guess = 0.5 * (m.knots[PM - 1] + m.knots[PM]);
+  for (int a = 0; a <= PS; ++a) gap[a] = 0.0, weight[a] = 0.0;
+  const bool ok = contact::segment_weighted_gap<PS, PM, T>(in, 6, gap, weight);
+  ASSERT_TRUE(ok);
+}
+
+std::vector<double> configuration(const Span& s, const Span& m, double lift, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::vector<double> d;
+  for (int a = 0; a <= PS; ++a)
+    d.push_back(s.greville[a] + (seed ? u(gen) : 0.0)), d.push_back(lift + (seed ? u(gen) : 0.0));
+  for (int b = 0; b <= PM; ++b)
+    d.push_back(m.greville[b] + (seed ? u(gen) : 0.0)), d.push_back(seed ? u(gen) : 0.0);
+  return d;
+}
+
+TEST(MortarGap, FlatOffsetGivesTheOffsetTimesTheMortarWeights) {
+  const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
+  const auto d = configuration(s, m, 0.07, 0);
+  double gap[PS + 1], w[PS + 1];
+  evaluate<double>(s, m, d.data(), 0.1, 0.9, gap, w);
+  for (int a = 0; a <= PS; ++a) {
+    EXPECT_GT(w[a], 0.0);
+    EXPECT_NEAR(gap[a], 0.07 * w[a], 1e-15);
+  }
+}
+
+TEST(MortarGap, AutomaticDerivativesEqualFiniteDifferences) {
+  using Fad = Sacado::Fad::SFad<double, nd>;
+  const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto d = configuration(s, m, 0.03, seed);
+    std::vector<Fad> df(nd);
+    for (int k = 0; k < nd; ++k) df[k] = Fad(nd, k, d[k]);
+    Fad gap[PS + 1], w[PS + 1];
+    evaluate<Fad>(s, m, df.data(), 0.15, 0.85, gap, w);
+    const double h = 1e-6;
+    for (int k = 0; k < nd; ++k) {
+      auto dp = d, dm = d;
+      dp[k] += h;
+      dm[k] -= h;
+      double gp[PS + 1], gm[PS + 1], wp[PS + 1], wm[PS + 1];
+      evaluate<double>(s, m, dp.data(), 0.15, 0.85, gp, wp);
+      evaluate<double>(s, m, dm.data(), 0.15, 0.85, gm, wm);
+      for (int a = 0; a <= PS; ++a) {
+        EXPECT_NEAR(gap[a].dx(k), (gp[a] - gm[a]) / (2 * h), 1e-8)
+            << "seed " << seed << " dof " << k;
+        EXPECT_NEAR(w[a].dx(k), (wp[a] - wm[a]) / (2 * h), 1e-8);
+      }
+    }
+  }
+}
+
+TEST(MortarGap, SecondDerivativesEqualFiniteDifferencesOfTheFirst) {
+  // Nested AD: the Hessian of the weighted gap (the geometric contact stiffness).
+  constexpr int n = nd;
+  using Inner = Sacado::Fad::SFad<double, n>;
+  using Outer = Sacado::Fad::SFad<Inner, n>;
+  const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
+  const auto d = configuration(s, m, 0.03, 7);
+  auto first = [&](const std::vector<double>& x, int a) {
+    using Fad = Sacado::Fad::SFad<double, n>;
+    std::vector<Fad> f(n);
+    for (int k = 0; k < n; ++k) f[k] = Fad(n, k, x[k]);
+    Fad gap[PS + 1], w[PS + 1];
+    evaluate<Fad>(s, m, f.data(), 0.2, 0.7, gap, w);
+    return gap[a];
+  };
+  std::vector<Outer> x(n);
+  for (int k = 0; k < n; ++k) x[k] = Outer(n, k, Inner(n, k, d[k]));
+  Outer gap[PS + 1], w[PS + 1];
+  evaluate<Outer>(s, m, x.data(), 0.2, 0.7, gap, w);
+  const double h = 1e-6;
+  for (int j : {0, 3, 7, 12}) {
+    auto dp = d, dm = d;
+    dp[j] += h;
+    dm[j] -= h;
+    const auto gp = first(dp, 1), gm = first(dm, 1);
+    for (int k = 0; k < n; ++k)
+      EXPECT_NEAR(gap[1].dx(k).dx(j), (gp.dx(k) - gm.dx(k)) / (2 * h), 1e-6) << k << "," << j;
+  }
+}
+
+}  // namespace
