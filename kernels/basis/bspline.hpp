@@ -6,6 +6,27 @@
 
 namespace slipscale::basis {
 
+/// \brief Piegl & Tiller's triangular table on one span: basis values of degree 0..P in the
+/// upper triangle (ndu[r][j]), knot differences in the lower one (A2.2). `knots` as in BSpline.
+template <int P, class T>
+KOKKOS_INLINE_FUNCTION void bspline_table(const double* knots, const T& x, T (*ndu)[P + 1]) {
+  T left[P + 1];
+  T right[P + 1];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= P; ++j) {
+    left[j] = x - knots[P - j];
+    right[j] = knots[P - 1 + j] - x;
+    T saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];  // knot differences (lower triangle)
+      const T temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;  // basis values (upper triangle)
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+}
+
 /// \brief B-spline basis functions of degree P and their first derivatives on one knot span.
 ///
 /// The span is [t_s, t_{s+1}]; `knots` holds the 2P knots t_{s-P+1} .. t_{s+P}, so the span is
@@ -22,21 +43,7 @@ struct BSpline {
   /// \brief Values N[0..P] and derivatives dN[0..P] (with respect to x) at x in the span.
   KOKKOS_INLINE_FUNCTION static void eval(const double* knots, double x, double* N, double* dN) {
     double ndu[P + 1][P + 1];
-    double left[P + 1];
-    double right[P + 1];
-    ndu[0][0] = 1.0;
-    for (int j = 1; j <= P; ++j) {
-      left[j] = x - knots[P - j];
-      right[j] = knots[P - 1 + j] - x;
-      double saved = 0.0;
-      for (int r = 0; r < j; ++r) {
-        ndu[j][r] = right[r + 1] + left[j - r];  // knot differences (lower triangle)
-        const double temp = ndu[r][j - 1] / ndu[j][r];
-        ndu[r][j] = saved + right[r + 1] * temp;  // basis values (upper triangle)
-        saved = left[j - r] * temp;
-      }
-      ndu[j][j] = saved;
-    }
+    bspline_table<P, double>(knots, x, ndu);
     for (int r = 0; r <= P; ++r) {
       N[r] = ndu[r][P];
       double d = 0.0;
@@ -54,21 +61,7 @@ template <int P, class T = double>
 KOKKOS_INLINE_FUNCTION void bspline_second_derivatives(const double* knots, const T& x, T* N, T* dN,
                                                        T* d2N) {
   T ndu[P + 1][P + 1];
-  T left[P + 1];
-  T right[P + 1];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= P; ++j) {
-    left[j] = x - knots[P - j];
-    right[j] = knots[P - 1 + j] - x;
-    T saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const T temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
+  bspline_table<P, T>(knots, x, ndu);
   constexpr int n = P < 2 ? P : 2;
   for (int r = 0; r <= P; ++r) {
     N[r] = ndu[r][P];

@@ -28,8 +28,52 @@ struct Key {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+std::vector<Key> base_schema();
+
+/// The material keys of one body (DESIGN.md §1.4; master defaults derive from the slave's).
+void add_body_material_keys(std::vector<Key>& keys, const std::string& body) {
+  const std::string b = "material." + body;
+  const bool slave = body == "slave";
+  keys.push_back({b, Type::map, "", -inf, inf, false, {}, body + " material"});
+  auto real = [&](const char* name, const char* def, double lo, double hi, bool lo_open,
+                  const std::string& help) {
+    keys.push_back({b + "." + name, Type::real, def, lo, hi, lo_open, {}, help});
+  };
+  real("mu_oe", slave ? "5.0" : "", 0, inf, true,
+       slave ? "μ_oe (MPa)" : "μ_oe (MPa), default slave μ_oe / 8");
+  real("kappa_oe", "", 0, inf, true, "κ_oe (MPa), default 12 μ_oe");
+  real("mu_ov", "", 0, inf, false, "μ_ov (MPa), default 5 μ_oe; 0 makes the body elastic");
+  real("kappa_ov", "", 0, inf, false, "κ_ov (MPa), default 12 μ_ov");
+  real("eta", "", 0, inf, true, "η(θ₀) (MPa·µs), default 10⁻² T₀ μ_ov");
+  real("alpha", "1.0e-5", 0, 1.0e-2, false, "linear thermal expansion α_ox (1/K)");
+  real("f_a", "1.0", -inf, inf, false, "a of g(θ) = b (θ/θ₀)^a (A.2)");
+  real("f_b", "0.0", -inf, inf, false, "b of g(θ) = b (θ/θ₀)^a (A.2)");
+  real("theta_g_C", "-50.0", -273.15, inf, true, "glass transition θ_g (°C)");
+  real("temperature_C", "", -273.15, inf, true, "θ̄ (°C), default θ₀");
+  keys.push_back({b + ".damage",
+                  Type::boolean,
+                  "false",
+                  -inf,
+                  inf,
+                  false,
+                  {},
+                  "Simo damage on both branches"});
+  real("damage_g_inf", "0.2", 0, 1, false, "G∞");
+  real("damage_alpha", "0.1", 0, inf, true, "α (√MPa)");
+}
+
 const std::vector<Key>& schema() {
-  static const std::vector<Key> keys = {
+  static const std::vector<Key> keys = [] {
+    std::vector<Key> k = base_schema();
+    add_body_material_keys(k, "slave");
+    add_body_material_keys(k, "master");
+    return k;
+  }();
+  return keys;
+}
+
+std::vector<Key> base_schema() {
+  return {
       {"name", Type::string, "", -inf, inf, false, {}, "scene name (default: file stem)"},
       {"problem",
        Type::string,
@@ -109,160 +153,6 @@ const std::vector<Key>& schema() {
        true,
        {},
        "reference temperature θ₀ (°C)"},
-      {"material.slave", Type::map, "", -inf, inf, false, {}, "slave material"},
-      {"material.slave.mu_oe", Type::real, "5.0", 0, inf, true, {}, "μ_oe (MPa)"},
-      {"material.slave.kappa_oe", Type::real, "", 0, inf, true, {}, "κ_oe (MPa), default 12 μ_oe"},
-      {"material.slave.mu_ov",
-       Type::real,
-       "",
-       0,
-       inf,
-       false,
-       {},
-       "μ_ov (MPa), default 5 μ_oe; 0 makes the body elastic"},
-      {"material.slave.kappa_ov", Type::real, "", 0, inf, false, {}, "κ_ov (MPa), default 12 μ_ov"},
-      {"material.slave.eta",
-       Type::real,
-       "",
-       0,
-       inf,
-       true,
-       {},
-       "η(θ₀) (MPa·µs), default 10⁻² T₀ μ_ov"},
-      {"material.slave.alpha",
-       Type::real,
-       "1.0e-5",
-       0,
-       1.0e-2,
-       false,
-       {},
-       "linear thermal expansion α_ox (1/K)"},
-      {"material.slave.f_a",
-       Type::real,
-       "1.0",
-       -inf,
-       inf,
-       false,
-       {},
-       "a of g(θ) = b (θ/θ₀)^a (A.2)"},
-      {"material.slave.f_b",
-       Type::real,
-       "0.0",
-       -inf,
-       inf,
-       false,
-       {},
-       "b of g(θ) = b (θ/θ₀)^a (A.2)"},
-      {"material.slave.theta_g_C",
-       Type::real,
-       "-50.0",
-       -273.15,
-       inf,
-       true,
-       {},
-       "glass transition θ_g (°C)"},
-      {"material.slave.temperature_C",
-       Type::real,
-       "",
-       -273.15,
-       inf,
-       true,
-       {},
-       "θ̄ (°C), default θ₀"},
-      {"material.slave.damage",
-       Type::boolean,
-       "false",
-       -inf,
-       inf,
-       false,
-       {},
-       "Simo damage on both branches"},
-      {"material.slave.damage_g_inf", Type::real, "0.2", 0, 1, false, {}, "G∞"},
-      {"material.slave.damage_alpha", Type::real, "0.1", 0, inf, true, {}, "α (√MPa)"},
-      {"material.master", Type::map, "", -inf, inf, false, {}, "master material"},
-      {"material.master.mu_oe",
-       Type::real,
-       "",
-       0,
-       inf,
-       true,
-       {},
-       "μ_oe (MPa), default slave μ_oe / 8"},
-      {"material.master.kappa_oe", Type::real, "", 0, inf, true, {}, "κ_oe (MPa), default 12 μ_oe"},
-      {"material.master.mu_ov",
-       Type::real,
-       "",
-       0,
-       inf,
-       false,
-       {},
-       "μ_ov (MPa), default 5 μ_oe; 0 makes the body elastic"},
-      {"material.master.kappa_ov",
-       Type::real,
-       "",
-       0,
-       inf,
-       false,
-       {},
-       "κ_ov (MPa), default 12 μ_ov"},
-      {"material.master.eta",
-       Type::real,
-       "",
-       0,
-       inf,
-       true,
-       {},
-       "η(θ₀) (MPa·µs), default 10⁻² T₀ μ_ov"},
-      {"material.master.alpha",
-       Type::real,
-       "1.0e-5",
-       0,
-       1.0e-2,
-       false,
-       {},
-       "linear thermal expansion α_ox (1/K)"},
-      {"material.master.f_a",
-       Type::real,
-       "1.0",
-       -inf,
-       inf,
-       false,
-       {},
-       "a of g(θ) = b (θ/θ₀)^a (A.2)"},
-      {"material.master.f_b",
-       Type::real,
-       "0.0",
-       -inf,
-       inf,
-       false,
-       {},
-       "b of g(θ) = b (θ/θ₀)^a (A.2)"},
-      {"material.master.theta_g_C",
-       Type::real,
-       "-50.0",
-       -273.15,
-       inf,
-       true,
-       {},
-       "glass transition θ_g (°C)"},
-      {"material.master.temperature_C",
-       Type::real,
-       "",
-       -273.15,
-       inf,
-       true,
-       {},
-       "θ̄ (°C), default θ₀"},
-      {"material.master.damage",
-       Type::boolean,
-       "false",
-       -inf,
-       inf,
-       false,
-       {},
-       "Simo damage on both branches"},
-      {"material.master.damage_g_inf", Type::real, "0.2", 0, 1, false, {}, "G∞"},
-      {"material.master.damage_alpha", Type::real, "0.1", 0, inf, true, {}, "α (√MPa)"},
       {"loading", Type::map, "", -inf, inf, false, {}, "macroscopic loading"},
       {"loading.pressure", Type::real, "1.0", 0, inf, false, {}, "t̄_N (MPa)"},
       {"loading.velocity",
@@ -305,7 +195,6 @@ const std::vector<Key>& schema() {
        {},
        "step halvings after a Newton failure before the run stops"},
   };
-  return keys;
 }
 
 const Key* find_key(const std::string& path) {
