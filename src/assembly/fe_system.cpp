@@ -9,7 +9,8 @@
 
 namespace slipscale::assembly {
 
-FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int ppd)
+FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int ppd,
+                   const std::vector<std::vector<GO>>& coupled_dofs)
     : disc_(d), comm_(comm) {
   using Teuchos::rcp;
   const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
@@ -28,8 +29,14 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
     const size_t w = 2 * (2 * q.degree + 1);
     max_row = std::max(max_row, w * w);
   }
-  graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row));
+  size_t extra = 0;
+  for (const auto& block : coupled_dofs) extra += block.size();
+  graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row + extra));
   graph_->beginAssembly();
+  for (const auto& block : coupled_dofs)
+    for (GO r : block)
+      if (owned_map_->isNodeGlobalElement(r))
+        graph_->insertGlobalIndices(r, block.size(), block.data());
   for (const auto& q : quad_) {
     auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
     std::vector<GO> dofs(2 * q.num_basis);
@@ -94,6 +101,32 @@ void FESystem::commit(const Vector& u) {
   to_overlap(u, *u_committed_overlap_);
   for (size_t b = 0; b < quad_.size(); ++b)
     if (trial_[b].extent(0) > 0) Kokkos::deep_copy(committed_[b], trial_[b]);
+}
+
+void FESystem::add_block(const std::vector<GO>& dofs, const std::vector<double>& R,
+                         const std::vector<double>& K, Vector& Rv, bool with_matrix) {
+  const size_t n = dofs.size();
+  std::vector<LO> cols(n);
+  if (with_matrix) {
+    auto colmap = matrix_->getColMap();
+    for (size_t b = 0; b < n; ++b) cols[b] = colmap->getLocalElement(dofs[b]);
+    matrix_->beginModify();
+  }
+  {
+    // The owned matrix is fill complete: sum into its local values (host).
+    auto local =
+        with_matrix ? matrix_->getLocalMatrixHost() : typename CrsMatrix::local_matrix_host_type();
+    for (size_t a = 0; a < n; ++a) {
+      const LO l = owned_map_->getLocalElement(dofs[a]);
+      if (l == Teuchos::OrdinalTraits<LO>::invalid()) continue;
+      Rv.sumIntoLocalValue(l, R[a]);
+      if (!with_matrix) continue;
+      const LO added = local.sumIntoValues(l, cols.data(), static_cast<LO>(n), &K[a * n]);
+      TEUCHOS_TEST_FOR_EXCEPTION(added != static_cast<LO>(n), std::logic_error,
+                                 "FESystem::add_block: entries missing from the graph");
+    }
+  }
+  if (with_matrix) matrix_->endModify();
 }
 
 void FESystem::to_overlap(const Vector& owned, Vector& overlap) const {

@@ -15,7 +15,10 @@ namespace slipscale::assembly {
 /// \brief Distributed linear-algebra objects of the mechanical problem.
 class FESystem {
  public:
-  FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int points_per_direction = 0);
+  /// \param coupled_dofs extra blocks of global dofs that couple all-to-all in the graph (the
+  /// contact faces: with large sliding any slave dof may meet any master dof)
+  FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int points_per_direction = 0,
+           const std::vector<std::vector<GO>>& coupled_dofs = {});
 
   const Discretization& discretization() const { return disc_; }
   Teuchos::RCP<const Comm> comm() const { return comm_; }
@@ -38,6 +41,11 @@ class FESystem {
   /// \brief Committed history of body b's points, (l, q, k) with k < law.state_size(): only
   /// what the body models; empty when it keeps none.
   Kokkos::View<double***> committed_state(int b) const { return committed_[b]; }
+
+  /// \brief Add a dense block K(rows, cols) and R(rows) (global dofs) into the owned matrix and
+  /// residual, for the rows this rank owns (call after assemble_mechanics; replicated input).
+  void add_block(const std::vector<GO>& dofs, const std::vector<double>& R,
+                 const std::vector<double>& K, Vector& Rv, bool with_matrix);
 
   /// \brief Owned-to-overlap import of a vector (e.g. for evaluation at quadrature points).
   void to_overlap(const Vector& owned, Vector& overlap) const;

@@ -47,6 +47,7 @@ void MechanicsProblem::eliminate_rows(Vector& R) const {
 
 bool MechanicsProblem::residual(const Vector& u, Vector& R) {
   sys_.assemble_mechanics(materials_, dt_, u, R, false);
+  if (extra_terms_) extra_terms_(u, R, false);
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
   return std::isfinite(R.norm2());
@@ -87,6 +88,7 @@ void MechanicsProblem::eliminate_in_matrix() {
 
 bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<CrsMatrix>& K) {
   sys_.assemble_mechanics(materials_, dt_, u, R, true);
+  if (extra_terms_) extra_terms_(u, R, true);
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
   eliminate_in_matrix();

@@ -3,6 +3,7 @@
 /// \brief Quasi-static finite-strain mechanics of all bodies: internal forces, dead loads and
 /// prescribed displacements, as a NonlinearProblem for Newton.
 
+#include <functional>
 #include <vector>
 
 #include "assembly/fe_system.hpp"
@@ -25,6 +26,11 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   /// \brief Length of the time step that the next residual evaluations integrate over.
   void set_time_step(double dt) { dt_ = dt; }
   double time_step() const { return dt_; }
+  /// \brief Terms added to the residual (and tangent) after the bulk assembly and before the
+  /// prescribed dofs are eliminated, e.g. contact: f(u, R, with_matrix).
+  void set_extra_terms(std::function<void(const Vector&, Vector&, bool)> f) {
+    extra_terms_ = std::move(f);
+  }
   /// \brief Accept the converged step (material state and displacement).
   void commit(const Vector& u) { sys_.commit(u); }
 
@@ -56,6 +62,7 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   assembly::FESystem& sys_;
   std::vector<assembly::BodyMaterial> materials_;
   double dt_ = 1.0;
+  std::function<void(const Vector&, Vector&, bool)> extra_terms_;
   Teuchos::RCP<Vector> mask_, values_, f_ext_;
   Teuchos::RCP<const Import> col_importer_;
   Teuchos::RCP<Vector> col_mask_;

@@ -1,0 +1,109 @@
+// Contact patch test: two flat bodies with non-matching meshes and different degrees under a
+// uniform pressure: the augmented Lagrangian drives the contact pressure at every slave control
+// point to t̄_N and the penetration to zero (np 1 and 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "contact/normal_contact.hpp"
+#include "geometry/sample.hpp"
+#include "problems/mechanics_problem.hpp"
+
+namespace {
+
+using namespace slipscale;
+
+struct FlatStack {
+  geometry::Sample sample;
+  std::unique_ptr<assembly::Discretization> disc;
+  std::unique_ptr<assembly::FESystem> sys;
+  std::unique_ptr<problems::MechanicsProblem> prob;
+  std::unique_ptr<contact::NormalContact> contact;
+};
+
+// Two flat bodies, non-matching meshes and degrees; slave outer face u_x = 0 and pressure t̄_N,
+// master clamped; the slave is held vertically by contact alone.
+FlatStack flat_stack(double tN, double penalty) {
+  auto comm = Tpetra::getDefaultComm();
+  FlatStack f;
+  geometry::SampleSpec spec;
+  spec.roughness.type = "flat";
+  spec.slave = {3, 7, 3};
+  spec.master = {2, 10, 4};
+  f.sample = geometry::build_sample(spec);
+  f.disc.reset(new assembly::Discretization({&f.sample.bodies[0], &f.sample.bodies[1]},
+                                            comm->getSize(), comm->getRank()));
+  f.sys.reset(
+      new assembly::FESystem(*f.disc, comm, 0, {contact::NormalContact::face_dofs(*f.disc)}));
+  std::vector<assembly::BodyMaterial> mats(2);
+  for (auto& m : mats) m.law.mu_v = 0.0;
+  mats[1].law.mu_e = 0.625;
+  mats[1].law.kappa_e = 7.5;
+  f.prob.reset(new problems::MechanicsProblem(*f.sys, mats));
+  auto zero = [](double, double) { return 0.0; };
+  f.prob->prescribe_face(0, problems::Face::top, 0, zero);
+  f.prob->prescribe_face(1, problems::Face::bottom, 0, zero);
+  f.prob->prescribe_face(1, problems::Face::bottom, 1, zero);
+  f.prob->set_external_force(*f.prob->face_traction(0, problems::Face::top, 0.0, -tN));
+  f.contact.reset(new contact::NormalContact(*f.disc, f.sys->owned_map(), penalty));
+  auto* c = f.contact.get();
+  auto* sys = f.sys.get();
+  f.prob->set_extra_terms(
+      [c, sys](const Vector& u, Vector& R, bool with_matrix) { c->add(u, *sys, R, with_matrix); });
+  return f;
+}
+
+TEST(ContactPatch, PenaltyPenetrationIsInverselyProportionalToThePenalty) {
+  const double tN = 1.0;
+  for (double eps : {1e1, 1e2, 1e3, 1e4}) {
+    auto f = flat_stack(tN, eps);
+    Vector u(f.sys->owned_map());
+    Teuchos::ParameterList lp;
+    solvers::LinearSolver ls(lp);
+    solvers::NewtonOptions opt;
+    opt.relative_tolerance = 1e-13;
+    f.prob->apply_dirichlet(u);
+    const auto nr = solvers::newton_solve(*f.prob, ls, u, opt);
+    ASSERT_TRUE(nr.converged) << nr.message;
+    for (size_t A = 0; A < f.contact->pressure().size(); ++A) {
+      EXPECT_NEAR(-f.contact->normalized_gap()[A] * eps, tN, 1e-8);  // penetration = t̄_N/ε
+      EXPECT_NEAR(f.contact->pressure()[A], tN, 1e-8);
+    }
+  }
+}
+
+TEST(ContactPatch, UniformPressureIsTransmittedExactly) {
+  auto comm = Tpetra::getDefaultComm();
+  const double tN = 1.0;
+  auto f = flat_stack(tN, 1e3);
+  auto& sys = *f.sys;
+  auto& prob = *f.prob;
+  auto& contact = *f.contact;
+  Vector u(sys.owned_map());
+  Teuchos::ParameterList lp;
+  solvers::LinearSolver ls(lp);
+  solvers::NewtonOptions opt;
+  opt.relative_tolerance = 1e-13;
+  double change = 1.0;
+  int uzawa = 0;
+  for (; uzawa < 30 && change > 1e-12; ++uzawa) {
+    prob.apply_dirichlet(u);
+    const auto nr = solvers::newton_solve(prob, ls, u, opt);
+    ASSERT_TRUE(nr.converged) << nr.message;
+    change = contact.update_multipliers();
+  }
+  EXPECT_LT(uzawa, 30);
+  double max_dev = 0.0, max_pen = 0.0;
+  for (size_t A = 0; A < contact.pressure().size(); ++A) {
+    max_dev = std::max(max_dev, std::abs(contact.pressure()[A] - tN));
+    max_pen = std::max(max_pen, std::abs(contact.normalized_gap()[A]));
+  }
+  if (comm->getRank() == 0)
+    std::printf("Uzawa iterations %d, max |p - tN| %.3e, max |gap| %.3e\n", uzawa, max_dev,
+                max_pen);
+  EXPECT_LT(max_dev, 1e-8 * tN);
+  EXPECT_LT(max_pen, 1e-10);
+}
+
+}  // namespace
