@@ -37,6 +37,7 @@ class NormalContact {
   Teuchos::RCP<const Map> face_map_;
   Teuchos::RCP<const Import> import_;
   std::vector<double> lambda_, weight0_, pressure_, gap_;
+  std::vector<bool> active_;
 };
 
 }  // namespace slipscale::contact
