@@ -71,8 +71,8 @@ BENCHMARK(BM_Assembly)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_MaterialPoint(benchmark::State& state) {
-  const int n = 4096;
+/// n random in-plane right Cauchy–Green states near the identity (same on every run).
+Kokkos::View<double* [3]> random_strains(int n) {
   Kokkos::View<double* [3]> c("c", n);
   auto ch = Kokkos::create_mirror_view(c);
   std::mt19937 gen(1);
@@ -83,6 +83,12 @@ void BM_MaterialPoint(benchmark::State& state) {
     ch(i, 2) = 0.5 * d(gen);
   }
   Kokkos::deep_copy(c, ch);
+  return c;
+}
+
+void BM_MaterialPoint(benchmark::State& state) {
+  const int n = 4096;
+  const auto c = random_strains(n);
   material::ElasticOgden m;
   for (auto _ : state) {
     double sum = 0.0;
@@ -107,17 +113,8 @@ BENCHMARK(BM_MaterialPoint)->Unit(benchmark::kMicrosecond)->UseRealTime();
 void BM_ViscoelasticPoint(benchmark::State& state) {
   using State = material::ThermoViscoelastic::State;
   const int n = 4096;
-  Kokkos::View<double* [3]> c("c", n);
+  const auto c = random_strains(n);
   Kokkos::View<State*> old("old", n), next("next", n);
-  auto ch = Kokkos::create_mirror_view(c);
-  std::mt19937 gen(1);
-  std::uniform_real_distribution<double> d(-0.1, 0.1);
-  for (int i = 0; i < n; ++i) {
-    ch(i, 0) = 1.0 + d(gen);
-    ch(i, 1) = 1.0 + d(gen);
-    ch(i, 2) = 0.5 * d(gen);
-  }
-  Kokkos::deep_copy(c, ch);
   material::ThermoViscoelastic m;
   m.damage = state.range(0) == 1;
   if (state.range(0) == 2) m.mu_v = 0.0;
