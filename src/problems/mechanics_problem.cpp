@@ -18,6 +18,7 @@ MechanicsProblem::MechanicsProblem(assembly::FESystem& system,
 }
 
 void MechanicsProblem::clear_dirichlet() {
+  keep_dirty_ = true;
   mask_->putScalar(0.0);
   values_->putScalar(0.0);
 }
@@ -25,6 +26,7 @@ void MechanicsProblem::clear_dirichlet() {
 void MechanicsProblem::prescribe(GO dof, double value) {
   const LO l = sys_.owned_map()->getLocalElement(dof);
   if (l == Teuchos::OrdinalTraits<LO>::invalid()) return;
+  keep_dirty_ = true;
   mask_->replaceLocalValue(l, 1.0);
   values_->replaceLocalValue(l, value);
 }
@@ -39,10 +41,13 @@ void MechanicsProblem::apply_dirichlet(Vector& u) const {
 
 void MechanicsProblem::eliminate_rows(Vector& R) const {
   // R ← (1 − mask) ∘ R
-  Vector keep(R.getMap());
-  keep.putScalar(1.0);
-  keep.update(-1.0, *mask_, 1.0);
-  R.elementWiseMultiply(1.0, keep, R, 0.0);
+  if (keep_dirty_) {
+    keep_ = rcp(new Vector(R.getMap()));
+    keep_->putScalar(1.0);
+    keep_->update(-1.0, *mask_, 1.0);
+    keep_dirty_ = false;
+  }
+  R.elementWiseMultiply(1.0, *keep_, R, 0.0);
 }
 
 bool MechanicsProblem::residual(const Vector& u, Vector& R) {

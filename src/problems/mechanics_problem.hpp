@@ -64,6 +64,8 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   double dt_ = 1.0;
   std::function<void(const Vector&, Vector&, bool)> extra_terms_;
   Teuchos::RCP<Vector> mask_, values_, f_ext_;
+  mutable Teuchos::RCP<Vector> keep_;  // 1 − mask, rebuilt when the prescribed set changes
+  mutable bool keep_dirty_ = true;
   Teuchos::RCP<const Import> col_importer_;
   Teuchos::RCP<Vector> col_mask_;
 };
