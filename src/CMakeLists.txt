@@ -20,7 +20,7 @@ add_library(slipscale
   contact/surface_curve.cpp
   contact/mortar_segments.cpp
   contact/weighted_gap.cpp
-  contact/normal_contact.cpp
+  contact/mortar_contact.cpp
 )
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)

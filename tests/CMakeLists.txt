@@ -31,3 +31,4 @@ slipscale_add_test(NAME test_state SOURCES assembly/test_state.cpp NP 1 2 LABELS
 slipscale_add_test(NAME test_contact_geometry SOURCES contact/test_contact_geometry.cpp LABELS unit)
 slipscale_add_test(NAME test_mortar_gap SOURCES contact/test_mortar_gap.cpp LABELS unit)
 slipscale_add_test(NAME test_contact_patch SOURCES contact/test_contact_patch.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_contact_tangent SOURCES contact/test_contact_tangent.cpp LABELS unit)

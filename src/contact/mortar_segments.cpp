@@ -6,11 +6,10 @@
 
 namespace slipscale::contact {
 
-std::vector<MortarSegment> mortar_segments(const SurfaceCurve& slave, const SurfaceCurve& master) {
+std::vector<double> master_knot_crossings(const SurfaceCurve& slave, const SurfaceCurve& master) {
   const double L = slave.length();
   const double hs = L / slave.num_spans(), hm = master.length() / master.num_spans();
   std::vector<double> cuts;
-  for (int k = 0; k <= slave.num_spans(); ++k) cuts.push_back(slave.knot(k));
   // The master knots that can face the slave period: x range of the slave with a margin.
   double xmin = 1e300, xmax = -1e300;
   for (int k = 0; k <= 4 * slave.num_spans(); ++k) {
@@ -20,11 +19,27 @@ std::vector<MortarSegment> mortar_segments(const SurfaceCurve& slave, const Surf
   const long k0 = static_cast<long>(std::floor((xmin - 2 * hm) / hm)) - master.degree();
   const long k1 = static_cast<long>(std::ceil((xmax + 2 * hm) / hm)) + master.degree();
   for (long k = k0; k <= k1; ++k) {
+    // Consistent with the integrand's closest-point gap: a slave point's closest master point
+    // is the knot where the slave crosses the master's normal line there (not at the slave's
+    // closest point to the knot), so the integrand is smooth within a segment.
     const auto m = master.eval(master.knot(k));
-    const auto pr = slave.project(m.x, m.y);
+    const auto near = slave.project(m.x, m.y);
+    if (!near.converged) continue;
+    const auto pr = slave.cross_normal_line(m.x, m.y, m.tx, m.ty, near.xi);
     if (!pr.converged) continue;
     if (pr.xi > 0.0 && pr.xi < L) cuts.push_back(pr.xi);
   }
+  return cuts;
+}
+
+std::vector<MortarSegment> mortar_segments(const SurfaceCurve& slave, const SurfaceCurve& master,
+                                           const std::vector<double>& extra_cuts) {
+  const double L = slave.length();
+  const double hs = L / slave.num_spans(), hm = master.length() / master.num_spans();
+  std::vector<double> cuts = master_knot_crossings(slave, master);
+  for (int k = 0; k <= slave.num_spans(); ++k) cuts.push_back(slave.knot(k));
+  for (double c : extra_cuts)
+    if (c > 0.0 && c < L) cuts.push_back(c);
   std::sort(cuts.begin(), cuts.end());
   std::vector<double> unique;
   for (double c : cuts)
@@ -37,10 +52,11 @@ std::vector<MortarSegment> mortar_segments(const SurfaceCurve& slave, const Surf
     s.slave_span =
         std::min(slave.num_spans() - 1, static_cast<int>(std::floor(0.5 * (s.eta0 + s.eta1) / hs)));
     const auto mid = slave.eval(0.5 * (s.eta0 + s.eta1));
-    const auto pr = master.project(mid.x, mid.y);
+    const auto pr = master.project(mid.x, mid.y);  // sampled: the global closest point
     if (!pr.converged)
       throw std::runtime_error("mortar_segments: projection onto the master did not converge");
     s.master_span = static_cast<long>(std::floor(pr.xi / hm));
+    s.xi_mid = pr.xi;
     segs.push_back(s);
   }
   return segs;

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "basis/bspline.hpp"
+#include "basis/degree_dispatch.hpp"
+
 namespace slipscale::contact {
 
 SurfaceCurve::SurfaceCurve(const geometry::Patch& patch, Side side, const std::vector<double>& ux,
@@ -39,22 +42,92 @@ int SurfaceCurve::basis(double xi, int* index, double* N) const {
 }
 
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
-  const double L = length(), h = kv_.span_width();
-  // Sample one period around px (x(ξ) is ξ plus a bounded periodic displacement).
+  const double L = length();
+  // Sample one period around px (x(ξ) is ξ plus a bounded periodic displacement), refine the
+  // best sample by golden-section search on the squared distance (robust where Newton is not:
+  // far points near a center of curvature), then polish by Newton.
   const int ns = 8 * num_spans();
+  const double ds = L / ns;
+  auto d2 = [&](double t) {
+    const Point c = eval(t);
+    return (c.x - px) * (c.x - px) + (c.y - py) * (c.y - py);
+  };
   double best = 1e300, xi = px;
   for (int s = 0; s <= ns; ++s) {
-    const double t = px - 0.5 * L + s * (L / ns);
-    const Point c = eval(t);
-    const double d2 = (c.x - px) * (c.x - px) + (c.y - py) * (c.y - py);
-    if (d2 < best) best = d2, xi = t;
+    const double t = px - 0.5 * L + s * ds;
+    const double d = d2(t);
+    if (d < best) best = d, xi = t;
   }
-  Projection out{xi, 0.0, {0.0, 1.0}, false};
-  for (int it = 0; it < 50; ++it) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = xi - ds, b = xi + ds;
+  double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = d2(x1), f2 = d2(x2);
+  while (b - a > 1e-10 * std::max(1.0, std::abs(xi))) {
+    if (f1 < f2)
+      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = d2(x1);
+    else
+      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = d2(x2);
+  }
+  xi = 0.5 * (a + b);
+  Projection p = newton(px, py, xi);
+  if (!p.converged) {  // a degenerate minimum: the bracketed one is as good as it gets
+    p = newton(px, py, xi);
+    p.xi = xi;
     const Point c = eval(xi);
-    const double rx = c.x - px, ry = c.y - py;
-    const double tt = c.tx * c.tx + c.ty * c.ty;
-    double step = (rx * c.tx + ry * c.ty) / tt;
+    const double tn = std::sqrt(c.tx * c.tx + c.ty * c.ty);
+    p.normal = {-c.ty / tn, c.tx / tn};
+    p.distance = (px - c.x) * p.normal[0] + (py - c.y) * p.normal[1];
+    p.converged = true;
+  }
+  return p;
+}
+
+SurfaceCurve::Projection SurfaceCurve::project(double px, double py, double xi0) const {
+  const Projection p = newton(px, py, xi0);
+  return p.converged ? p : project(px, py);
+}
+
+SurfaceCurve::Projection SurfaceCurve::cross_normal_line(double px, double py, double dx, double dy,
+                                                         double xi) const {
+  const double h = kv_.span_width();
+  Projection out{xi, 0.0, {0.0, 1.0}, false};
+  for (int it = 0; it < 60; ++it) {
+    const Point c = eval(xi);
+    const double f = (c.x - px) * dx + (c.y - py) * dy, df = c.tx * dx + c.ty * dy;
+    if (df == 0.0) return out;
+    double step = std::max(-h, std::min(h, f / df));
+    xi -= step;
+    if (std::abs(step) < 1e-14 * std::max(1.0, std::abs(xi))) {
+      out.converged = true;
+      break;
+    }
+  }
+  out.xi = xi;
+  return out;
+}
+
+SurfaceCurve::Projection SurfaceCurve::newton(double px, double py, double xi) const {
+  const double h = kv_.span_width();
+  Projection out{xi, 0.0, {0.0, 1.0}, false};
+  for (int it = 0; it < 60; ++it) {
+    // Newton on f(ξ) = (c − p)·c′ with f′ = c′·c′ + (c − p)·c″ (Gauss–Newton where f′ ≤ 0).
+    double N[5], dN[5], d2N[5];
+    const int e = kv_.find_span(xi);
+    const double xl = xi - kv_.extent() * std::floor(xi / kv_.extent());
+    basis::with_degree(kv_.degree(), [&](auto p) {
+      basis::bspline_second_derivatives<decltype(p)::value, double>(kv_.span_knots(e), xl, N, dN,
+                                                                    d2N);
+    });
+    double c[2] = {xi, 0.0}, dc[2] = {1.0, 0.0}, d2c[2] = {0.0, 0.0};
+    for (int a = 0; a <= kv_.degree(); ++a) {
+      const int i = kv_.wrap(kv_.first_basis(e) + a);
+      c[0] += N[a] * cx_[i], dc[0] += dN[a] * cx_[i], d2c[0] += d2N[a] * cx_[i];
+      c[1] += N[a] * cy_[i], dc[1] += dN[a] * cy_[i], d2c[1] += d2N[a] * cy_[i];
+    }
+    const double rx = c[0] - px, ry = c[1] - py;
+    const double tt = dc[0] * dc[0] + dc[1] * dc[1];
+    const double f = rx * dc[0] + ry * dc[1];
+    const double df = tt + rx * d2c[0] + ry * d2c[1];
+    double step = f / (df > 0.1 * tt ? df : tt);
     step = std::max(-h, std::min(h, step));  // stay near the sampled basin
     xi -= step;
     if (std::abs(step) < 1e-14 * std::max(1.0, std::abs(xi))) {

@@ -46,8 +46,15 @@ class SurfaceCurve {
     bool converged;
   };
   Projection project(double px, double py) const;
+  /// \brief The same by Newton from the parameter guess ξ₀ (no sampling); falls back to the
+  /// sampled search when that does not converge.
+  Projection project(double px, double py, double xi0) const;
+  /// \brief Parameter ξ near ξ₀ where the curve crosses the line through p normal to the
+  /// direction d: (x(ξ) − p)·d = 0 (Newton); converged false if it does not.
+  Projection cross_normal_line(double px, double py, double dx, double dy, double xi0) const;
 
  private:
+  Projection newton(double px, double py, double xi) const;
   geometry::KnotVector kv_;
   std::vector<double> cx_, cy_;  // u_x,i and Y_i + u_y,i
 };

@@ -1,6 +1,8 @@
 #include "problems/mechanics_problem.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <cmath>
+#include <stdexcept>
 
 #include "basis/quadrature.hpp"
 
@@ -50,9 +52,20 @@ void MechanicsProblem::eliminate_rows(Vector& R) const {
   R.elementWiseMultiply(1.0, *keep_, R, 0.0);
 }
 
+bool MechanicsProblem::extra(const Vector& u, Vector& R, bool with_matrix) {
+  if (!extra_terms_) return true;
+  try {
+    extra_terms_(u, R, with_matrix);
+  } catch (const std::runtime_error& e) {
+    last_failure_ = e.what();  // e.g. a contact projection that found no closest point
+    return false;
+  }
+  return true;
+}
+
 bool MechanicsProblem::residual(const Vector& u, Vector& R) {
   sys_.assemble_mechanics(materials_, dt_, u, R, false);
-  if (extra_terms_) extra_terms_(u, R, false);
+  if (!extra(u, R, false)) return false;
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
   return std::isfinite(R.norm2());
@@ -93,7 +106,7 @@ void MechanicsProblem::eliminate_in_matrix() {
 
 bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<CrsMatrix>& K) {
   sys_.assemble_mechanics(materials_, dt_, u, R, true);
-  if (extra_terms_) extra_terms_(u, R, true);
+  if (!extra(u, R, true)) return false;
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
   eliminate_in_matrix();
@@ -163,6 +176,32 @@ RCP<MultiVector> MechanicsProblem::node_coordinates() const {
     c(l, 1) = X[1];
   }
   return coords;
+}
+
+}  // namespace slipscale::problems
+
+namespace slipscale::problems {
+
+bool MechanicsProblem::unreduced_residual(const Vector& u, Vector& R) {
+  sys_.assemble_mechanics(materials_, dt_, u, R, false);
+  if (!extra(u, R, false)) return false;
+  R.update(-1.0, *f_ext_, 1.0);
+  return true;
+}
+
+double MechanicsProblem::face_sum(const Vector& R, int b, Face face, int comp) const {
+  const auto& d = sys_.discretization();
+  const geometry::Patch& p = d.body(b);
+  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
+  auto rh = R.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double local = 0.0;
+  for (int i = 0; i < p.num_cp_x(); ++i) {
+    const LO l = R.getMap()->getLocalElement(2 * GO(d.node(b, p.cp(i, j))) + comp);
+    if (l != Teuchos::OrdinalTraits<LO>::invalid()) local += rh(l, 0);
+  }
+  double global = 0.0;
+  Teuchos::reduceAll(*sys_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  return global;
 }
 
 }  // namespace slipscale::problems

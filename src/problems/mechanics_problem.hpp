@@ -4,6 +4,7 @@
 /// prescribed displacements, as a NonlinearProblem for Newton.
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "assembly/fe_system.hpp"
@@ -56,13 +57,24 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   bool residual(const Vector& u, Vector& R) override;
   bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override;
 
+  /// \brief Why the last residual could not be evaluated (empty if it could).
+  const std::string& last_failure() const { return last_failure_; }
+  /// \brief R(u) = f_int + contact − f_ext without eliminating the prescribed rows: at a
+  /// converged state its entries at prescribed dofs are the reaction forces there.
+  bool unreduced_residual(const Vector& u, Vector& R);
+  /// \brief Sum of the reaction forces (unreduced residual R) over component comp of body b's
+  /// face, all ranks.
+  double face_sum(const Vector& R, int b, Face face, int comp) const;
+
  private:
+  bool extra(const Vector& u, Vector& R, bool with_matrix);
   void eliminate_rows(Vector& R) const;
   void eliminate_in_matrix();
   assembly::FESystem& sys_;
   std::vector<assembly::BodyMaterial> materials_;
   double dt_ = 1.0;
   std::function<void(const Vector&, Vector&, bool)> extra_terms_;
+  std::string last_failure_;
   Teuchos::RCP<Vector> mask_, values_, f_ext_;
   mutable Teuchos::RCP<Vector> keep_;  // 1 − mask, rebuilt when the prescribed set changes
   mutable bool keep_dirty_ = true;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "contact/normal_contact.hpp"
+#include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
 #include "problems/mechanics_problem.hpp"
 
@@ -19,12 +19,12 @@ struct FlatStack {
   std::unique_ptr<assembly::Discretization> disc;
   std::unique_ptr<assembly::FESystem> sys;
   std::unique_ptr<problems::MechanicsProblem> prob;
-  std::unique_ptr<contact::NormalContact> contact;
+  std::unique_ptr<contact::MortarContact> contact;
 };
 
 // Two flat bodies, non-matching meshes and degrees; slave outer face u_x = 0 and pressure t̄_N,
 // master clamped; the slave is held vertically by contact alone.
-FlatStack flat_stack(double tN, double penalty) {
+FlatStack flat_stack(double tN, double penalty, double friction = 0.0) {
   auto comm = Tpetra::getDefaultComm();
   FlatStack f;
   geometry::SampleSpec spec;
@@ -35,7 +35,7 @@ FlatStack flat_stack(double tN, double penalty) {
   f.disc.reset(new assembly::Discretization({&f.sample.bodies[0], &f.sample.bodies[1]},
                                             comm->getSize(), comm->getRank()));
   f.sys.reset(
-      new assembly::FESystem(*f.disc, comm, 0, {contact::NormalContact::face_dofs(*f.disc)}));
+      new assembly::FESystem(*f.disc, comm, 0, {contact::MortarContact::face_dofs(*f.disc)}));
   std::vector<assembly::BodyMaterial> mats(2);
   for (auto& m : mats) m.law.mu_v = 0.0;
   mats[1].law.mu_e = 0.625;
@@ -46,7 +46,11 @@ FlatStack flat_stack(double tN, double penalty) {
   f.prob->prescribe_face(1, problems::Face::bottom, 0, zero);
   f.prob->prescribe_face(1, problems::Face::bottom, 1, zero);
   f.prob->set_external_force(*f.prob->face_traction(0, problems::Face::top, 0.0, -tN));
-  f.contact.reset(new contact::NormalContact(*f.disc, f.sys->owned_map(), penalty));
+  contact::ContactOptions co;
+  co.penalty = penalty;
+  co.friction = friction;
+  co.enforcement = contact::Enforcement::augmented_lagrangian;
+  f.contact.reset(new contact::MortarContact(*f.disc, f.sys->owned_map(), co));
   auto* c = f.contact.get();
   auto* sys = f.sys.get();
   f.prob->set_extra_terms(
@@ -76,7 +80,7 @@ TEST(ContactPatch, PenaltyPenetrationIsInverselyProportionalToThePenalty) {
 TEST(ContactPatch, UniformPressureIsTransmittedExactly) {
   auto comm = Tpetra::getDefaultComm();
   const double tN = 1.0;
-  auto f = flat_stack(tN, 1e3);
+  auto f = flat_stack(tN, 1e3, 0.3);  // friction on: no tangential traction may appear
   auto& sys = *f.sys;
   auto& prob = *f.prob;
   auto& contact = *f.contact;
@@ -90,19 +94,21 @@ TEST(ContactPatch, UniformPressureIsTransmittedExactly) {
   for (; uzawa < 30 && change > 1e-12; ++uzawa) {
     prob.apply_dirichlet(u);
     const auto nr = solvers::newton_solve(prob, ls, u, opt);
-    ASSERT_TRUE(nr.converged) << nr.message;
-    change = contact.update_multipliers();
+    ASSERT_TRUE(nr.converged) << nr.message << " " << prob.last_failure();
+    change = contact.augment();
   }
   EXPECT_LT(uzawa, 30);
-  double max_dev = 0.0, max_pen = 0.0;
+  double max_dev = 0.0, max_pen = 0.0, max_t = 0.0;
   for (size_t A = 0; A < contact.pressure().size(); ++A) {
     max_dev = std::max(max_dev, std::abs(contact.pressure()[A] - tN));
+    max_t = std::max(max_t, std::abs(contact.traction()[A]));
     max_pen = std::max(max_pen, std::abs(contact.normalized_gap()[A]));
   }
   if (comm->getRank() == 0)
-    std::printf("Uzawa iterations %d, max |p - tN| %.3e, max |gap| %.3e\n", uzawa, max_dev,
-                max_pen);
+    std::printf("Uzawa iterations %d, max |p - tN| %.3e, max |gap| %.3e, max |t_T| %.3e\n", uzawa,
+                max_dev, max_pen, max_t);
   EXPECT_LT(max_dev, 1e-8 * tN);
+  EXPECT_LT(max_t, 1e-8 * tN);
   EXPECT_LT(max_pen, 1e-10);
 }
 

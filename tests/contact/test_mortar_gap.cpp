@@ -23,9 +23,12 @@ struct Span {
   }
 };
 
+// Master parameters ξₙ of the Gauss points at an earlier time (any fixed numbers will do).
+const double xi_old[6] = {0.05, 0.12, 0.31, 0.42, 0.55, 0.61};
+
 template <class T>
 void evaluate(const Span& s, const Span& m, const T* dofs, double eta0, double eta1, T* gap,
-              T* weight) {
+              T* weight, T* slip = nullptr) {
   contact::SegmentInput<PS, PM, T> in;
   in.knots_s = s.knots;
   in.knots_m = m.knots;
@@ -38,7 +41,11 @@ void evaluate(const Span& s, const Span& m, const T* dofs, double eta0, double e
   in.eta1 = eta1;
   in.xi_guess = 0.5 * (m.knots[PM - 1] + m.knots[PM]);
   for (int a = 0; a <= PS; ++a) gap[a] = 0.0, weight[a] = 0.0;
-  const bool ok = contact::segment_weighted_gap<PS, PM, T>(in, 6, gap, weight);
+  if (slip) {
+    in.xi_old = xi_old;
+    for (int a = 0; a <= PS; ++a) slip[a] = 0.0;
+  }
+  const bool ok = contact::segment_contact<PS, PM, T>(in, 6, gap, slip, weight);
   ASSERT_TRUE(ok);
 }
 
@@ -118,6 +125,72 @@ TEST(MortarGap, SecondDerivativesEqualFiniteDifferencesOfTheFirst) {
     for (int k = 0; k < n; ++k)
       EXPECT_NEAR(gap[1].dx(k).dx(j), (gp.dx(k) - gm.dx(k)) / (2 * h), 1e-6) << k << "," << j;
   }
+}
+
+TEST(MortarSlip, RigidMotionOfBothBodiesGivesTheSameSlipAsAtRest) {
+  // Frame indifference: translating and rotating the slave and master together leaves the
+  // convective slip (ξ − ξₙ)‖c′‖ and the gap unchanged.
+  const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
+  const auto d = configuration(s, m, 0.03, 5);
+  double gap[PS + 1], w[PS + 1], slip[PS + 1];
+  evaluate<double>(s, m, d.data(), 0.15, 0.85, gap, w, slip);
+  const double c = std::cos(0.4), sn = std::sin(0.4);
+  auto r = d;
+  for (size_t k = 0; k < d.size(); k += 2) {
+    r[k] = c * d[k] - sn * d[k + 1] + 0.3;
+    r[k + 1] = sn * d[k] + c * d[k + 1] - 0.7;
+  }
+  // The parameterization moves with the bodies: ξ is a material label on the master.
+  double gr[PS + 1], wr[PS + 1], sr[PS + 1];
+  evaluate<double>(s, m, r.data(), 0.15, 0.85, gr, wr, sr);
+  for (int a = 0; a <= PS; ++a) {
+    EXPECT_NEAR(sr[a], slip[a], 1e-12);
+    EXPECT_NEAR(gr[a], gap[a], 1e-12);
+    EXPECT_NEAR(wr[a], w[a], 1e-12);
+  }
+}
+
+TEST(MortarSlip, FirstAndSecondDerivativesEqualFiniteDifferences) {
+  constexpr int n = nd;
+  using Inner = Sacado::Fad::SFad<double, n>;
+  using Outer = Sacado::Fad::SFad<Inner, n>;
+  const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
+  const auto d = configuration(s, m, 0.03, 11);
+  auto first = [&](const std::vector<double>& x, Inner* out) {
+    std::vector<Inner> f(n);
+    for (int k = 0; k < n; ++k) f[k] = Inner(n, k, x[k]);
+    Inner gap[PS + 1], w[PS + 1];
+    evaluate<Inner>(s, m, f.data(), 0.2, 0.7, gap, w, out);
+  };
+  auto value = [&](const std::vector<double>& x, double* out) {
+    double gap[PS + 1], w[PS + 1];
+    evaluate<double>(s, m, x.data(), 0.2, 0.7, gap, w, out);
+  };
+  std::vector<Outer> x(n);
+  for (int k = 0; k < n; ++k) x[k] = Outer(n, k, Inner(n, k, d[k]));
+  Outer gap[PS + 1], w[PS + 1], slip[PS + 1];
+  evaluate<Outer>(s, m, x.data(), 0.2, 0.7, gap, w, slip);
+  const double h = 1e-6;
+  double max_slip = 0.0;
+  for (int j = 0; j < n; ++j) {
+    auto dp = d, dm = d;
+    dp[j] += h;
+    dm[j] -= h;
+    double sp[PS + 1], sm[PS + 1];
+    value(dp, sp);
+    value(dm, sm);
+    Inner fp[PS + 1], fm[PS + 1];
+    first(dp, fp);
+    first(dm, fm);
+    for (int a = 0; a <= PS; ++a) {
+      max_slip = std::max(max_slip, std::abs(slip[a].val().val()));
+      EXPECT_NEAR(slip[a].dx(j).val(), (sp[a] - sm[a]) / (2 * h), 1e-8) << a << "," << j;
+      for (int k = 0; k < n; ++k)
+        EXPECT_NEAR(slip[a].dx(k).dx(j), (fp[a].dx(k) - fm[a].dx(k)) / (2 * h), 1e-6)
+            << a << ": " << k << "," << j;
+    }
+  }
+  EXPECT_GT(max_slip, 1e-3);  // the configuration does slip
 }
 
 }  // namespace

@@ -1,0 +1,441 @@
+#include "contact/mortar_contact.hpp"
+
+#include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "basis/degree_dispatch.hpp"
+#include "contact/mortar_gap.hpp"
+#include "contact/mortar_segments.hpp"
+
+namespace slipscale::contact {
+
+using Teuchos::rcp;
+
+namespace {
+
+constexpr int max_local = 20;  // 2 (PS + 1) + 2 (PM + 1) with degrees up to 4
+
+/// Everything one integration point's integrand needs, in plain numbers (copied into the
+/// kernel): the slave span of its segment and the master span of its closest point.
+struct PointData {
+  double knots_s[8], knots_m[8];
+  double X[max_local];  // deformed slave then master control points (x, y), images unwrapped
+  int loc[max_local];   // face-dof index of each local variable
+  int node[5];          // slave face control point of each slave function
+  double eta, weight, xi_start, xi_old;
+};
+
+}  // namespace
+
+namespace {
+
+template <int PS, int PM, int Order>
+int integrate(const std::vector<PointData>& points, bool with_slip, MortarContact::Evaluation& ev);
+
+}  // namespace
+
+std::vector<GO> MortarContact::face_dofs(const assembly::Discretization& d) {
+  std::vector<GO> dofs;
+  for (int b = 0; b < 2; ++b) {
+    const auto& p = d.body(b);
+    const int j = b == 0 ? 0 : p.num_cp_y() - 1;
+    for (int i = 0; i < p.num_cp_x(); ++i)
+      for (int c = 0; c < 2; ++c) dofs.push_back(2 * GO(d.node(b, p.cp(i, j))) + c);
+  }
+  return dofs;
+}
+
+MortarContact::MortarContact(const assembly::Discretization& d, Teuchos::RCP<const Map> owned,
+                             const ContactOptions& options)
+    : disc_(d), opt_(options), dofs_(face_dofs(d)) {
+  // Every rank holds the whole (small, 2D) contact surface.
+  face_map_ = rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(), dofs_.data(),
+                          dofs_.size(), 0, owned->getComm()));
+  import_ = rcp(new Import(owned, face_map_));
+  const int ns = d.body(0).num_cp_x();
+  for (auto* v :
+       {&lambda_, &lambda_t_, &traction_old_, &pressure_, &traction_, &gap_, &slip_, &trial_})
+    v->assign(ns, 0.0);
+  state_.assign(ns, 0);
+  fu_old_.assign(dofs_.size(), 0.0);
+}
+
+std::vector<double> MortarContact::face_values(const Vector& u) const {
+  Vector uf(face_map_);
+  uf.doImport(u, *import_, Tpetra::INSERT);
+  auto fv = uf.getLocalViewHost(Tpetra::Access::ReadOnly);
+  std::vector<double> fu(dofs_.size());
+  for (size_t k = 0; k < fu.size(); ++k) fu[k] = fv(face_map_->getLocalElement(dofs_[k]), 0);
+  return fu;
+}
+
+void MortarContact::begin_step(const Vector& u_old) {
+  begin_step(face_values(u_old));
+}
+
+void MortarContact::begin_step(const std::vector<double>& fu_old) {
+  fu_old_ = fu_old;
+  lambda_t_ = traction_old_;
+}
+
+void MortarContact::evaluate(const std::vector<double>& fu, int order, Evaluation& ev) const {
+  const auto& sp = disc_.body(0);
+  const auto& mp = disc_.body(1);
+  const int nsx = sp.num_cp_x(), nmx = mp.num_cp_x(), moff = 2 * nsx;
+  auto curves = [&](const std::vector<double>& f) {
+    std::vector<double> sux(nsx), suy(nsx), mux(nmx), muy(nmx);
+    for (int i = 0; i < nsx; ++i) sux[i] = f[2 * i], suy[i] = f[2 * i + 1];
+    for (int i = 0; i < nmx; ++i) mux[i] = f[moff + 2 * i], muy[i] = f[moff + 2 * i + 1];
+    return std::make_pair(SurfaceCurve(sp, Side::bottom, sux, suy),
+                          SurfaceCurve(mp, Side::top, mux, muy));
+  };
+  const auto [slave, master] = curves(fu);
+  // With slip, the closest-point map of the step start has kinks where it crosses master knots:
+  // cut there too (fixed within the step), so every segment's integrand is smooth.
+  const bool slip = ev.slip;
+  std::unique_ptr<std::pair<SurfaceCurve, SurfaceCurve>> old;
+  std::vector<double> old_cuts;
+  if (slip) {
+    old.reset(new std::pair<SurfaceCurve, SurfaceCurve>(curves(fu_old_)));
+    old_cuts = master_knot_crossings(old->first, old->second);
+  }
+  const auto segs = mortar_segments(slave, master, old_cuts);
+  const int PS = sp.degree(), PM = mp.degree();
+  const int nq =
+      opt_.gauss_points > 0 ? opt_.gauss_points : std::min(PS + PM + 2, max_segment_points);
+  TEUCHOS_TEST_FOR_EXCEPTION(
+      nq > max_segment_points, std::invalid_argument,
+      "MortarContact: at most " << max_segment_points << " Gauss points per segment");
+  // Host preparation per Gauss point: its closest master point (Newton by continuation along
+  // the segment from the midpoint's), the master span holding it (image unwrapped) and, for the
+  // slip, the closest master point ξₙ of its material point at the step start.
+  const double L = sp.length(), hm = mp.kx().span_width();
+  const int jm = mp.num_cp_y() - 1;
+  std::vector<PointData> data(segs.size() * nq);
+  for (size_t k = 0; k < segs.size(); ++k) {
+    const MortarSegment& seg = segs[k];
+    const int es = seg.slave_span;
+    double xi[max_segment_points];
+    auto closest = [&](int q, double guess) {
+      double t, w;
+      basis::gauss_legendre(nq, q, t, w);
+      const auto x = slave.eval(seg.eta0 + t * (seg.eta1 - seg.eta0));
+      const auto pr = master.project(x.x, x.y, guess);
+      TEUCHOS_TEST_FOR_EXCEPTION(!pr.converged, std::runtime_error,
+                                 "MortarContact: projection onto the master did not converge");
+      return pr.xi;
+    };
+    double guess = seg.xi_mid;
+    for (int q = nq / 2; q < nq; ++q) guess = xi[q] = closest(q, guess);
+    guess = xi[nq / 2];
+    for (int q = nq / 2 - 1; q >= 0; --q) guess = xi[q] = closest(q, guess);
+    for (int q = 0; q < nq; ++q) {
+      PointData& pd = data[k * nq + q];
+      double t, w;
+      basis::gauss_legendre(nq, q, t, w);
+      pd.eta = seg.eta0 + t * (seg.eta1 - seg.eta0);
+      pd.weight = w * (seg.eta1 - seg.eta0);
+      pd.xi_start = xi[q];
+      int v = 0;
+      for (int a = 0; a <= PS; ++a) {
+        const int i = es - PS + a, iw = sp.kx().wrap(i);
+        pd.node[a] = iw;
+        pd.X[v] = sp.kx().greville(i) + fu[2 * iw];
+        pd.loc[v++] = 2 * iw;
+        pd.X[v] = sp.cp_y(sp.cp(iw, 0)) + fu[2 * iw + 1];
+        pd.loc[v++] = 2 * iw + 1;
+      }
+      const long span = static_cast<long>(std::floor(xi[q] / hm));
+      const long image = static_cast<long>(std::floor(static_cast<double>(span) / nmx));
+      const int km = static_cast<int>(span - image * nmx);
+      const double shift = image * L;
+      for (int b = 0; b <= PM; ++b) {
+        const int i = km - PM + b, iw = mp.kx().wrap(i);
+        const double* u = &fu[moff + 2 * iw];
+        pd.X[v] = mp.kx().greville(i) + shift + u[0];
+        pd.loc[v++] = moff + 2 * iw;
+        pd.X[v] = mp.cp_y(mp.cp(iw, jm)) + u[1];
+        pd.loc[v++] = moff + 2 * iw + 1;
+      }
+      for (int r = 0; r < 2 * PS; ++r) pd.knots_s[r] = sp.kx().span_knots(es)[r];
+      for (int r = 0; r < 2 * PM; ++r) pd.knots_m[r] = mp.kx().span_knots(km)[r] + shift;
+      pd.xi_old = 0.0;
+      if (slip) {
+        const auto x = old->first.eval(pd.eta);
+        const auto pr = old->second.project(x.x, x.y, xi[q]);
+        TEUCHOS_TEST_FOR_EXCEPTION(!pr.converged, std::runtime_error,
+                                   "MortarContact: projection at the step start did not converge");
+        pd.xi_old = pr.xi;
+      }
+    }
+  }
+  ev.n = static_cast<int>(dofs_.size());
+  ev.g.assign(nsx, 0.0);
+  ev.s.assign(nsx, 0.0);
+  ev.w.assign(nsx, 0.0);
+  if (order >= 1) {
+    ev.G.assign(size_t(nsx) * ev.n, 0.0);
+    ev.S.assign(slip ? size_t(nsx) * ev.n : 0, 0.0);
+  }
+  if (order == 2) ev.K.assign(size_t(ev.n) * ev.n, 0.0);
+  int failures = 0;
+  basis::with_degree(PS, [&](auto ps) {
+    basis::with_degree(PM, [&](auto pm) {
+      constexpr int S = decltype(ps)::value, M = decltype(pm)::value;
+      if (order == 0) failures = integrate<S, M, 0>(data, slip, ev);
+      if (order == 1) failures = integrate<S, M, 1>(data, slip, ev);
+      if (order == 2) failures = integrate<S, M, 2>(data, slip, ev);
+    });
+  });
+  TEUCHOS_TEST_FOR_EXCEPTION(failures > 0, std::runtime_error,
+                             "MortarContact: the projection onto the master did not converge at "
+                                 << failures << " integration points");
+  const_cast<MortarContact*>(this)->num_segments_ = static_cast<int>(segs.size());
+}
+
+namespace {
+
+/// The mortar integration kernel: one integration point (of a mortar segment) per work item;
+/// sums into the evaluation's arrays with atomics. Order 0: values; 1: gradients; 2: gradients
+/// and the Hessian term (nested SFad).
+template <int PS, int PM, int Order>
+int integrate(const std::vector<PointData>& points, bool with_slip, MortarContact::Evaluation& ev) {
+  constexpr int nd = 2 * (PS + 1) + 2 * (PM + 1);
+  using Inner = Sacado::Fad::SFad<double, nd>;
+  using Outer = Sacado::Fad::SFad<Inner, nd>;
+  using T = std::conditional_t<Order == 0, double, std::conditional_t<Order == 1, Inner, Outer>>;
+  using Exec = Kokkos::DefaultHostExecutionSpace;
+  const PointData* pts = points.data();
+  const int n = ev.n;
+  double* g = ev.g.data();
+  double* s = ev.s.data();
+  double* w = ev.w.data();
+  double* G = ev.G.data();
+  double* S = ev.S.data();
+  double* K = ev.K.data();
+  const double* cg = ev.cg.data();
+  const double* cs = ev.cs.data();
+  int failures = 0;
+  Kokkos::parallel_reduce(
+      "slipscale::contact::mortar_integrate",
+      Kokkos::RangePolicy<Exec>(0, static_cast<int>(points.size())),
+      [=](const int k, int& fail) {
+        const PointData& d = pts[k];
+        auto seed = [](int i, double x) -> T {
+          if constexpr (Order == 0)
+            return x;
+          else if constexpr (Order == 1)
+            return Inner(nd, i, x);
+          else
+            return Outer(nd, i, Inner(nd, i, x));
+        };
+        PointInput<PS, PM, T> in;
+        int v = 0;
+        for (int a = 0; a <= PS; ++a)
+          for (int c = 0; c < 2; ++c, ++v) in.xs[a][c] = seed(v, d.X[v]);
+        for (int b = 0; b <= PM; ++b)
+          for (int c = 0; c < 2; ++c, ++v) in.xm[b][c] = seed(v, d.X[v]);
+        in.knots_s = d.knots_s;
+        in.knots_m = d.knots_m;
+        in.eta = d.eta;
+        in.weight = d.weight;
+        in.xi_start = d.xi_start;
+        in.with_slip = with_slip;
+        in.xi_old = d.xi_old;
+        T gap[PS + 1], slip[PS + 1], weight[PS + 1];
+        for (int a = 0; a <= PS; ++a) gap[a] = 0.0, slip[a] = 0.0, weight[a] = 0.0;
+        if (!point_contact<PS, PM, T>(in, gap, slip, weight)) {
+          ++fail;
+          return;
+        }
+        for (int a = 0; a <= PS; ++a) {
+          const int A = d.node[a];
+          if constexpr (Order == 0) {
+            Kokkos::atomic_add(&g[A], gap[a]);
+            Kokkos::atomic_add(&w[A], weight[a]);
+            if (with_slip) Kokkos::atomic_add(&s[A], slip[a]);
+          } else if constexpr (Order == 1) {
+            for (int p = 0; p < nd; ++p) {
+              Kokkos::atomic_add(&G[size_t(A) * n + d.loc[p]], gap[a].dx(p));
+              if (with_slip) Kokkos::atomic_add(&S[size_t(A) * n + d.loc[p]], slip[a].dx(p));
+            }
+          } else {
+            const double ca = cg[A], cb = with_slip ? cs[A] : 0.0;
+            for (int p = 0; p < nd; ++p) {
+              Kokkos::atomic_add(&G[size_t(A) * n + d.loc[p]], gap[a].dx(p).val());
+              if (with_slip) Kokkos::atomic_add(&S[size_t(A) * n + d.loc[p]], slip[a].dx(p).val());
+              if (ca == 0.0 && cb == 0.0) continue;
+              for (int q = 0; q < nd; ++q) {
+                double h = ca * gap[a].dx(p).dx(q);
+                if (cb != 0.0) h += cb * slip[a].dx(p).dx(q);
+                Kokkos::atomic_add(&K[size_t(d.loc[p]) * n + d.loc[q]], h);
+              }
+            }
+          }
+        }
+      },
+      failures);
+  return failures;
+}
+
+}  // namespace
+
+void MortarContact::add(const Vector& u, assembly::FESystem& sys, Vector& R, bool with_matrix) {
+  std::vector<double> Rc, Kc;
+  face_block(face_values(u), Rc, Kc, with_matrix);
+  sys.add_block(dofs_, Rc, Kc, R, with_matrix);
+}
+
+void MortarContact::face_block(const std::vector<double>& fu, std::vector<double>& Rc,
+                               std::vector<double>& Kc, bool with_matrix) {
+  const int nsx = disc_.body(0).num_cp_x();
+  const bool friction = opt_.friction > 0.0;
+  const double eN = opt_.penalty, eT = eps_t(), k0 = opt_.friction;
+  Evaluation ev;
+  ev.slip = friction;
+  // Pass 1: weighted gaps and slips → pressures, tractions, contact states.
+  evaluate(fu, 0, ev);
+  if (weight0_.empty()) weight0_ = ev.w;  // reference mortar weights (first evaluation)
+  ev.cg.assign(nsx, 0.0);
+  ev.cs.assign(nsx, 0.0);
+  std::vector<double> sgn(nsx, 0.0);
+  const double tip = disc_.body(0).length();
+  for (int A = 0; A < nsx; ++A) {
+    gap_[A] = ev.g[A] / weight0_[A];
+    slip_[A] = ev.s[A] / weight0_[A];
+    const double p = lambda_[A] - eN * gap_[A];
+    pressure_[A] = std::max(p, 0.0);
+    const bool active = p >= 0.0;  // touching (p = 0) stays active
+    state_[A] = 0;
+    traction_[A] = 0.0;
+    trial_[A] = 0.0;
+    if (!active) continue;
+    ev.cg[A] = -p;
+    state_[A] = 1;
+    if (!friction) continue;
+    const double tau = lambda_t_[A] + eT * slip_[A];
+    trial_[A] = tau;
+    // Stick inside the Coulomb cone; also at the cone's tip (p = 0, τ at round-off), where the
+    // slip direction, and with it the slip branch's x–y coupling, would be round-off noise.
+    if (std::abs(tau) <= k0 * p || std::abs(tau) <= 1e-12 * eT * tip) {
+      traction_[A] = tau;
+    } else {
+      sgn[A] = tau > 0 ? 1.0 : -1.0;
+      traction_[A] = k0 * p * sgn[A];
+      state_[A] = 2;
+    }
+    ev.cs[A] = traction_[A];
+  }
+  // Pass 2: gradients (and the Hessian terms into K).
+  evaluate(fu, with_matrix ? 2 : 1, ev);
+  const int n = ev.n;
+  Rc.assign(n, 0.0);
+  Kc.swap(ev.K);
+  for (int A = 0; A < nsx; ++A) {
+    if (state_[A] == 0) continue;
+    const double* Ga = &ev.G[size_t(A) * n];
+    const double* Sa = friction ? &ev.S[size_t(A) * n] : nullptr;
+    for (int a = 0; a < n; ++a) Rc[a] += ev.cg[A] * Ga[a];
+    if (friction)
+      for (int a = 0; a < n; ++a) Rc[a] += traction_[A] * Sa[a];
+    if (!with_matrix) continue;
+    const double kn = eN / weight0_[A];
+    for (int a = 0; a < n; ++a)
+      if (Ga[a] != 0.0)
+        for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += kn * Ga[a] * Ga[b];
+    if (!friction) continue;
+    if (state_[A] == 1) {  // stick: ∂t = (ε_T/w⁰) ∂s̃
+      const double kt = eT / weight0_[A];
+      for (int a = 0; a < n; ++a)
+        if (Sa[a] != 0.0)
+          for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += kt * Sa[a] * Sa[b];
+    } else {  // slip: ∂t = k₀ sign(τ) ∂p = −k₀ sign(τ) (ε_N/w⁰) ∂g̃
+      const double ks = -k0 * sgn[A] * kn;
+      for (int a = 0; a < n; ++a)
+        if (Sa[a] != 0.0)
+          for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += ks * Sa[a] * Ga[b];
+    }
+  }
+}
+
+double MortarContact::augment() {
+  if (opt_.enforcement == Enforcement::penalty) return 0.0;
+  const double eT = eps_t();
+  double violation = 0.0;
+  for (size_t A = 0; A < lambda_.size(); ++A) {
+    violation = std::max(violation, std::abs(pressure_[A] - lambda_[A]) / opt_.penalty);
+    lambda_[A] = pressure_[A];
+    if (opt_.friction > 0.0) {
+      violation = std::max(violation, std::abs(traction_[A] - lambda_t_[A]) / eT);
+      lambda_t_[A] = traction_[A];
+    }
+  }
+  return violation;
+}
+
+void MortarContact::commit(double dt) {
+  const bool penalty = opt_.enforcement == Enforcement::penalty;
+  const double eT = eps_t();
+  double power = 0.0;
+  for (size_t A = 0; A < traction_.size(); ++A) {
+    double ds = slip_[A];
+    if (penalty) ds -= (traction_[A] - traction_old_[A]) / eT;
+    power += traction_[A] * ds * weight0_[A];
+  }
+  friction_power_ = dt > 0.0 ? power / dt : 0.0;
+  traction_old_ = traction_;
+  lambda_t_ = traction_;
+}
+
+double MortarContact::rigid_approach(const Vector& u, double force) {
+  const std::vector<double> fu = face_values(u);
+  const int nsx = disc_.body(0).num_cp_x();
+  auto contact_force = [&](double delta) {
+    std::vector<double> f = fu;
+    for (int i = 0; i < nsx; ++i) f[2 * i + 1] -= delta;
+    Evaluation ev;
+    evaluate(f, 0, ev);
+    if (weight0_.empty()) weight0_ = ev.w;
+    double total = 0.0;
+    for (int A = 0; A < nsx; ++A)
+      total += std::max(0.0, lambda_[A] - opt_.penalty * ev.g[A] / weight0_[A]) * weight0_[A];
+    return total;
+  };
+  double lo = 0.0, hi = force / (opt_.penalty * disc_.body(0).length());
+  for (int k = 0; k < 60 && contact_force(hi) < force; ++k) lo = hi, hi *= 2.0;
+  for (int k = 0; k < 50; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (contact_force(mid) < force ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+double MortarContact::normal_force() const {
+  double f = 0.0;
+  for (size_t A = 0; A < pressure_.size(); ++A) f += pressure_[A] * weight0_[A];
+  return f;
+}
+
+double MortarContact::tangential_force() const {
+  double f = 0.0;
+  for (size_t A = 0; A < traction_.size(); ++A) f += traction_[A] * weight0_[A];
+  return f;
+}
+
+double MortarContact::contact_length() const {
+  double l = 0.0;
+  for (size_t A = 0; A < state_.size(); ++A)
+    if (state_[A] != 0) l += weight0_[A];
+  return l;
+}
+
+double MortarContact::max_penetration() const {
+  double m = 0.0;
+  for (size_t A = 0; A < gap_.size(); ++A)
+    if (state_[A] != 0) m = std::max(m, -gap_[A]);
+  return m;
+}
+
+}  // namespace slipscale::contact

@@ -1,0 +1,117 @@
+#pragma once
+/// \file mortar_contact.hpp
+/// \brief Mortar frictional contact between the slave's rough face (body 0, η = 0) and the
+/// master's surface (body 1, η = 1) with periodic embedding (DESIGN.md §1.2, §1.5; paper §2.2,
+/// §5.2): constraints on the mortar-weighted gap g̃_A and slip increment s̃_A of every slave
+/// control point, enforced by the augmented Lagrangian method (Uzawa) or pure penalty, Coulomb
+/// friction by a return map, consistent tangent from nested Sacado AD of the segment integrand.
+
+#include <string>
+#include <vector>
+
+#include "assembly/fe_system.hpp"
+
+namespace slipscale::contact {
+
+enum class Enforcement { augmented_lagrangian, penalty };
+
+struct ContactOptions {
+  Enforcement enforcement = Enforcement::augmented_lagrangian;
+  double penalty = 100.0;           ///< ε_N (MPa/µm)
+  double tangential_penalty = 0.0;  ///< ε_T (MPa/µm); 0: the same as ε_N
+  double friction = 0.0;            ///< Coulomb coefficient k₀
+  double tolerance = 1e-6;          ///< AL: largest constraint violation accepted (µm)
+  int max_augmentations = 50;       ///< AL: Uzawa updates per step before it counts as failed
+  int gauss_points = 0;             ///< per mortar segment (≤ 8); 0: min(PS + PM + 2, 8)
+};
+
+/// \brief Per slave control point A, with w_A⁰ the reference mortar weight:
+///   normal:     p_A = ⟨λ_A − ε_N g̃_A/w_A⁰⟩ (pressure, force per unit slave length);
+///   tangential: trial τ_A = λ_T,A + ε_T s̃_A/w_A⁰, t_A = τ_A if |τ_A| ≤ k₀ p_A (stick), else
+///   t_A = k₀ p_A sign τ_A (slip) — the friction traction on the slave is −t_A along the master.
+/// Residual R = Σ_A (−p_A ∂g̃_A + t_A ∂s̃_A); tangent its exact derivative (non-symmetric in
+/// slip). λ_T,A starts every step at the converged traction of the previous one; with pure
+/// penalty both multipliers stay fixed within the step (λ_N = 0: classical penalty friction).
+class MortarContact {
+ public:
+  MortarContact(const assembly::Discretization& d, Teuchos::RCP<const Map> owned_map,
+                const ContactOptions& options);
+
+  /// \brief The face dofs (slave bottom row, master top row): the all-to-all graph block.
+  static std::vector<GO> face_dofs(const assembly::Discretization& d);
+  const ContactOptions& options() const { return opt_; }
+
+  /// \brief Start a step from the converged displacement u_n: the slip s̃ is measured from it.
+  void begin_step(const Vector& u_old);
+  /// \brief The same from face displacements (face_dofs order).
+  void begin_step(const std::vector<double>& fu_old);
+  /// \brief Add the contact residual (and tangent) at u to the system's owned objects.
+  void add(const Vector& u, assembly::FESystem& sys, Vector& R, bool with_matrix);
+  /// \brief The same on the replicated face: face displacements fu (face_dofs order) → the
+  /// contact residual Rc and, with_matrix, its dense tangent Kc (row-major, Kc[a n + b] =
+  /// ∂Rc_a/∂fu_b). Updates the contact states like add().
+  void face_block(const std::vector<double>& fu, std::vector<double>& Rc, std::vector<double>& Kc,
+                  bool with_matrix);
+  /// \brief Augmented Lagrangian: λ_N ← p, λ_T ← t; returns the constraint violation of the
+  /// last evaluation in length units, max_A max(|p_A − λ_A|/ε_N, |t_A − λ_T,A|/ε_T) (for an
+  /// active point the penetration, for a sticking one its slip). Penalty: changes nothing and
+  /// returns 0.
+  double augment();
+  /// \brief Accept the step of length dt: frictional power of the step and traction history.
+  void commit(double dt);
+  /// \brief The smallest rigid downward shift of the slave (from u) at which the contact
+  /// forces Σ p_A w_A⁰ reach `force`: an initial guess that holds the slave from the start.
+  double rigid_approach(const Vector& u, double force);
+
+  // Per slave control point, last evaluation.
+  const std::vector<double>& pressure() const { return pressure_; }
+  const std::vector<double>& traction() const { return traction_; }
+  const std::vector<double>& normalized_gap() const { return gap_; }    ///< g̃_A/w_A⁰
+  const std::vector<double>& normalized_slip() const { return slip_; }  ///< s̃_A/w_A⁰
+  const std::vector<double>& weight0() const { return weight0_; }
+  const std::vector<int>& state() const { return state_; }  ///< 0 open, 1 stick, 2 slip
+
+  // Totals over the slave period, last evaluation.
+  double normal_force() const;      ///< Σ p_A w_A⁰
+  double tangential_force() const;  ///< Σ t_A w_A⁰
+  double contact_length() const;    ///< Σ_{A active} w_A⁰
+  double max_penetration() const;   ///< max(0, max_A −g̃_A/w_A⁰)
+  /// \brief Σ_A t_A Δs̃ᵖ_A / Δt of the last committed step: the frictional dissipation 𝓕
+  /// integrated over the slave period (Δs̃ᵖ = s̃ less the elastic slip change w⁰Δt_A/ε_T of the
+  /// penalty regularization; the augmented Lagrangian has none).
+  double friction_power() const { return friction_power_; }
+  int num_segments() const { return num_segments_; }
+  double eps_t() const {
+    return opt_.tangential_penalty > 0 ? opt_.tangential_penalty : opt_.penalty;
+  }
+
+  /// Weighted gaps g̃, slips s̃, weights w (order 0), their gradients G, S over the face dofs
+  /// (row-major per slave control point, order ≥ 1) and the Hessian part
+  /// Σ_A (cg_A ∂²g̃_A + cs_A ∂²s̃_A) summed straight into the dense face block K (order 2).
+  struct Evaluation {
+    int n = 0;
+    bool slip = false;
+    std::vector<double> g, s, w, G, S, K;
+    std::vector<double> cg, cs;
+  };
+  /// \brief Weighted gaps, slips and weights at face displacements fu (order 0), their
+  /// gradients (order ≥ 1) and the Hessian term Σ_A (cg_A ∂²g̃_A + cs_A ∂²s̃_A) (order 2).
+  void evaluate(const std::vector<double>& fu, int order, Evaluation& ev) const;
+
+ private:
+  std::vector<double> face_values(const Vector& u) const;
+
+  const assembly::Discretization& disc_;
+  ContactOptions opt_;
+  std::vector<GO> dofs_;
+  Teuchos::RCP<const Map> face_map_;
+  Teuchos::RCP<const Import> import_;
+  std::vector<double> fu_old_;  // face displacements at the start of the step
+  std::vector<double> lambda_, lambda_t_, traction_old_;
+  std::vector<double> weight0_, pressure_, traction_, gap_, slip_, trial_;
+  std::vector<int> state_;
+  double friction_power_ = 0.0;
+  int num_segments_ = 0;
+};
+
+}  // namespace slipscale::contact
