@@ -9,6 +9,6 @@ if(SLIPSCALE_PLOT_PYTHON)
   if(_mpl EQUAL 0)
     target_compile_definitions(slipscale_exe PRIVATE
       SLIPSCALE_PYTHON="${SLIPSCALE_PLOT_PYTHON}"
-      SLIPSCALE_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_compression.py")
+      SLIPSCALE_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endif()

@@ -17,6 +17,7 @@ add_library(slipscale
   problems/mechanics_problem.cpp
   io/scene.cpp
   problems/compression.cpp
+  problems/sliding.cpp
   contact/surface_curve.cpp
   contact/mortar_segments.cpp
   contact/weighted_gap.cpp

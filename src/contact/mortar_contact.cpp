@@ -1,6 +1,7 @@
 #include "contact/mortar_contact.hpp"
 
 #include <Kokkos_Core.hpp>
+#include <Teuchos_TimeMonitor.hpp>
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -8,6 +9,7 @@
 #include "basis/degree_dispatch.hpp"
 #include "contact/mortar_gap.hpp"
 #include "contact/mortar_segments.hpp"
+#include "util/profiling_region.hpp"
 
 namespace slipscale::contact {
 
@@ -180,6 +182,18 @@ void MortarContact::evaluate(const std::vector<double>& fu, int order, Evaluatio
     ev.S.assign(slip ? size_t(nsx) * ev.n : 0, 0.0);
   }
   if (order == 2) ev.K.assign(size_t(ev.n) * ev.n, 0.0);
+  // Gradients and Hessians are needed only where an active control point's function lives:
+  // order ≥ 1 integrates only the points of spans that hold one (ev.cg/ev.cs non-empty).
+  if (order >= 1 && !ev.active.empty()) {
+    std::vector<PointData> kept;
+    kept.reserve(data.size());
+    for (const PointData& pd : data) {
+      bool any = false;
+      for (int a = 0; a <= PS; ++a) any = any || ev.active[pd.node[a]];
+      if (any) kept.push_back(pd);
+    }
+    data.swap(kept);
+  }
   int failures = 0;
   basis::with_degree(PS, [&](auto ps) {
     basis::with_degree(PM, [&](auto pm) {
@@ -290,6 +304,8 @@ void MortarContact::add(const Vector& u, assembly::FESystem& sys, Vector& R, boo
 
 void MortarContact::face_block(const std::vector<double>& fu, std::vector<double>& Rc,
                                std::vector<double>& Kc, bool with_matrix) {
+  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: contact"));
+  util::ProfilingRegion region("slipscale::contact::face_block");
   const int nsx = disc_.body(0).num_cp_x();
   const bool friction = opt_.friction > 0.0;
   const double eN = opt_.penalty, eT = eps_t(), k0 = opt_.friction;
@@ -328,7 +344,9 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
     }
     ev.cs[A] = traction_[A];
   }
-  // Pass 2: gradients (and the Hessian terms into K).
+  // Pass 2: gradients (and the Hessian terms into K), only where an active point needs them.
+  ev.active.assign(nsx, 0);
+  for (int A = 0; A < nsx; ++A) ev.active[A] = state_[A] != 0;
   evaluate(fu, with_matrix ? 2 : 1, ev);
   const int n = ev.n;
   Rc.assign(n, 0.0);
@@ -410,6 +428,16 @@ double MortarContact::rigid_approach(const Vector& u, double force) {
     (contact_force(mid) < force ? lo : hi) = mid;
   }
   return hi;
+}
+
+MortarContact::Multipliers MortarContact::multipliers() const {
+  return {lambda_, lambda_t_, traction_old_};
+}
+
+void MortarContact::set_multipliers(const Multipliers& m) {
+  lambda_ = m.normal;
+  lambda_t_ = m.tangential;
+  traction_old_ = m.traction_old;
 }
 
 double MortarContact::normal_force() const {

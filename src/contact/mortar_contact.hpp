@@ -10,20 +10,9 @@
 #include <vector>
 
 #include "assembly/fe_system.hpp"
+#include "contact/contact_options.hpp"
 
 namespace slipscale::contact {
-
-enum class Enforcement { augmented_lagrangian, penalty };
-
-struct ContactOptions {
-  Enforcement enforcement = Enforcement::augmented_lagrangian;
-  double penalty = 100.0;           ///< ε_N (MPa/µm)
-  double tangential_penalty = 0.0;  ///< ε_T (MPa/µm); 0: the same as ε_N
-  double friction = 0.0;            ///< Coulomb coefficient k₀
-  double tolerance = 1e-6;          ///< AL: largest constraint violation accepted (µm)
-  int max_augmentations = 50;       ///< AL: Uzawa updates per step before it counts as failed
-  int gauss_points = 0;             ///< per mortar segment (≤ 8); 0: min(PS + PM + 2, 8)
-};
 
 /// \brief Per slave control point A, with w_A⁰ the reference mortar weight:
 ///   normal:     p_A = ⟨λ_A − ε_N g̃_A/w_A⁰⟩ (pressure, force per unit slave length);
@@ -63,6 +52,13 @@ class MortarContact {
   /// forces Σ p_A w_A⁰ reach `force`: an initial guess that holds the slave from the start.
   double rigid_approach(const Vector& u, double force);
 
+  /// \brief The history a step starts from (to restore after a failed step).
+  struct Multipliers {
+    std::vector<double> normal, tangential, traction_old;
+  };
+  Multipliers multipliers() const;
+  void set_multipliers(const Multipliers& m);
+
   // Per slave control point, last evaluation.
   const std::vector<double>& pressure() const { return pressure_; }
   const std::vector<double>& traction() const { return traction_; }
@@ -93,6 +89,9 @@ class MortarContact {
     bool slip = false;
     std::vector<double> g, s, w, G, S, K;
     std::vector<double> cg, cs;
+    /// Order ≥ 1: if not empty, only points in the support of control points with active[A]
+    /// are integrated (the gradient rows of the others are left zero).
+    std::vector<char> active;
   };
   /// \brief Weighted gaps, slips and weights at face displacements fu (order 0), their
   /// gradients (order ≥ 1) and the Hessian term Σ_A (cg_A ∂²g̃_A + cs_A ∂²s̃_A) (order 2).

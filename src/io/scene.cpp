@@ -77,12 +77,13 @@ std::vector<Key> base_schema() {
       {"name", Type::string, "", -inf, inf, false, {}, "scene name (default: file stem)"},
       {"problem",
        Type::string,
-       "compression",
+       "sliding",
        -inf,
        inf,
        false,
-       {"compression"},
-       "what `slipscale run` computes"},
+       {"sliding", "compression"},
+       "what `slipscale run` computes: the micromechanical sliding test (DESIGN.md §1.3, "
+       "§1.6 step 1) or each body compressed alone"},
       {"sample", Type::map, "", -inf, inf, false, {}, "the two-body sample (DESIGN.md §1.2)"},
       {"sample.length", Type::real, "10.0", 0, inf, true, {}, "period L (µm)"},
       {"sample.height", Type::real, "6.0", 0, inf, true, {}, "height H of each body (µm)"},
@@ -172,6 +173,65 @@ std::vector<Key> base_schema() {
        false,
        {},
        "load steps of the compression ramp"},
+      {"loading.drag_time", Type::real, "10.0", 0, inf, false, {}, "dragging time (T₀)"},
+      {"loading.time_step", Type::real, "0.01", 0, inf, true, {}, "dragging time step Δt (T₀)"},
+      {"averaging", Type::map, "", -inf, inf, false, {}, "time averages over dragging time"},
+      {"averaging.start", Type::real, "5.0", 0, inf, false, {}, "t₀ (T₀ of dragging)"},
+      {"averaging.duration", Type::real, "5.0", 0, inf, true, {}, "T_avg (T₀)"},
+      {"contact", Type::map, "", -inf, inf, false, {}, "mortar contact (DESIGN.md §1.5)"},
+      {"contact.enforcement",
+       Type::string,
+       "augmented_lagrangian",
+       -inf,
+       inf,
+       false,
+       {"augmented_lagrangian", "penalty"},
+       "constraint enforcement"},
+      {"contact.penalty", Type::real, "100.0", 0, inf, true, {}, "ε_N (MPa/µm)"},
+      {"contact.tangential_penalty",
+       Type::real,
+       "0.0",
+       0,
+       inf,
+       false,
+       {},
+       "ε_T (MPa/µm); 0: the same as ε_N"},
+      {"contact.friction", Type::real, "0.2", 0, inf, false, {}, "Coulomb coefficient k₀"},
+      {"contact.tolerance",
+       Type::real,
+       "1.0e-5",
+       0,
+       inf,
+       true,
+       {},
+       "augmented Lagrangian: largest penetration / stick slip accepted (µm)"},
+      {"contact.max_augmentations",
+       Type::integer,
+       "50",
+       1,
+       10000,
+       false,
+       {},
+       "augmented Lagrangian: multiplier updates per step before the step counts as failed"},
+      {"contact.gauss_points",
+       Type::integer,
+       "0",
+       0,
+       8,
+       false,
+       {},
+       "Gauss points per mortar segment; 0: min(p_s + p_m + 2, 8)"},
+      {"outputs", Type::map, "", -inf, inf, false, {}, "what the run must deliver (§1.9)"},
+      {"outputs.friction", Type::boolean, "true", -inf, inf, false, {}, "k̄_m, k̄_d"},
+      {"outputs.partitioning", Type::boolean, "true", -inf, inf, false, {}, "γ̄⁽ˡ⁾ and split"},
+      {"outputs.temperature_jump",
+       Type::boolean,
+       "false",
+       -inf,
+       inf,
+       false,
+       {},
+       "ϑ̄_c (needs the thermal phase)"},
       {"solver", Type::map, "", -inf, inf, false, {}, "solvers"},
       {"solver.linear",
        Type::verbatim,
@@ -488,12 +548,49 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     s.materials.push_back(bm);
   }
   s.ramp_steps = p.sublist("loading").get<int>("ramp_steps");
+  s.drag_time = p.sublist("loading").get<double>("drag_time") * s.T0;
+  s.time_step = p.sublist("loading").get<double>("time_step") * s.T0;
+  s.average_start = p.sublist("averaging").get<double>("start") * s.T0;
+  s.average_duration = p.sublist("averaging").get<double>("duration") * s.T0;
+  {
+    auto& cp = p.sublist("contact");
+    s.contact.enforcement = cp.get<std::string>("enforcement") == "penalty"
+                                ? contact::Enforcement::penalty
+                                : contact::Enforcement::augmented_lagrangian;
+    s.contact.penalty = cp.get<double>("penalty");
+    s.contact.tangential_penalty = cp.get<double>("tangential_penalty");
+    s.contact.friction = cp.get<double>("friction");
+    s.contact.tolerance = cp.get<double>("tolerance");
+    s.contact.max_augmentations = cp.get<int>("max_augmentations");
+    s.contact.gauss_points = cp.get<int>("gauss_points");
+    auto& op = p.sublist("outputs");
+    s.want_friction = op.get<bool>("friction");
+    s.want_partitioning = op.get<bool>("partitioning");
+    s.want_temperature_jump = op.get<bool>("temperature_jump");
+    if (s.want_temperature_jump)
+      throw SceneError("scene '" + s.name +
+                       "': key 'outputs.temperature_jump' = true: the thermal phase is not "
+                       "available in this version; allowed: false");
+    if (s.problem == "sliding" && s.average_start + s.average_duration > s.drag_time * (1 + 1e-12))
+      throw SceneError("scene '" + s.name + "': keys 'averaging.start' + 'averaging.duration' = " +
+                       std::to_string((s.average_start + s.average_duration) / s.T0) +
+                       " T0 exceed 'loading.drag_time' = " + std::to_string(s.drag_time / s.T0) +
+                       " T0; allowed: start + duration <= drag_time");
+  }
   s.linear_solver = p.sublist("solver").sublist("linear");
   if (!s.linear_solver.isParameter("type")) s.linear_solver.set("type", "KLU2");
   const std::string lt = s.linear_solver.get<std::string>("type");
   if (lt != "KLU2" && lt != "Belos")
     throw SceneError("scene '" + s.name + "': key 'solver.linear.type' = " + lt +
                      ": not allowed; allowed: KLU2, Belos");
+  if (s.problem == "sliding" && lt == "Belos" && p.sublist("contact").get<double>("friction") > 0) {
+    const auto& bl = s.linear_solver.sublist("Belos");
+    const std::string method = bl.isParameter("method") ? bl.get<std::string>("method") : "CG";
+    if (method.find("CG") != std::string::npos)
+      throw SceneError("scene '" + s.name + "': key 'solver.linear.Belos.method' = " + method +
+                       ": friction (contact.friction > 0) makes the tangent non-symmetric; " +
+                       "allowed: GMRES");
+  }
   auto& np = p.sublist("solver").sublist("newton");
   s.newton_max_iterations = np.get<int>("max_iterations");
   s.newton_relative_tolerance = np.get<double>("relative_tolerance");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "assembly/body_material.hpp"
+#include "contact/contact_options.hpp"
 #include "geometry/sample.hpp"
 
 namespace slipscale::io {
@@ -31,6 +32,12 @@ struct Scene {
   double T0 = 1.0;                                ///< T₀ = L₀/v̄_T (µs)
   double ramp_time = 1.0;                         ///< duration of the compression ramp (µs)
   int ramp_steps = 10;
+  double drag_time = 10.0;        ///< dragging time (µs)
+  double time_step = 0.01;        ///< dragging Δt (µs)
+  double average_start = 5.0;     ///< t₀ of the averages, dragging time (µs)
+  double average_duration = 5.0;  ///< T_avg (µs)
+  contact::ContactOptions contact;
+  bool want_friction = true, want_partitioning = true, want_temperature_jump = false;
   Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
   int newton_max_iterations = 25;
   double newton_relative_tolerance = 1e-10;

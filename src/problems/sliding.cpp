@@ -1,0 +1,313 @@
+#include "problems/sliding.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+#include "contact/mortar_contact.hpp"
+#include "geometry/sample.hpp"
+#include "problems/mechanics_problem.hpp"
+
+namespace slipscale::problems {
+
+namespace {
+
+constexpr double gamma1_local = 0.5;  // γ⁽¹⁾ of DESIGN.md §1.5; γ⁽²⁾ = 1 − γ⁽¹⁾
+
+/// 1 at the owned dofs of component comp of body b, 0 elsewhere.
+Teuchos::RCP<Vector> body_mask(const assembly::Discretization& d, Teuchos::RCP<const Map> map,
+                               int body, int comp) {
+  auto v = Teuchos::rcp(new Vector(map));
+  auto h = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const auto& owned = d.owned_dofs();
+  for (size_t l = 0; l < owned.size(); ++l) {
+    int b, cp;
+    d.node_location(static_cast<int>(owned[l] / 2), b, cp);
+    h(l, 0) = (b == body && owned[l] % 2 == comp) ? 1.0 : 0.0;
+  }
+  return v;
+}
+
+double counter_seconds(const std::string& name) {
+  auto t = Teuchos::TimeMonitor::lookupCounter(name);
+  return t.is_null() ? 0.0 : t->totalElapsedTime();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const io::Scene& scene) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double F = s.F_fric + s.V1 + s.V2;
+  const double g1 = gamma1_local, g2 = 1.0 - gamma1_local;
+  const bool drag = s.dragging && F > 0.0;
+  return {{"step", s.step},
+          {"t", s.t},
+          {"t_over_T0", s.t / scene.T0},
+          {"pressure", s.pressure},
+          {"slip", s.slip},
+          {"k_m", s.pressure > 0 ? s.t_T / s.pressure : nan},
+          {"k_d", s.dragging ? F / (scene.pressure * scene.velocity) : nan},
+          {"F_bar", F},
+          {"F_fric", s.F_fric},
+          {"V1", s.V1},
+          {"V2", s.V2},
+          {"gamma1", drag ? (g1 * s.F_fric + s.V1) / F : nan},
+          {"gamma2", drag ? (g2 * s.F_fric + s.V2) / F : nan},
+          {"He1", s.He1},
+          {"Hv1", s.Hv1},
+          {"He2", s.He2},
+          {"Hv2", s.Hv2},
+          {"contact_fraction", s.contact_fraction},
+          {"max_penetration", s.max_penetration},
+          {"t_T", s.t_T},
+          {"contact_t_T", s.contact_t_T},
+          {"normal_force", s.normal_force},
+          {"newton_its", s.newton_its},
+          {"linear_its", s.linear_its},
+          {"augmentations", s.augmentations},
+          {"cutbacks", s.cutbacks},
+          {"violation", s.violation}};
+}
+
+void average(const io::Scene& scene, SlidingResult& r) {
+  const double t0 = scene.average_start, t1 = scene.average_start + scene.average_duration;
+  const double eps = 1e-9 * scene.T0;
+  auto window = [&](double from, double to) {
+    std::map<std::string, double> a;
+    double T = 0.0, pen = 0.0;
+    for (const SlidingStep& s : r.steps) {
+      if (!s.dragging || s.t_drag - s.dt < from - eps || s.t_drag > to + eps) continue;
+      T += s.dt;
+      a["t_T"] += s.t_T * s.dt;
+      a["F_fric"] += s.F_fric * s.dt;
+      a["V1"] += s.V1 * s.dt;
+      a["V2"] += s.V2 * s.dt;
+      a["He1"] += s.He1 * s.dt;
+      a["Hv1"] += s.Hv1 * s.dt;
+      a["He2"] += s.He2 * s.dt;
+      a["Hv2"] += s.Hv2 * s.dt;
+      a["contact_fraction"] += s.contact_fraction * s.dt;
+      pen = std::max(pen, s.max_penetration);
+    }
+    if (T <= 0.0) return std::map<std::string, double>{};
+    for (auto& kv : a) kv.second /= T;
+    a["max_penetration"] = pen;
+    a["window"] = T;
+    const double F = a["F_fric"] + a["V1"] + a["V2"];
+    a["F_bar"] = F;
+    a["k_m"] = a["t_T"] / scene.pressure;
+    a["k_d"] = F / (scene.pressure * scene.velocity);
+    return a;
+  };
+  auto a = window(t0, t1);
+  if (a.empty()) return;
+  const double F = a["F_bar"];
+  const double g1 = gamma1_local, g2 = 1.0 - gamma1_local;
+  a["gamma1_F"] = g1 * a["F_fric"] / F;
+  a["gamma1_V"] = a["V1"] / F;
+  a["gamma2_F"] = g2 * a["F_fric"] / F;
+  a["gamma2_V"] = a["V2"] / F;
+  a["gamma1"] = a["gamma1_F"] + a["gamma1_V"];  // (3.27), split (6.4)
+  a["gamma2"] = a["gamma2_F"] + a["gamma2_V"];
+  a.erase("t_T");
+  a.erase("window");
+  r.averages = a;
+  r.identities["k_d_vs_k_m"] = (a["k_d"] - a["k_m"]) / a["k_m"];
+  r.identities["gamma_sum"] = a["gamma1"] + a["gamma2"];
+  r.running_times.clear();
+  r.running_k_m.clear();
+  r.running_k_d.clear();
+  for (double c = t0 + scene.T0; c <= t1 + eps; c += scene.T0) {
+    auto w = window(t0, c);
+    if (w.empty()) continue;
+    r.running_times.push_back(c / scene.T0);
+    r.running_k_m.push_back(w["k_m"]);
+    r.running_k_d.push_back(w["k_d"]);
+  }
+}
+
+SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm, std::ostream* log,
+                          const std::function<void(const SlidingStep&)>& on_step) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const bool root = comm->getRank() == 0;
+  SlidingResult out;
+  // 1. Samples, numbering, partition, Tpetra objects; the contact faces couple all-to-all.
+  const geometry::Sample sample = geometry::build_sample(scene.sample);
+  assembly::Discretization disc({&sample.bodies[0], &sample.bodies[1]}, comm->getSize(),
+                                comm->getRank());
+  assembly::FESystem sys(disc, comm, 0, {contact::MortarContact::face_dofs(disc)});
+  out.num_dofs = disc.num_dofs();
+  MechanicsProblem prob(sys, scene.materials);
+  contact::MortarContact contact(disc, sys.owned_map(), scene.contact);
+  prob.set_extra_terms(
+      [&](const Vector& u, Vector& R, bool with_matrix) { contact.add(u, sys, R, with_matrix); });
+  const double L = scene.sample.length;
+  auto unit = prob.face_traction(0, Face::top, 0.0, -1.0);  // dead load −t̄_N on the outer face
+  auto slave_x = body_mask(disc, sys.owned_map(), 0, 0);
+  auto slave_y = body_mask(disc, sys.owned_map(), 0, 1);
+
+  // 2. Solvers.
+  solvers::LinearSolver linear(scene.linear_solver);
+  linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
+  solvers::NewtonOptions nopt;
+  nopt.max_iterations = scene.newton_max_iterations;
+  nopt.relative_tolerance = scene.newton_relative_tolerance;
+  nopt.absolute_tolerance = scene.newton_absolute_tolerance;
+  nopt.line_search = scene.newton_line_search;
+
+  // 3. The time line (DESIGN.md §1.3): ramp of t̄_N over ramp_time without slip, then dragging.
+  const int n_ramp = scene.ramp_steps;
+  const int n_drag =
+      scene.drag_time > 0
+          ? std::max(1, static_cast<int>(std::lround(scene.drag_time / scene.time_step)))
+          : 0;
+  const double dt_ramp = scene.ramp_time / n_ramp;
+  const double dt_drag = n_drag ? scene.drag_time / n_drag : 0.0;
+  auto time_of = [&](int k) {  // end of nominal step k (k = 0: start)
+    return k <= n_ramp ? k * dt_ramp : scene.ramp_time + (k - n_ramp) * dt_drag;
+  };
+  auto pressure_at = [&](double t) {
+    return t >= scene.ramp_time ? scene.pressure : scene.pressure * t / scene.ramp_time;
+  };
+  auto drag_at = [&](double t) { return scene.velocity * std::max(0.0, t - scene.ramp_time); };
+  const double eps_t = 1e-12 * scene.T0;
+
+  Vector u(sys.owned_map()), u_committed(sys.owned_map()), f(sys.owned_map()), R(sys.owned_map());
+  Vector u_previous(sys.owned_map());
+  bool have_previous = false, previous_dragging = false;
+  double previous_dt = 1.0;
+  double t_done = 0.0;
+  int step_index = 0;
+  bool first = true;
+  if (log && root)
+    *log << "sliding test: " << out.num_dofs << " dofs, ramp " << n_ramp << " steps, dragging "
+         << n_drag << " steps of " << dt_drag / scene.T0 << " T0, contact "
+         << (scene.contact.enforcement == contact::Enforcement::penalty ? "penalty"
+                                                                        : "augmented Lagrangian")
+         << " (eps_N " << scene.contact.penalty << ", k0 " << scene.contact.friction << ")\n";
+  for (int k = 1; k <= n_ramp + n_drag; ++k) {
+    const double t_target = time_of(k);
+    const double dt_nominal = t_target - time_of(k - 1);
+    int level = 0, cutbacks = 0;
+    while (t_done < t_target - eps_t) {
+      const double dt = std::min(dt_nominal * std::ldexp(1.0, -level), t_target - t_done);
+      const double t_to = t_done + dt;
+      SlidingStep st;
+      st.t = t_to;
+      st.dt = dt;
+      st.dragging = t_to > scene.ramp_time + eps_t;
+      st.t_drag = std::max(0.0, t_to - scene.ramp_time);
+      st.pressure = pressure_at(t_to);
+      st.slip = drag_at(t_to);
+      // Boundary conditions of this step (DESIGN.md §1.3).
+      prob.clear_dirichlet();
+      auto zero = [](double, double) { return 0.0; };
+      prob.prescribe_face(1, Face::bottom, 0, zero);
+      prob.prescribe_face(1, Face::bottom, 1, zero);
+      const double ux = st.slip;
+      prob.prescribe_face(0, Face::top, 0, [ux](double, double) { return ux; });
+      f.update(st.pressure, *unit, 0.0);
+      prob.set_external_force(f);
+      prob.set_time_step(dt);
+      contact.begin_step(u_committed);
+      const auto saved = contact.multipliers();
+      // Predictor: the slave moves rigidly with its outer face; at the very first step it is
+      // lowered rigidly until contact carries the load (the slave is held by contact alone).
+      // While dragging, linear extrapolation in time of the last two accepted states carries
+      // the moving contact zone along; before that, the slave moves rigidly with its face.
+      u.assign(u_committed);
+      if (have_previous && st.dragging && previous_dragging) {
+        u.update(dt / previous_dt, u_committed, -dt / previous_dt, u_previous, 1.0);
+      } else {
+        u.update(drag_at(t_to) - drag_at(t_done), *slave_x, 1.0);
+      }
+      if (first) u.update(-contact.rigid_approach(u, st.pressure * L), *slave_y, 1.0);
+      // Augmented Lagrangian: Newton at fixed multipliers, then update them, until the
+      // constraint violation is below the tolerance (penalty: one solve).
+      bool ok = false;
+      std::string failure;
+      for (int aug = 0; aug < scene.contact.max_augmentations; ++aug) {
+        prob.apply_dirichlet(u);
+        const auto nr = solvers::newton_solve(prob, linear, u, nopt, f.norm2());
+        st.newton_its += nr.iterations;
+        st.linear_its += nr.linear_iterations;
+        st.residual_norms.push_back(nr.residual_norms);
+        if (!nr.converged) {
+          failure = nr.message;
+          if (!prob.last_failure().empty()) failure += " (" + prob.last_failure() + ")";
+          break;
+        }
+        ++st.augmentations;
+        st.violation = contact.augment();
+        if (st.violation <= scene.contact.tolerance) {
+          ok = true;
+          break;
+        }
+      }
+      if (!ok && failure.empty())
+        failure = "augmented Lagrangian: constraint violation " + std::to_string(st.violation) +
+                  " µm after " + std::to_string(scene.contact.max_augmentations) +
+                  " updates (tolerance " + std::to_string(scene.contact.tolerance) + ")";
+      if (!ok) {
+        contact.set_multipliers(saved);
+        if (++level > scene.newton_max_cutbacks) {
+          out.message = "step " + std::to_string(k) +
+                        " (t/T0 = " + std::to_string(t_to / scene.T0) + "): no convergence after " +
+                        std::to_string(scene.newton_max_cutbacks) + " step cutbacks: " + failure;
+          out.wall_seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+          if (log && root) *log << "slipscale: " << out.message << "\n";
+          return out;
+        }
+        ++cutbacks;
+        if (log && root) *log << "step " << k << ": " << failure << "; halving the step\n";
+        continue;
+      }
+      // Accepted: reactions of the outer face (unreduced residual), dissipation, heating.
+      prob.unreduced_residual(u, R);
+      st.t_T = prob.face_sum(R, 0, Face::top, 0) / L;
+      st.k_m = st.pressure > 0 ? st.t_T / st.pressure : 0.0;
+      contact.commit(dt);
+      st.F_fric = contact.friction_power() / L;
+      const auto& I = sys.integrals();
+      st.V1 = (I[0].viscous + I[0].damage) / L;
+      st.V2 = (I[1].viscous + I[1].damage) / L;
+      st.He1 = I[0].heating_e / L;
+      st.Hv1 = I[0].heating_v / L;
+      st.He2 = I[1].heating_e / L;
+      st.Hv2 = I[1].heating_v / L;
+      st.contact_fraction = contact.contact_length() / L;
+      st.max_penetration = contact.max_penetration();
+      st.normal_force = contact.normal_force() / L;
+      st.contact_t_T = contact.tangential_force() / L;
+      st.cutbacks = cutbacks;
+      prob.commit(u);
+      u_previous.assign(u_committed);
+      previous_dt = dt;
+      previous_dragging = st.dragging;
+      have_previous = true;
+      u_committed.assign(u);
+      t_done = t_to;
+      first = false;
+      st.step = ++step_index;
+      out.steps.push_back(st);
+      if (on_step) on_step(out.steps.back());
+    }
+  }
+  out.converged = true;
+  out.num_segments = contact.num_segments();
+  average(scene, out);
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.timings["element assembly and material update"] =
+      counter_seconds("slipscale: element assembly");
+  out.timings["contact search and mortar integration"] = counter_seconds("slipscale: contact");
+  out.timings["linear solver setup"] = counter_seconds("slipscale: linear setup");
+  out.timings["linear solve"] = counter_seconds("slipscale: linear solve");
+  return out;
+}
+
+}  // namespace slipscale::problems
