@@ -13,17 +13,17 @@ slipscale_add_test(NAME test_scene SOURCES io/test_scene.cpp LABELS unit)
 # (regenerate deliberately: python3 tests/regression/check_summary.py --regenerate REF -- CMD).
 if(Python3_Interpreter_FOUND)
   foreach(np 1 2)
-    add_test(NAME regression_default_np${np}
+    add_test(NAME regression_compression_np${np}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_summary.py
-                     ${CMAKE_CURRENT_SOURCE_DIR}/regression/default.json --
+                     ${CMAKE_CURRENT_SOURCE_DIR}/regression/compression.json --
                      ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${SLIPSCALE_MPIEXEC_EXTRA}
-                     $<TARGET_FILE:slipscale_exe> run ${PROJECT_SOURCE_DIR}/drivers/scenes/default.yaml
-                     --out ${CMAKE_CURRENT_BINARY_DIR}/regression_default_np${np})
+                     $<TARGET_FILE:slipscale_exe> run ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/regression_compression_np${np})
     set(labels regression)
     if(np GREATER 1)
       list(APPEND labels mpi)
     endif()
-    set_tests_properties(regression_default_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np})
+    set_tests_properties(regression_compression_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np})
   endforeach()
 endif()
 slipscale_add_test(NAME test_thermo_viscoelastic SOURCES material/test_thermo_viscoelastic.cpp LABELS unit)
@@ -32,3 +32,4 @@ slipscale_add_test(NAME test_contact_geometry SOURCES contact/test_contact_geome
 slipscale_add_test(NAME test_mortar_gap SOURCES contact/test_mortar_gap.cpp LABELS unit)
 slipscale_add_test(NAME test_contact_patch SOURCES contact/test_contact_patch.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_contact_tangent SOURCES contact/test_contact_tangent.cpp LABELS unit)
+slipscale_add_test(NAME test_sliding SOURCES problems/test_sliding.cpp LABELS unit)

@@ -1,15 +1,16 @@
-# The default sample solved by Belos CG preconditioned with MueLu smoothed aggregation
-# (2 equations per node, rigid-body near-nullspace), the choice for large samples.
+# The default sample solved by Belos GMRES preconditioned with MueLu smoothed aggregation
+# (2 equations per node, rigid-body near-nullspace), the choice for large samples. Friction
+# makes the tangent non-symmetric: GMRES, not CG.
 name: default-amg
-problem: compression
+problem: sliding
 roughness: {type: unilateral}
-loading: {pressure: 1.0, ramp_steps: 5}
+contact: {friction: 0.2}
 solver:
   linear:
     type: Belos
     reuse preconditioner: false
     Belos:
-      method: CG
+      method: GMRES
       Convergence Tolerance: 1.0e-12
       Maximum Iterations: 500
     MueLu:
@@ -17,4 +18,6 @@ solver:
       verbosity: none
       multigrid algorithm: sa
       "coarse: max size": 200
-      "smoother: type": CHEBYSHEV
+      "smoother: type": RELAXATION
+      "smoother: params": {"relaxation: type": "Gauss-Seidel", "relaxation: sweeps": 2}
+  newton: {relative_tolerance: 1.0e-8}

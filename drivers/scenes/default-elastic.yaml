@@ -1,8 +1,11 @@
-# The default sample with elastic bodies (mu_ov = 0): no viscous state, no viscous dissipation.
+# The default sample with elastic bodies (mu_ov = 0): no viscous state, no viscous dissipation
+# (the same physics as unilateral-elastic; kept under the name DESIGN.md §4 uses).
 name: default-elastic
-problem: compression
+problem: sliding
 roughness: {type: unilateral}
 material:
   slave:  {mu_oe: 5.0, mu_ov: 0.0}
   master: {mu_ov: 0.0}
-loading: {pressure: 1.0, ramp_time: 1.0, ramp_steps: 5}
+contact: {friction: 0.2}
+solver:
+  newton: {relative_tolerance: 1.0e-8}

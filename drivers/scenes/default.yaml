@@ -1,9 +1,9 @@
 # Default sample of the paper's Table 1 (DESIGN.md §1): unilateral cosine roughness on the
-# slave, quartic B-splines, 15 x 9 elements per body, t_N = 1 MPa (10 bar) ramped over 1 T0,
-# both bodies viscoelastic.
-# Until contact exists, `slipscale run` compresses each body separately (problem: compression).
+# slave, quartic B-splines, 15 x 9 elements per body, both bodies viscoelastic, t_N = 1 MPa
+# (10 bar) ramped over 1 T0, then 10 T0 of dragging at v_T = 10 m/s with dt = 0.01 T0;
+# averages over dragging time [5, 10] T0. Mechanical outputs only (no thermal phase).
 name: default
-problem: compression
+problem: sliding
 sample:
   length: 10.0          # L = L0 (µm)
   height: 6.0           # H = 0.6 L0
@@ -23,8 +23,17 @@ loading:
   pressure: 1.0         # MPa
   velocity: 10.0        # m/s: T0 = L0 / v = 1 µs
   ramp_time: 1.0        # T0
-  ramp_steps: 5
+  ramp_steps: 10
+  drag_time: 10.0       # T0
+  time_step: 0.01       # T0
+averaging: {start: 5.0, duration: 5.0}   # T0 of dragging
+contact:
+  enforcement: augmented_lagrangian      # or penalty
+  penalty: 1000.0       # eps_N = eps_T (MPa/µm)
+  friction: 0.2         # k0
+  tolerance: 1.0e-4     # µm: penetration / stick slip accepted by the augmented Lagrangian
+outputs: {friction: true, partitioning: true, temperature_jump: false}
 solver:
   linear:
-    type: KLU2          # or Belos (CG/GMRES + MueLu smoothed aggregation), see below
-  newton: {max_iterations: 25, relative_tolerance: 1.0e-10}
+    type: KLU2          # or Belos (GMRES + MueLu smoothed aggregation), see default-amg.yaml
+  newton: {max_iterations: 25, relative_tolerance: 1.0e-8}

@@ -116,14 +116,15 @@ KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap
       break;
     }
   }
-  // A point at the master's center of curvature has a degenerate closest point (f′ ≈ 0): keep the
-  // start (the host's bracketed minimum) and hold ξ fixed in the derivatives (exact to first order
-  // since g_N is stationary in ξ). Such points are far from contact.
-  if (!ok && regular) return false;
-  if (!ok || !regular) xi = in.xi_start;
+  // Not converged on this span's polynomial (a closest point just beyond the span's end, or a
+  // degenerate one at the master's center of curvature, f′ ≈ 0): keep the start, the host's
+  // closest point on the whole curve. At a degenerate point ξ is held fixed in the derivatives
+  // (exact to first order since g_N is stationary in ξ); such points are far from contact.
+  if (!ok) xi = in.xi_start;
+  if (!ok && !(in.xi_start == in.xi_start)) return false;
+  const int steps = !regular ? 0 : (in.with_slip ? 2 : 1);
   T c[2], dc[2], f, df;
   T xit = xi;
-  const int steps = (!ok || !regular) ? 0 : (in.with_slip ? 2 : 1);
   for (int s = 0; s < steps; ++s) {
     master(xit, in.xm, p, c, dc, f, df);
     xit = xit - f / df;

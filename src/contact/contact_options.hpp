@@ -8,10 +8,10 @@ enum class Enforcement { augmented_lagrangian, penalty };
 
 struct ContactOptions {
   Enforcement enforcement = Enforcement::augmented_lagrangian;
-  double penalty = 100.0;           ///< ε_N (MPa/µm)
+  double penalty = 1000.0;          ///< ε_N (MPa/µm)
   double tangential_penalty = 0.0;  ///< ε_T (MPa/µm); 0: the same as ε_N
   double friction = 0.0;            ///< Coulomb coefficient k₀
-  double tolerance = 1e-6;          ///< AL: largest constraint violation accepted (µm)
+  double tolerance = 1e-4;          ///< AL: largest constraint violation accepted (µm)
   int max_augmentations = 50;       ///< AL: Uzawa updates per step before it counts as failed
   int gauss_points = 0;             ///< per mortar segment (≤ 8); 0: min(PS + PM + 2, 8)
 };

@@ -146,7 +146,6 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       [&](const Vector& u, Vector& R, bool with_matrix) { contact.add(u, sys, R, with_matrix); });
   const double L = scene.sample.length;
   auto unit = prob.face_traction(0, Face::top, 0.0, -1.0);  // dead load −t̄_N on the outer face
-  auto slave_x = body_mask(disc, sys.owned_map(), 0, 0);
   auto slave_y = body_mask(disc, sys.owned_map(), 0, 1);
 
   // 2. Solvers.
@@ -174,6 +173,9 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   };
   auto drag_at = [&](double t) { return scene.velocity * std::max(0.0, t - scene.ramp_time); };
   const double eps_t = 1e-12 * scene.T0;
+  // Newton's relative tolerance refers to the full load (ramp steps with small loads are not
+  // held to a tighter absolute standard than the rest).
+  const double full_load = scene.pressure * unit->norm2();
 
   Vector u(sys.owned_map()), u_committed(sys.owned_map()), f(sys.owned_map()), R(sys.owned_map());
   Vector u_previous(sys.owned_map());
@@ -216,13 +218,15 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       const auto saved = contact.multipliers();
       // Predictor: the slave moves rigidly with its outer face; at the very first step it is
       // lowered rigidly until contact carries the load (the slave is held by contact alone).
-      // While dragging, linear extrapolation in time of the last two accepted states carries
-      // the moving contact zone along; before that, the slave moves rigidly with its face.
+      // Linear extrapolation in time of the last two accepted states (within the ramp, and
+      // while dragging: it carries the moving contact zone along); the first step of each
+      // phase starts from the last state (at the onset of dragging that is a sticking
+      // interface, from which Newton finds the stick/slip split more reliably than from a
+      // rigidly shifted, fully slipping slave).
       u.assign(u_committed);
-      if (have_previous && st.dragging && previous_dragging) {
-        u.update(dt / previous_dt, u_committed, -dt / previous_dt, u_previous, 1.0);
-      } else {
-        u.update(drag_at(t_to) - drag_at(t_done), *slave_x, 1.0);
+      if (have_previous && st.dragging == previous_dragging) {
+        const double r = std::min(1.0, dt / previous_dt);  // never amplify after a cutback
+        u.update(r, u_committed, -r, u_previous, 1.0);
       }
       if (first) u.update(-contact.rigid_approach(u, st.pressure * L), *slave_y, 1.0);
       // Augmented Lagrangian: Newton at fixed multipliers, then update them, until the
@@ -231,7 +235,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       std::string failure;
       for (int aug = 0; aug < scene.contact.max_augmentations; ++aug) {
         prob.apply_dirichlet(u);
-        const auto nr = solvers::newton_solve(prob, linear, u, nopt, f.norm2());
+        const auto nr = solvers::newton_solve(prob, linear, u, nopt, full_load);
         st.newton_its += nr.iterations;
         st.linear_its += nr.linear_iterations;
         st.residual_norms.push_back(nr.residual_norms);
@@ -284,6 +288,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       st.normal_force = contact.normal_force() / L;
       st.contact_t_T = contact.tangential_force() / L;
       st.cutbacks = cutbacks;
+      cutbacks = 0;
       prob.commit(u);
       u_previous.assign(u_committed);
       previous_dt = dt;

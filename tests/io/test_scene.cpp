@@ -127,12 +127,32 @@ TEST(Scene, OverridesApplyAndAreValidated) {
 
 TEST(Scene, SolverSublistsPassVerbatim) {
   const auto s = parse_scene(
+      "problem: compression\n"
       "solver: {linear: {type: Belos, MueLu: {\"smoother: type\": CHEBYSHEV, \"coarse: max size\": "
       "50}}}",
       "x.yaml");
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "Belos");
   EXPECT_EQ(s.linear_solver.sublist("MueLu").get<std::string>("smoother: type"), "CHEBYSHEV");
   EXPECT_EQ(s.linear_solver.sublist("MueLu").get<int>("coarse: max size"), 50);
+}
+
+TEST(Scene, FrictionWithConjugateGradientsIsAnErrorNamingTheKey) {
+  // Coulomb friction makes the contact tangent non-symmetric: CG would silently misbehave.
+  try {
+    parse_scene("solver: {linear: {type: Belos, Belos: {method: CG}}}", "x.yaml");
+    FAIL() << "CG with friction accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("solver.linear.Belos.method"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("GMRES"), std::string::npos);
+  }
+  EXPECT_NO_THROW(parse_scene(
+      "contact: {friction: 0.0}\nsolver: {linear: {type: Belos, Belos: {method: CG}}}", "x.yaml"));
+}
+
+TEST(Scene, AveragingWindowMustLieInTheDraggingTime) {
+  EXPECT_THROW(parse_scene("averaging: {start: 8.0, duration: 5.0}", "x.yaml"), SceneError);
+  EXPECT_THROW(parse_scene("contact: {enforcement: lagrange}", "x.yaml"), SceneError);
+  EXPECT_THROW(parse_scene("outputs: {temperature_jump: true}", "x.yaml"), SceneError);
 }
 
 TEST(Scene, EveryShippedSceneParses) {

@@ -17,6 +17,7 @@ using namespace slipscale;
 io::Scene small_scene(const std::string& solver) {
   std::string text = R"(
 name: small
+problem: compression
 sample:
   slave:  {degree: 3, elements: [8, 4]}
   master: {degree: 2, elements: [9, 5]}
@@ -100,6 +101,7 @@ namespace {
 TEST(Compression, NewtonFailureCutsTheStepBackThenStopsWithItsReason) {
   auto comm = Tpetra::getDefaultComm();
   const std::string text = R"(
+problem: compression
 sample:
   slave:  {degree: 3, elements: [8, 4]}
   master: {degree: 2, elements: [9, 5]}
