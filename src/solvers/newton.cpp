@@ -33,12 +33,16 @@ NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vecto
       res.message = "linear solve failed: " + ls.message;
       return res;
     }
-    // Backtracking on ‖R‖ along −du.
+    // Backtracking on ‖R‖ along −du. The full step is evaluated with its tangent (it is
+    // accepted almost always, and then the next iteration needs no second evaluation there).
     double alpha = 1.0, trial_norm = 0.0;
-    bool accepted = false;
+    bool accepted = false, have_jacobian = false;
     for (int k = 0; k <= (opt.line_search ? opt.max_backtracks : 0); ++k) {
       trial.update(1.0, u, -alpha, du, 0.0);
-      if (problem.residual(trial, Rt)) {
+      const bool evaluated =
+          k == 0 ? problem.residual_and_jacobian(trial, Rt, K) : problem.residual(trial, Rt);
+      have_jacobian = k == 0 && evaluated;
+      if (evaluated) {
         trial_norm = Rt.norm2();
         if (std::isfinite(trial_norm) &&
             (!opt.line_search || trial_norm <= (1.0 - 1e-4 * alpha) * norm ||
@@ -62,7 +66,9 @@ NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vecto
       res.converged = true;
       return res;
     }
-    if (!problem.residual_and_jacobian(u, R, K)) {
+    if (have_jacobian) {
+      R.assign(Rt);
+    } else if (!problem.residual_and_jacobian(u, R, K)) {
       res.message = "residual cannot be evaluated after an accepted step";
       return res;
     }

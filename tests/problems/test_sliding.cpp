@@ -1,7 +1,8 @@
-// The sliding test end to end on small samples: a flat interface slides with k̄_m = k̄_d = k₀;
-// with unilateral elastic roughness the response is periodic in the slip distance with period
+// The sliding test end to end on small samples (the flat interface: test_sliding_flat): with
+// unilateral elastic roughness the response is periodic in the slip distance with period
 // L (periodic embedding: the slave slides over more than 3 L of master images); the identities
-// γ̄⁽¹⁾ + γ̄⁽²⁾ = 1 and k̄_d ≈ k̄_m hold; the same answer on one and two ranks.
+// γ̄⁽¹⁾ + γ̄⁽²⁾ = 1 and k̄_d ≈ k̄_m hold; without microscopic friction the softer master takes the
+// heat.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,35 +20,6 @@ problems::SlidingResult run(const std::string& yaml) {
   auto r = problems::run_sliding(scene, comm, nullptr);
   EXPECT_TRUE(r.converged) << r.message;
   return r;
-}
-
-TEST(Sliding, FlatInterfaceSlidesWithTheMicroscopicFrictionCoefficient) {
-  const auto r = run(R"(
-roughness: {type: flat}
-sample:
-  slave:  {degree: 2, elements: [6, 2]}
-  master: {degree: 3, elements: [5, 2]}
-material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
-loading: {ramp_steps: 2, drag_time: 1.0, time_step: 0.1}
-averaging: {start: 0.5, duration: 0.5}
-contact: {friction: 0.3}
-solver: {newton: {relative_tolerance: 1.0e-10}}
-)");
-  ASSERT_FALSE(r.averages.empty());
-  EXPECT_NEAR(r.averages.at("k_m"), 0.3, 1e-6);
-  EXPECT_NEAR(r.averages.at("k_d"), 0.3, 1e-6);
-  EXPECT_NEAR(r.averages.at("V1") + r.averages.at("V2"), 0.0, 1e-12);  // elastic: all friction
-  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 1e-12);
-  EXPECT_NEAR(r.averages.at("gamma1"), 0.5, 1e-9);  // γ⁽¹⁾ = 0.5 of 𝓕, nothing else
-  // Once the whole interface slips, every step: the reaction on the outer face is k₀ t̄_N.
-  int checked = 0;
-  for (const auto& s : r.steps)
-    if (s.dragging && s.t_drag > 0.45) {
-      EXPECT_NEAR(s.k_m, 0.3, 1e-8) << "t_drag " << s.t_drag;
-      EXPECT_NEAR(s.normal_force, 1.0, 1e-8);
-      ++checked;
-    }
-  EXPECT_GE(checked, 5);
 }
 
 TEST(Sliding, UnilateralElasticResponseIsPeriodicInTheSlipDistance) {
@@ -92,6 +64,49 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
   // Frictionless and elastic: nothing dissipates, the mean tangential force over a period
   // vanishes (the rough slave climbs and descends the same), k̄_m ≈ 0.
   EXPECT_NEAR(r.averages.at("k_m"), 0.0, 1e-3);
+}
+
+// A coarse version of the default sample (viscoelastic bodies, unilateral roughness): the
+// macroscopic identities of DESIGN.md §1.8 over a steady sliding window.
+std::string coarse_default(double k0) {
+  return R"(
+roughness: {type: unilateral}
+sample:
+  slave:  {degree: 3, elements: [8, 5]}
+  master: {degree: 3, elements: [8, 5]}
+loading: {ramp_steps: 10, drag_time: 3.0, time_step: 0.02}
+averaging: {start: 1.5, duration: 1.5}
+contact: {friction: )" +
+         std::to_string(k0) + R"(}
+solver: {newton: {relative_tolerance: 1.0e-8}}
+)";
+}
+
+TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
+  const auto r = run(coarse_default(0.2));
+  ASSERT_FALSE(r.averages.empty());
+  const auto& a = r.averages;
+  std::printf("k_m %.6f k_d %.6f (k_d - k_m)/k_m %.3e gamma1 %.6f gamma2 %.6f\n", a.at("k_m"),
+              a.at("k_d"), r.identities.at("k_d_vs_k_m"), a.at("gamma1"), a.at("gamma2"));
+  EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);  // (3.15)
+  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 1e-12);     // (3.27)
+  EXPECT_NEAR(a.at("gamma1_F") + a.at("gamma1_V"), a.at("gamma1"), 1e-14);
+  EXPECT_GT(a.at("k_m"), 0.2);  // roughness and hysteresis add to k₀
+  int worst = 0;
+  for (const auto& s : r.steps) worst = std::max(worst, s.newton_its);
+  std::printf("most Newton iterations in a step: %d\n", worst);
+}
+
+TEST(Sliding, WithoutMicroscopicFrictionTheSofterMasterTakesTheHeat) {
+  // k₀ = 0: all dissipation is viscous, almost all of it in the softer master (γ̄⁽²⁾ > 0.95).
+  const auto r = run(coarse_default(0.0));
+  ASSERT_FALSE(r.averages.empty());
+  const auto& a = r.averages;
+  std::printf("k_m %.6f k_d %.6f gamma2 %.6f\n", a.at("k_m"), a.at("k_d"), a.at("gamma2"));
+  EXPECT_NEAR(a.at("F_fric"), 0.0, 1e-12);
+  EXPECT_GT(a.at("gamma2"), 0.95);
+  EXPECT_GT(a.at("k_m"), 0.0);  // viscoelastic hysteresis alone resists sliding
+  EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);
 }
 
 }  // namespace

@@ -1,0 +1,50 @@
+// A flat interface slides with k̄_m = k̄_d = k₀ (DESIGN.md §5), on one and two ranks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "problems/sliding.hpp"
+
+namespace {
+
+using namespace slipscale;
+
+problems::SlidingResult run(const std::string& yaml) {
+  auto comm = Tpetra::getDefaultComm();
+  const auto scene = io::parse_scene(yaml, "test.yaml");
+  auto r = problems::run_sliding(scene, comm, nullptr);
+  EXPECT_TRUE(r.converged) << r.message;
+  return r;
+}
+
+TEST(Sliding, FlatInterfaceSlidesWithTheMicroscopicFrictionCoefficient) {
+  const auto r = run(R"(
+roughness: {type: flat}
+sample:
+  slave:  {degree: 2, elements: [6, 2]}
+  master: {degree: 3, elements: [5, 2]}
+material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
+loading: {ramp_steps: 2, drag_time: 1.0, time_step: 0.1}
+averaging: {start: 0.5, duration: 0.5}
+contact: {friction: 0.3}
+solver: {newton: {relative_tolerance: 1.0e-10}}
+)");
+  ASSERT_FALSE(r.averages.empty());
+  EXPECT_NEAR(r.averages.at("k_m"), 0.3, 1e-6);
+  EXPECT_NEAR(r.averages.at("k_d"), 0.3, 1e-6);
+  EXPECT_NEAR(r.averages.at("V1") + r.averages.at("V2"), 0.0, 1e-12);  // elastic: all friction
+  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 1e-12);
+  EXPECT_NEAR(r.averages.at("gamma1"), 0.5, 1e-9);  // γ⁽¹⁾ = 0.5 of 𝓕, nothing else
+  // Once the whole interface slips, every step: the reaction on the outer face is k₀ t̄_N.
+  int checked = 0;
+  for (const auto& s : r.steps)
+    if (s.dragging && s.t_drag > 0.45) {
+      EXPECT_NEAR(s.k_m, 0.3, 1e-8) << "t_drag " << s.t_drag;
+      EXPECT_NEAR(s.normal_force, 1.0, 1e-8);
+      ++checked;
+    }
+  EXPECT_GE(checked, 5);
+}
+
+}  // namespace
