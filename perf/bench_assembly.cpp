@@ -14,6 +14,7 @@
 #include <random>
 
 #include "assembly/fe_system.hpp"
+#include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
 
 namespace {
@@ -152,6 +153,36 @@ void BM_AssemblyViscoelastic(benchmark::State& state) {
                                               benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AssemblyViscoelastic)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Mortar contact of the default sample (quartic/quartic, k₀ = 0.2): the slave pressed down until
+// contact carries t̄_N = 1 MPa and moved 0.1 µm since the step start (sliding). One evaluation =
+// the values pass over every integration point and the gradient (arg 0) or gradient + Hessian
+// (arg 1, nested SFad) pass over the points of spans with active control points.
+void BM_MortarContact(benchmark::State& state) {
+  Setup s(4, 15, 9);
+  contact::ContactOptions co;
+  co.friction = 0.2;
+  contact::MortarContact c(*s.disc, s.sys->owned_map(), co);
+  Vector u(s.sys->owned_map());
+  const double delta = c.rigid_approach(u, 1.0 * s.sample.bodies[0].length());
+  const int ns = s.sample.bodies[0].num_cp_x();
+  const size_t nf = contact::MortarContact::face_dofs(*s.disc).size();
+  std::vector<double> fu(nf, 0.0), fu_old(nf, 0.0);
+  for (int i = 0; i < ns; ++i) fu[2 * i + 1] = fu_old[2 * i + 1] = -delta, fu_old[2 * i] = -0.1;
+  c.begin_step(fu_old);
+  std::vector<double> R, K;
+  const bool with_matrix = state.range(0) == 1;
+  for (auto _ : state) c.face_block(fu, R, K, with_matrix);
+  int active = 0;
+  for (int st : c.state()) active += st != 0;
+  state.counters["segments"] = c.num_segments();
+  state.counters["active_control_points"] = active;
+  state.counters["segments/s"] = benchmark::Counter(
+      static_cast<double>(c.num_segments()) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["evaluations/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MortarContact)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
