@@ -34,3 +34,4 @@ slipscale_add_test(NAME test_contact_patch SOURCES contact/test_contact_patch.cp
 slipscale_add_test(NAME test_contact_tangent SOURCES contact/test_contact_tangent.cpp LABELS unit)
 slipscale_add_test(NAME test_sliding SOURCES problems/test_sliding.cpp LABELS unit)
 slipscale_add_test(NAME test_sliding_flat SOURCES problems/test_sliding_flat.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_westergaard SOURCES contact/test_westergaard.cpp LABELS verification)

@@ -1,6 +1,6 @@
 # Default sample of the paper's Table 1 (DESIGN.md §1): unilateral cosine roughness on the
 # slave, quartic B-splines, 15 x 9 elements per body, both bodies viscoelastic, t_N = 1 MPa
-# (10 bar) ramped over 1 T0, then 10 T0 of dragging at v_T = 10 m/s with dt = 0.01 T0;
+# (10 bar) ramped over 1 T0 in 20 steps, then 10 T0 of dragging at v_T = 10 m/s with dt = 0.01 T0;
 # averages over dragging time [5, 10] T0. Mechanical outputs only (no thermal phase).
 name: default
 problem: sliding
@@ -23,7 +23,7 @@ loading:
   pressure: 1.0         # MPa
   velocity: 10.0        # m/s: T0 = L0 / v = 1 µs
   ramp_time: 1.0        # T0
-  ramp_steps: 10
+  ramp_steps: 20
   drag_time: 10.0       # T0
   time_step: 0.01       # T0
 averaging: {start: 5.0, duration: 5.0}   # T0 of dragging

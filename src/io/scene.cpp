@@ -167,7 +167,7 @@ std::vector<Key> base_schema() {
       {"loading.ramp_time", Type::real, "1.0", 0, inf, true, {}, "compression ramp (T₀)"},
       {"loading.ramp_steps",
        Type::integer,
-       "10",
+       "20",
        1,
        100000,
        false,

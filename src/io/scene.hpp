@@ -31,7 +31,7 @@ struct Scene {
   double velocity = 10.0;                         ///< v̄_T (m/s)
   double T0 = 1.0;                                ///< T₀ = L₀/v̄_T (µs)
   double ramp_time = 1.0;                         ///< duration of the compression ramp (µs)
-  int ramp_steps = 10;
+  int ramp_steps = 20;
   double drag_time = 10.0;        ///< dragging time (µs)
   double time_step = 0.01;        ///< dragging Δt (µs)
   double average_start = 5.0;     ///< t₀ of the averages, dragging time (µs)

@@ -193,7 +193,9 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   for (int k = 1; k <= n_ramp + n_drag; ++k) {
     const double t_target = time_of(k);
     const double dt_nominal = t_target - time_of(k - 1);
-    int level = 0, cutbacks = 0;
+    // The onset of dragging (stick → slip over the whole contact) is taken in quarter steps.
+    const int base = k == n_ramp + 1 ? 2 : 0;
+    int level = base, cutbacks = 0;
     while (t_done < t_target - eps_t) {
       const double dt = std::min(dt_nominal * std::ldexp(1.0, -level), t_target - t_done);
       const double t_to = t_done + dt;
@@ -257,7 +259,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
                   " updates (tolerance " + std::to_string(scene.contact.tolerance) + ")";
       if (!ok) {
         contact.set_multipliers(saved);
-        if (++level > scene.newton_max_cutbacks) {
+        if (++level > base + scene.newton_max_cutbacks) {
           out.message = "step " + std::to_string(k) +
                         " (t/T0 = " + std::to_string(t_to / scene.T0) + "): no convergence after " +
                         std::to_string(scene.newton_max_cutbacks) + " step cutbacks: " + failure;
@@ -293,7 +295,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       u_previous.assign(u_committed);
       previous_dt = dt;
       previous_dragging = st.dragging;
-      have_previous = true;
+      have_previous = !first;  // the first step's rigid approach is no trend to extrapolate
       u_committed.assign(u);
       t_done = t_to;
       first = false;
