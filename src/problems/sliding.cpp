@@ -285,7 +285,9 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       st.Hv1 = I[0].heating_v / L;
       st.He2 = I[1].heating_e / L;
       st.Hv2 = I[1].heating_v / L;
-      st.contact_fraction = contact.contact_length() / L;
+      double surface = 0.0;  // the slave face's reference arc length Σ_A w_A⁰
+      for (double w : contact.weight0()) surface += w;
+      st.contact_fraction = contact.contact_length() / surface;
       st.max_penetration = contact.max_penetration();
       st.normal_force = contact.normal_force() / L;
       st.contact_t_T = contact.tangential_force() / L;
