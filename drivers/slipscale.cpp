@@ -43,6 +43,20 @@ int usage(std::ostream& os) {
   return 2;
 }
 
+/// Run a plot script of drivers/ on OUT_DIR with the Python that has matplotlib, if found.
+void plot(const char* script, const std::string& out_dir, const char* png) {
+#ifdef SLIPSCALE_PYTHON
+  const std::string cmd = std::string(SLIPSCALE_PYTHON) + " " + SLIPSCALE_PLOT_DIR + "/" + script +
+                          " " + out_dir + " > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) == 0)
+    std::cout << "plot: " << out_dir << "/" << png << "\n";
+  else
+    std::cout << "plot: skipped (" << SLIPSCALE_PYTHON << " could not run the plot script)\n";
+#else
+  (void)script, (void)out_dir, (void)png;
+#endif
+}
+
 int run_compression_scene(const slipscale::io::Scene& scene,
                           Teuchos::RCP<const slipscale::Comm> comm, const std::string& out_dir) {
   namespace fs = std::filesystem;
@@ -148,14 +162,7 @@ int run_compression_scene(const slipscale::io::Scene& scene,
               << " slave_uy=" << res.steps.back().slave_mean_uy
               << " master_uy=" << res.steps.back().master_mean_uy << "\n"
               << "outputs in " << out_dir << "\n";
-#ifdef SLIPSCALE_PYTHON
-    const std::string cmd = std::string(SLIPSCALE_PYTHON) + " " + SLIPSCALE_PLOT_DIR +
-                            "/plot_compression.py " + out_dir + " > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0)
-      std::cout << "plot: " << out_dir << "/compression.png\n";
-    else
-      std::cout << "plot: skipped (" << SLIPSCALE_PYTHON << " could not run the plot script)\n";
-#endif
+    plot("plot_compression.py", out_dir, "compression.png");
   }
   return 0;
 }
@@ -345,14 +352,7 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
             << " gamma1=" << res.averages["gamma1"]
             << " contact_fraction=" << res.averages["contact_fraction"] << "\n"
             << "outputs in " << out_dir << "\n";
-#ifdef SLIPSCALE_PYTHON
-  const std::string cmd = std::string(SLIPSCALE_PYTHON) + " " + SLIPSCALE_PLOT_DIR +
-                          "/plot_sliding.py " + out_dir + " > /dev/null 2>&1";
-  if (std::system(cmd.c_str()) == 0)
-    std::cout << "plot: " << out_dir << "/sliding.png\n";
-  else
-    std::cout << "plot: skipped (" << SLIPSCALE_PYTHON << " could not run the plot script)\n";
-#endif
+  plot("plot_sliding.py", out_dir, "sliding.png");
   return 0;
 }
 

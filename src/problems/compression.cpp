@@ -9,6 +9,7 @@
 
 #include "geometry/sample.hpp"
 #include "problems/mechanics_problem.hpp"
+#include "problems/scene_options.hpp"
 
 namespace slipscale::problems {
 
@@ -95,11 +96,7 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
   // 3. Solvers.
   solvers::LinearSolver linear(scene.linear_solver);
   linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
-  solvers::NewtonOptions nopt;
-  nopt.max_iterations = scene.newton_max_iterations;
-  nopt.relative_tolerance = scene.newton_relative_tolerance;
-  nopt.absolute_tolerance = scene.newton_absolute_tolerance;
-  nopt.line_search = scene.newton_line_search;
+  const solvers::NewtonOptions nopt = newton_options(scene);
 
   // 4. Ramp over scene.ramp_time: one time step per load step, halved on Newton failure.
   const double dt = scene.ramp_time / scene.ramp_steps;

@@ -10,6 +10,7 @@
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
 #include "problems/mechanics_problem.hpp"
+#include "problems/scene_options.hpp"
 
 namespace slipscale::problems {
 
@@ -151,11 +152,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   // 2. Solvers.
   solvers::LinearSolver linear(scene.linear_solver);
   linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
-  solvers::NewtonOptions nopt;
-  nopt.max_iterations = scene.newton_max_iterations;
-  nopt.relative_tolerance = scene.newton_relative_tolerance;
-  nopt.absolute_tolerance = scene.newton_absolute_tolerance;
-  nopt.line_search = scene.newton_line_search;
+  const solvers::NewtonOptions nopt = newton_options(scene);
 
   // 3. The time line (DESIGN.md §1.3): ramp of t̄_N over ramp_time without slip, then dragging.
   const int n_ramp = scene.ramp_steps;

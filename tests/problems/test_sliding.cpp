@@ -8,26 +8,20 @@
 #include <algorithm>
 #include <cmath>
 
-#include "problems/sliding.hpp"
+#include "run_sliding_scene.hpp"
 
 namespace {
 
 using namespace slipscale;
 
-problems::SlidingResult run(const std::string& yaml) {
-  auto comm = Tpetra::getDefaultComm();
-  const auto scene = io::parse_scene(yaml, "test.yaml");
-  auto r = problems::run_sliding(scene, comm, nullptr);
-  EXPECT_TRUE(r.converged) << r.message;
-  return r;
-}
+using slipscale::testing::run_sliding_yaml;
 
 TEST(Sliding, UnilateralElasticResponseIsPeriodicInTheSlipDistance) {
   // Elastic bodies, a periodic mesh moved by whole periods: after the start-up transient, k̄_m
   // repeats with period L in the slip distance, i.e. with period T₀ in dragging time.
   // Frictionless: with k₀ > 0 this coarse elastic pair has stick–slip snap-throughs on which
   // quasi-static Newton fails (the viscoelastic default regularizes them).
-  const auto r = run(R"(
+  const auto r = run_sliding_yaml(R"(
 roughness: {type: unilateral}
 sample:
   slave:  {degree: 3, elements: [10, 4]}
@@ -83,7 +77,7 @@ solver: {newton: {relative_tolerance: 1.0e-8}}
 }
 
 TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
-  const auto r = run(coarse_default(0.2));
+  const auto r = run_sliding_yaml(coarse_default(0.2));
   ASSERT_FALSE(r.averages.empty());
   const auto& a = r.averages;
   std::printf("k_m %.6f k_d %.6f (k_d - k_m)/k_m %.3e gamma1 %.6f gamma2 %.6f\n", a.at("k_m"),
@@ -99,7 +93,7 @@ TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
 
 TEST(Sliding, WithoutMicroscopicFrictionTheSofterMasterTakesTheHeat) {
   // k₀ = 0: all dissipation is viscous, almost all of it in the softer master (γ̄⁽²⁾ > 0.95).
-  const auto r = run(coarse_default(0.0));
+  const auto r = run_sliding_yaml(coarse_default(0.0));
   ASSERT_FALSE(r.averages.empty());
   const auto& a = r.averages;
   std::printf("k_m %.6f k_d %.6f gamma2 %.6f\n", a.at("k_m"), a.at("k_d"), a.at("gamma2"));

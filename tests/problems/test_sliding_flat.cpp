@@ -4,22 +4,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "problems/sliding.hpp"
+#include "run_sliding_scene.hpp"
 
 namespace {
 
 using namespace slipscale;
 
-problems::SlidingResult run(const std::string& yaml) {
-  auto comm = Tpetra::getDefaultComm();
-  const auto scene = io::parse_scene(yaml, "test.yaml");
-  auto r = problems::run_sliding(scene, comm, nullptr);
-  EXPECT_TRUE(r.converged) << r.message;
-  return r;
-}
+using slipscale::testing::run_sliding_yaml;
 
 TEST(Sliding, FlatInterfaceSlidesWithTheMicroscopicFrictionCoefficient) {
-  const auto r = run(R"(
+  const auto r = run_sliding_yaml(R"(
 roughness: {type: flat}
 sample:
   slave:  {degree: 2, elements: [6, 2]}
