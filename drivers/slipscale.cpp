@@ -43,6 +43,28 @@ int usage(std::ostream& os) {
   return 2;
 }
 
+/// What summary.json's `modeled.bodies` says of each body.
+nlohmann::json bodies_json(const slipscale::io::Scene& scene) {
+  nlohmann::json bodies = nlohmann::json::array();
+  for (size_t b = 0; b < scene.materials.size(); ++b) {
+    const auto& m = scene.materials[b];
+    bodies.push_back({{"body", b == 0 ? "slave" : "master"},
+                      {"viscous", m.law.viscous()},
+                      {"damage", m.law.damage},
+                      {"theta_K", m.theta},
+                      {"state", m.law.has_state() ? "C_v^-1 and damage maxima per point"
+                                                  : "none (elastic, undamaged)"}});
+  }
+  return bodies;
+}
+
+/// The Teuchos timers of the run into OUT_DIR/timings.txt (a collective call).
+void write_timings(const slipscale::Comm& comm, const std::string& out_dir) {
+  std::ostringstream timings;
+  Teuchos::TimeMonitor::summarize(Teuchos::ptrFromRef(comm), timings, false, true, false);
+  if (comm.getRank() == 0) std::ofstream(out_dir + "/timings.txt") << timings.str();
+}
+
 /// Run a plot script of drivers/ on OUT_DIR with the Python that has matplotlib, if found.
 void plot(const char* script, const std::string& out_dir, const char* png) {
 #ifdef SLIPSCALE_PYTHON
@@ -97,16 +119,7 @@ int run_compression_scene(const slipscale::io::Scene& scene,
     nlohmann::json j;
     j["scene"] = scene.name;
     j["problem"] = scene.problem;
-    nlohmann::json bodies = nlohmann::json::array();
-    for (size_t b = 0; b < scene.materials.size(); ++b) {
-      const auto& m = scene.materials[b];
-      bodies.push_back({{"body", b == 0 ? "slave" : "master"},
-                        {"viscous", m.law.viscous()},
-                        {"damage", m.law.damage},
-                        {"theta_K", m.theta},
-                        {"state", m.law.has_state() ? "C_v^-1 and damage maxima per point"
-                                                    : "none (elastic, undamaged)"}});
-    }
+    const nlohmann::json bodies = bodies_json(scene);
     j["modeled"] = {
         {"mechanics", "finite-strain thermo-viscoelasticity with damage (DESIGN.md §1.4)"},
         {"bodies", bodies},
@@ -136,11 +149,7 @@ int run_compression_scene(const slipscale::io::Scene& scene,
     j["wall_seconds"] = res.wall_seconds;
     std::ofstream(out_dir + "/summary.json") << j.dump(2) << "\n";
   }
-  {
-    std::ostringstream timings;
-    Teuchos::TimeMonitor::summarize(comm.ptr(), timings, false, true, false);
-    if (root) std::ofstream(out_dir + "/timings.txt") << timings.str();
-  }
+  write_timings(*comm, out_dir);
   if (!res.converged) {
     if (root) std::cerr << "slipscale: " << res.message << "\n";
     return 1;
@@ -235,24 +244,13 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
     return 1;
   }
   if (root && tty) std::cerr << "\n";
-  {
-    std::ostringstream timings;
-    Teuchos::TimeMonitor::summarize(comm.ptr(), timings, false, true, false);
-    if (root) std::ofstream(out_dir + "/timings.txt") << timings.str();
-  }
+  write_timings(*comm, out_dir);
   if (!root) return res.converged ? 0 : 1;
   // summary.json (DESIGN.md §4): a quantity that was not modeled is absent.
   nlohmann::json j;
   j["scene"] = scene.name;
   j["problem"] = scene.problem;
-  nlohmann::json bodies = nlohmann::json::array();
-  for (size_t b = 0; b < scene.materials.size(); ++b) {
-    const auto& m = scene.materials[b];
-    bodies.push_back({{"body", b == 0 ? "slave" : "master"},
-                      {"viscous", m.law.viscous()},
-                      {"damage", m.law.damage},
-                      {"theta_K", m.theta}});
-  }
+  const nlohmann::json bodies = bodies_json(scene);
   const auto& co = scene.contact;
   j["modeled"] = {
       {"mechanical_phase", "finite-strain thermo-viscoelastic bodies, mortar frictional contact"},
