@@ -254,6 +254,15 @@ std::vector<Key> base_schema() {
        false,
        {},
        "step halvings after a Newton failure before the run stops"},
+      {"solver.newton.continuation_iterations",
+       Type::integer,
+       "300",
+       0,
+       100000,
+       false,
+       {},
+       "pseudo-transient continuation iterations tried when Newton fails at the smallest step "
+       "(snap-through of elastic pairs); 0 = off"},
   };
 }
 
@@ -597,6 +606,7 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   s.newton_absolute_tolerance = np.get<double>("absolute_tolerance");
   s.newton_line_search = np.get<bool>("line_search");
   s.newton_max_cutbacks = np.get<int>("max_cutbacks");
+  s.newton_continuation_iterations = np.get<int>("continuation_iterations");
   // Cross-key consistency.
   if (r.type == "unilateral" || r.type == "bilateral") {
     const double ratio = s.sample.length / r.wavelength;

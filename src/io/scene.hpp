@@ -44,7 +44,8 @@ struct Scene {
   double newton_absolute_tolerance = 1e-12;
   bool newton_line_search = true;
   int newton_max_cutbacks = 4;
-  Teuchos::ParameterList parameters;  ///< the whole validated scene with defaults
+  int newton_continuation_iterations = 300;  ///< pseudo-transient fallback at the smallest step
+  Teuchos::ParameterList parameters;         ///< the whole validated scene with defaults
 };
 
 /// \brief Read, override (`key.path=value` strings, as `--set` gives them) and validate.

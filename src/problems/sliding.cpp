@@ -234,7 +234,13 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       std::string failure;
       for (int aug = 0; aug < scene.contact.max_augmentations; ++aug) {
         prob.apply_dirichlet(u);
-        const auto nr = solvers::newton_solve(prob, linear, u, nopt, full_load);
+        // At the smallest step Newton may fail because the nearby equilibrium has ceased to
+        // exist (a snap-through of an elastic pair): pseudo-transient continuation then looks
+        // for the equilibrium the system snaps to.
+        solvers::NewtonOptions o = nopt;
+        if (level == base + scene.newton_max_cutbacks)
+          o.continuation_iterations = scene.newton_continuation_iterations;
+        const auto nr = solvers::newton_solve(prob, linear, u, o, full_load);
         st.newton_its += nr.iterations;
         st.linear_its += nr.linear_iterations;
         st.residual_norms.push_back(nr.residual_norms);

@@ -1,12 +1,153 @@
 #include "solvers/newton.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
+
+#include <Kokkos_Core.hpp>
+#include <Teuchos_CommHelpers.hpp>
 
 namespace slipscale::solvers {
 
+namespace {
+
+/// K ← K + diag(shift) (values in place; the pattern holds the diagonal).
+void add_to_diagonal(CrsMatrix& K, const Vector& shift) {
+  auto local = K.getLocalMatrixDevice();
+  auto rowmap = K.getRowMap()->getLocalMap();
+  auto colmap = K.getColMap()->getLocalMap();
+  auto d = shift.getLocalViewDevice(Tpetra::Access::ReadOnly);
+  Kokkos::parallel_for(
+      "slipscale::solvers::add_to_diagonal", Kokkos::RangePolicy<ExecSpace>(0, local.numRows()),
+      KOKKOS_LAMBDA(const LO r) {
+        const LO diag = colmap.getLocalElement(rowmap.getGlobalElement(r));
+        auto row = local.row(r);
+        for (LO k = 0; k < row.length; ++k)
+          if (row.colidx(k) == diag) row.value(k) += d(r, 0);
+      });
+  Kokkos::fence();
+}
+
+NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                               const NewtonOptions& opt, double reference_scale);
+
+}  // namespace
+
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                           const NewtonOptions& opt, double reference_scale) {
+  if (opt.continuation_iterations <= 0)
+    return newton_iterations(problem, linear, u, opt, reference_scale);
+  Vector u0(u, Teuchos::Copy);
+  NewtonResult res = newton_iterations(problem, linear, u, opt, reference_scale);
+  if (res.converged) return res;
+  u.assign(u0);
+  NewtonResult pt = pseudo_transient_solve(problem, linear, u, opt, reference_scale);
+  pt.iterations += res.iterations;
+  pt.linear_iterations += res.linear_iterations;
+  pt.residual_norms.insert(pt.residual_norms.begin(), res.residual_norms.begin(),
+                           res.residual_norms.end());
+  if (!pt.converged) pt.message = res.message + "; pseudo-transient continuation: " + pt.message;
+  return pt;
+}
+
+NewtonResult pseudo_transient_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                                    const NewtonOptions& opt, double reference_scale) {
+  NewtonResult res;
+  Vector R(u.getMap()), du(u.getMap()), trial(u.getMap()), D(u.getMap()), shift(u.getMap());
+  Teuchos::RCP<CrsMatrix> K;
+  if (!problem.residual_and_jacobian(u, R, K)) {
+    res.message = "residual cannot be evaluated at the initial guess";
+    return res;
+  }
+  {
+    // D = the geometric mean of |K_ii| (all ranks) times the identity: the penalty-stiff contact
+    // rows must not slow the relaxation of the interface (with D = |diag K| the contact nodes
+    // barely move per step), and one scale keeps the path independent of the partition.
+    K->getLocalDiagCopy(D);
+    auto h = D.getLocalViewHost(Tpetra::Access::ReadOnly);
+    double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};
+    for (size_t i = 0; i < h.extent(0); ++i)
+      if (h(i, 0) != 0.0) local[0] += std::log(std::abs(h(i, 0))), local[1] += 1.0;
+    Teuchos::reduceAll(*u.getMap()->getComm(), Teuchos::REDUCE_SUM, 2, local, global);
+    D.putScalar(global[1] > 0 ? std::exp(global[0] / global[1]) : 1.0);
+  }
+  double norm = R.norm2(), previous = norm, delta = 1.0;
+  const double scale = std::max(norm, reference_scale);
+  res.residual_norms.push_back(norm);
+  auto converged = [&](double n) {
+    return n <= opt.absolute_tolerance || n <= opt.relative_tolerance * scale;
+  };
+  for (int it = 0; it < opt.continuation_iterations; ++it) {
+    if (converged(norm)) {
+      res.converged = true;
+      return res;
+    }
+    // A step whose residual cannot be evaluated (e.g. an inverted element) is retried with a
+    // smaller pseudo-time step.
+    bool evaluated = false;
+    for (int tries = 0; tries < 20 && !evaluated; ++tries) {
+      shift.update(1.0 / delta, D, 0.0);
+      add_to_diagonal(*K, shift);
+      linear.set_matrix(K);
+      du.putScalar(0.0);
+      const LinearSolveResult ls = linear.solve(R, du);
+      res.linear_iterations += ls.iterations;
+      if (!ls.converged) {
+        res.message = "linear solve failed: " + ls.message;
+        return res;
+      }
+      trial.update(1.0, u, -1.0, du, 0.0);
+      Vector Rt(u.getMap());
+      Teuchos::RCP<CrsMatrix> Kt;
+      // A step that multiplies ‖R‖ by more than 10 overshoots the relaxation path: retried too.
+      evaluated = problem.residual_and_jacobian(trial, Rt, Kt) && std::isfinite(Rt.norm2()) &&
+                  Rt.norm2() <= 10.0 * norm;
+      if (evaluated) {
+        u.assign(trial);
+        R.assign(Rt);
+        K = Kt;
+      } else {
+        // The problem's matrix may have been (partly) overwritten: evaluate again at u.
+        if (!problem.residual_and_jacobian(u, R, K)) {
+          res.message = "residual cannot be evaluated at an accepted iterate";
+          return res;
+        }
+        delta *= 0.25;
+      }
+    }
+    if (!evaluated) {
+      res.message = "no acceptable pseudo-time step (residual not evaluable or growing tenfold)";
+      return res;
+    }
+    ++res.iterations;
+    previous = norm;
+    norm = R.norm2();
+    res.residual_norms.push_back(norm);
+    if (norm > 1e6 * scale) {
+      res.message = "diverged (residual " + std::to_string(norm) + ")";
+      return res;
+    }
+    // Switched evolution relaxation, and a growing pseudo-time step while ‖R‖ stagnates (the
+    // relaxation then drifts along a soft mode at constant force; a longer step gets it there).
+    const double ratio = previous / norm;
+    delta = std::min(1e12, delta * std::min(10.0, ratio >= 0.95 ? std::max(ratio, 1.25) : ratio));
+  }
+  if (converged(norm)) {
+    res.converged = true;
+    return res;
+  }
+  std::ostringstream msg;
+  msg << "no convergence in " << opt.continuation_iterations << " iterations (residual " << norm
+      << ")";
+  res.message = msg.str();
+  return res;
+}
+
+namespace {
+
+NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                               const NewtonOptions& opt, double reference_scale) {
   NewtonResult res;
   Vector R(u.getMap()), du(u.getMap()), trial(u.getMap()), Rt(u.getMap());
   Teuchos::RCP<CrsMatrix> K;
@@ -83,5 +224,7 @@ NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vecto
   res.message = msg.str();
   return res;
 }
+
+}  // namespace
 
 }  // namespace slipscale::solvers

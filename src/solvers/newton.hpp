@@ -26,6 +26,9 @@ struct NewtonOptions {
   double absolute_tolerance = 1e-12;  ///< on ‖R‖
   bool line_search = true;
   int max_backtracks = 10;
+  /// Pseudo-transient continuation (see pseudo_transient_solve) when Newton fails: at most this
+  /// many iterations from Newton's initial guess; 0 = off.
+  int continuation_iterations = 0;
 };
 
 struct NewtonResult {
@@ -42,5 +45,16 @@ struct NewtonResult {
 /// with the reason in `message`; u then holds the last accepted iterate.
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                           const NewtonOptions& options, double reference_scale = 0.0);
+
+/// \brief Solve R(u) = 0 by pseudo-transient continuation (Kelley & Keyes 1998, SIAM J. Numer.
+/// Anal. 35): iterate (D/δ_k + ∂R/∂u) Δu = −R(u_k) with D the absolute diagonal of the first
+/// tangent, δ₀ = 1 and the switched evolution relaxation δ_{k+1} = δ_k ‖R_{k−1}‖/‖R_k‖, so the
+/// iteration follows a damped relaxation path while ‖R‖ is large and becomes Newton's method as
+/// it falls. It finds an equilibrium that Newton cannot reach from u, e.g. across a snap-through
+/// where the nearby one ceases to exist; the converged u satisfies R(u) = 0 itself (the
+/// pseudo-time term vanishes), so it changes the solver's path, not the equations solved.
+/// Same convergence test and result as newton_solve; at most options.continuation_iterations.
+NewtonResult pseudo_transient_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                                    const NewtonOptions& options, double reference_scale = 0.0);
 
 }  // namespace slipscale::solvers

@@ -1,0 +1,121 @@
+// Newton's method and pseudo-transient continuation on a system of decoupled cubic folds
+// R_i(u) = u_i³ − u_i − λ_i. For λ > 2/(3√3) the lower branch has ceased to exist (a fold,
+// the 1D picture of a snap-through): from a point left of the fold Newton with line search
+// stalls at the fold, where ‖R‖ has a local minimum; pseudo-transient continuation follows the
+// relaxation u̇ = −R(u) to the one remaining root. Exact answer: the real root of u³ − u = λ.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solvers/newton.hpp"
+
+namespace {
+
+using namespace slipscale;
+
+class CubicFolds : public solvers::NonlinearProblem {
+ public:
+  CubicFolds(Teuchos::RCP<const Map> map, double lambda) : lambda_(lambda) {
+    K_ = Teuchos::rcp(new CrsMatrix(map, 1));
+    for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
+      const GO g = map->getGlobalElement(l);
+      const double one = 1.0;
+      K_->insertGlobalValues(g, 1, &one, &g);
+    }
+    K_->fillComplete();
+  }
+  bool residual(const Vector& u, Vector& R) override {
+    auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < x.extent(0); ++i) r(i, 0) = std::pow(x(i, 0), 3) - x(i, 0) - lam(i);
+    return true;
+  }
+  bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override {
+    residual(u, R);
+    auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+    K_->resumeFill();
+    for (size_t i = 0; i < x.extent(0); ++i) {
+      const LO l = static_cast<LO>(i),
+               col = K_->getColMap()->getLocalElement(K_->getRowMap()->getGlobalElement(l));
+      const double d = 3.0 * x(i, 0) * x(i, 0) - 1.0;
+      K_->replaceLocalValues(l, 1, &d, &col);
+    }
+    K_->fillComplete();
+    K = K_;
+    return true;
+  }
+  // λ varies a little between unknowns, so the dofs are not all the same problem.
+  double lam(size_t i) const { return lambda_ * (1.0 + 0.01 * (i % 7)); }
+
+ private:
+  double lambda_;
+  Teuchos::RCP<CrsMatrix> K_;
+};
+
+Teuchos::ParameterList klu() {
+  Teuchos::ParameterList p;
+  p.set("type", "KLU2");
+  return p;
+}
+
+// Real root of u³ − u − λ = 0 for λ > 2/(3√3) (Cardano).
+double root(double lambda) {
+  const double q = -lambda / 2.0, disc = q * q - 1.0 / 27.0;
+  return std::cbrt(-q + std::sqrt(disc)) + std::cbrt(-q - std::sqrt(disc));
+}
+
+TEST(PseudoTransient, NewtonStallsAtTheFoldContinuationFindsTheRemainingRoot) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(40, 0, comm));
+  const double lambda = 0.5;
+  ASSERT_GT(lambda, 2.0 / (3.0 * std::sqrt(3.0)));  // beyond the fold
+  CubicFolds problem(map, lambda);
+  solvers::LinearSolver linear(klu());
+  solvers::NewtonOptions opt;
+  opt.max_iterations = 50;
+
+  // Newton alone from the lower branch (u = −0.6, left of the fold at −1/√3) fails.
+  Vector u(map);
+  u.putScalar(-0.6);
+  const auto newton = solvers::newton_solve(problem, linear, u, opt);
+  EXPECT_FALSE(newton.converged);
+  EXPECT_FALSE(newton.message.empty());
+
+  // With the continuation fallback the same call converges to the root of every equation.
+  opt.continuation_iterations = 200;
+  u.putScalar(-0.6);
+  const auto r = solvers::newton_solve(problem, linear, u, opt);
+  ASSERT_TRUE(r.converged) << r.message;
+  Vector R(map);
+  problem.residual(u, R);
+  EXPECT_LT(R.normInf(), 1e-11);
+  auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < x.extent(0); ++i)
+    EXPECT_NEAR(x(i, 0), root(problem.lam(i)), 1e-11) << "dof " << i;
+  // It ends as Newton's method: the last residuals fall quadratically.
+  const auto& n = r.residual_norms;
+  ASSERT_GE(n.size(), 4u);
+  const double e2 = n[n.size() - 2], e3 = n[n.size() - 3];
+  if (e3 < 1e-2 && e2 > 1e-13) EXPECT_LT(e2, 10.0 * e3 * e3);
+}
+
+TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(10, 0, comm));
+  CubicFolds problem(map, 0.5);
+  solvers::LinearSolver linear(klu());
+  solvers::NewtonOptions opt;
+  opt.continuation_iterations = 10;
+  Vector u(map);
+  {
+    auto x = u.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < x.extent(0); ++i) x(i, 0) = root(problem.lam(i));
+  }
+  Vector u0(u, Teuchos::Copy);
+  const auto r = solvers::pseudo_transient_solve(problem, linear, u, opt);
+  ASSERT_TRUE(r.converged) << r.message;
+  u0.update(-1.0, u, 1.0);
+  EXPECT_LT(u0.normInf(), 1e-14);
+}
+
+}  // namespace
