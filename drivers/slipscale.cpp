@@ -125,7 +125,7 @@ int run_compression_scene(const slipscale::io::Scene& scene,
         {"bodies", bodies},
         {"skipped",
          {{"contact", "not implemented yet: bodies compressed separately"},
-          {"thermal", "not implemented yet"}}}};
+          {"thermal", "not part of the compression check (problem: sliding has it)"}}}};
     const auto& last =
         res.steps.empty() ? slipscale::problems::CompressionStep{} : res.steps.back();
     // Body integrals per unit projected length L at the end of the ramp.
@@ -190,10 +190,18 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
       scene.ramp_steps +
       (scene.drag_time > 0 ? static_cast<int>(std::lround(scene.drag_time / scene.time_step)) : 0);
   if (root) {
-    std::cout << "modeled: mechanical phase only (outputs requested: friction"
-              << (scene.want_partitioning ? ", partitioning" : "")
-              << "); thermal phase and accompanying bar problem skipped: no temperature output "
-                 "requested (DESIGN.md §1.9, paper §4.3)\n";
+    if (scene.want_temperature_jump)
+      std::cout << "modeled: mechanical phase, then each step the thermal phase (stationary "
+                   "conduction on the frozen configuration, contact conductance k_c p^a) with "
+                   "the accompanying bar problem (outputs requested: friction"
+                << (scene.want_partitioning ? ", partitioning" : "")
+                << ", temperature_jump; h_c = " << scene.thermal.heat_flux
+                << " into the slave, DESIGN.md §1.6)\n";
+    else
+      std::cout << "modeled: mechanical phase only (outputs requested: friction"
+                << (scene.want_partitioning ? ", partitioning" : "")
+                << "); thermal phase and accompanying bar problem skipped: no temperature output "
+                   "requested (DESIGN.md §1.9, paper §4.3)\n";
     for (int b = 0; b < 2; ++b) {
       const auto& m = scene.materials[b].law;
       std::cout << "  " << (b == 0 ? "slave " : "master") << ": "
@@ -263,9 +271,23 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
         {"tangential_penalty", co.tangential_penalty > 0 ? co.tangential_penalty : co.penalty},
         {"friction_k0", co.friction},
         {"tolerance", co.tolerance}}},
-      {"skipped",
-       {{"thermal_phase",
-         "no temperature output requested: mechanical phase only (DESIGN.md §1.9, paper §4.3)"}}}};
+  };
+  if (scene.want_temperature_jump) {
+    const auto& th = scene.thermal;
+    j["modeled"]["thermal_phase"] = {
+        {"kind", "stationary conduction on the frozen deformed configuration, ABP + OHP"},
+        {"k_theta0", th.k_theta0},
+        {"k_theta1", th.k_theta1},
+        {"k_c", th.k_c},
+        {"exponent", th.exponent},
+        {"heat_flux", th.heat_flux},
+        {"signs", "h_c > 0 flows from the slave into the master; jump = theta_slave - "
+                  "theta_master"}};
+  } else {
+    j["modeled"]["skipped"] = {
+        {"thermal_phase",
+         "no temperature output requested: mechanical phase only (DESIGN.md §1.9, paper §4.3)"}};
+  }
   nlohmann::json avg;
   for (const auto& [k, v] : res.averages) {
     const bool partition = k.rfind("gamma", 0) == 0;
@@ -280,6 +302,14 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
   run["t_end_over_T0"] = res.running_times;
   run["k_m"] = res.running_k_m;
   run["k_d"] = res.running_k_d;
+  if (scene.want_partitioning) run["gamma1"] = res.running_gamma1;
+  if (!res.running_jump.empty()) {
+    run["theta_c"] = res.running_jump;
+    const size_t n = res.running_jump.size();
+    if (n >= 2)
+      run["theta_c_last_T0_relative_change"] =
+          (res.running_jump[n - 1] - res.running_jump[n - 2]) / res.running_jump[n - 1];
+  }
   if (res.running_k_m.size() >= 2) {
     const size_t n = res.running_k_m.size();
     run["k_m_last_T0_relative_change"] =
@@ -339,8 +369,14 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
   row("", "Hv2");
   row("contact fraction", "contact_fraction");
   row("max penetration (um)", "max_penetration");
+  row("theta_c  macroscopic jump <theta_OHP - theta_ABP>_e (K)", "theta_c");
+  row("<theta_c> microscopic jump over the contact (K)", "contact_jump");
+  row("heat conducted across the contact", "contact_heat");
   std::cout << "  identities: (k_d - k_m)/k_m = " << res.identities["k_d_vs_k_m"]
-            << ", gamma1 + gamma2 - 1 = " << res.identities["gamma_sum"] - 1.0 << "\n"
+            << ", gamma1 + gamma2 - 1 = " << res.identities["gamma_sum"] - 1.0;
+  if (res.identities.count("heat_flux_sum"))
+    std::cout << ", (h1 + h2 - F)/F = " << res.identities["heat_flux_sum"];
+  std::cout << "\n"
             << "  Newton: " << total_newton << " iterations, at most " << max_newton
             << " in a step; " << cutbacks << " cutbacks\n  time per phase (s):";
   for (const auto& [k, v] : res.timings) std::cout << "  " << k << " " << v << ";";
@@ -348,7 +384,11 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
             << std::setprecision(15) << "SUMMARY scene=" << scene.name
             << " k_m=" << res.averages["k_m"] << " k_d=" << res.averages["k_d"]
             << " gamma1=" << res.averages["gamma1"]
-            << " contact_fraction=" << res.averages["contact_fraction"] << "\n"
+            << " contact_fraction=" << res.averages["contact_fraction"];
+  if (res.averages.count("theta_c"))
+    std::cout << " theta_c=" << res.averages["theta_c"]
+              << " contact_jump=" << res.averages["contact_jump"];
+  std::cout << "\n"
             << "outputs in " << out_dir << "\n";
   plot("plot_sliding.py", out_dir, "sliding.png");
   return 0;

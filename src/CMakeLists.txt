@@ -22,6 +22,8 @@ add_library(slipscale
   contact/mortar_segments.cpp
   contact/weighted_gap.cpp
   contact/mortar_contact.cpp
+  thermal/thermal_system.cpp
+  thermal/thermal_phase.cpp
 )
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)

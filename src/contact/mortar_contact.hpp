@@ -14,6 +14,10 @@
 
 namespace slipscale::contact {
 
+namespace detail {
+struct MortarPoint;  // one mortar integration point's plain data (mortar_contact.cpp)
+}
+
 /// \brief Per slave control point A, with w_A⁰ the reference mortar weight:
 ///   normal:     p_A = ⟨λ_A − ε_N g̃_A/w_A⁰⟩ (pressure, force per unit slave length);
 ///   tangential: trial τ_A = λ_T,A + ε_T s̃_A/w_A⁰, t_A = τ_A if |τ_A| ≤ k₀ p_A (stick), else
@@ -97,8 +101,23 @@ class MortarContact {
   /// gradients (order ≥ 1) and the Hessian term Σ_A (cg_A ∂²g̃_A + cs_A ∂²s̃_A) (order 2).
   void evaluate(const std::vector<double>& fu, int order, Evaluation& ev) const;
 
+  /// \brief The mortar matrices of the slave face at face displacements fu (segments, Gauss
+  /// points and closest points exactly as the mechanical evaluation): per slave control points
+  /// A, B and master control point C,
+  ///   D_AB = ∫ N_A N_B dγ,  M_AC = ∫ N_A N̂_C(ξ(x)) dγ   (current slave arc length dγ),
+  /// so that the weighted jump of a field θ is Σ_B D_AB θ_B − Σ_C M_AC θ̂_C and w_A = Σ_B D_AB
+  /// (B-splines are a partition of unity; so Σ_C M_AC = w_A too: exact conservation).
+  struct MortarMatrices {
+    int ns = 0, nm = 0;
+    std::vector<double> D, M;  ///< row-major ns × ns and ns × nm
+  };
+  MortarMatrices mortar_matrices(const Vector& u) const;
+  MortarMatrices mortar_matrices(const std::vector<double>& fu) const;
+
  private:
   std::vector<double> face_values(const Vector& u) const;
+  std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
+                                                  int& num_segments) const;
 
   const assembly::Discretization& disc_;
   ContactOptions opt_;

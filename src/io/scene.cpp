@@ -232,6 +232,49 @@ std::vector<Key> base_schema() {
        false,
        {},
        "ϑ̄_c (needs the thermal phase)"},
+      {"thermal", Type::map, "", -inf, inf, false, {}, "thermal phase (DESIGN.md §1.5, §1.6)"},
+      {"thermal.k_theta0",
+       Type::real,
+       "1.0",
+       0,
+       inf,
+       true,
+       {},
+       "thermal conductivity k_θ0 at θ₀ (µW/(µm·K) = W/(m·K)), both bodies"},
+      {"thermal.k_theta1",
+       Type::real,
+       "0.0",
+       -inf,
+       inf,
+       false,
+       {},
+       "k_θ1: k = k_θ0 + k_θ1 (θ̄⁽ˡ⁾ − θ₀) (µW/(µm·K²))"},
+      {"thermal.k_c",
+       Type::real,
+       "10.0",
+       0,
+       inf,
+       false,
+       {},
+       "contact conductance coefficient k_c: hᶜ = k_c p_N^a ϑ_c"},
+      {"thermal.exponent", Type::real, "1.0", 0, 10, false, {}, "a of p_N^a"},
+      {"thermal.heat_flux",
+       Type::real,
+       "1.0",
+       -inf,
+       inf,
+       false,
+       {},
+       "h̄ᶜ into the slave's outer face (µW/µm² = W/mm²); the master's outer face is held "
+       "at θ_ABP⁽²⁾"},
+      {"thermal.linear",
+       Type::verbatim,
+       "",
+       -inf,
+       inf,
+       false,
+       {},
+       "LinearSolver parameters of the thermal system (KLU2 default; Belos CG + MueLu)"},
       {"solver", Type::map, "", -inf, inf, false, {}, "solvers"},
       {"solver.linear",
        Type::verbatim,
@@ -576,10 +619,26 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     s.want_friction = op.get<bool>("friction");
     s.want_partitioning = op.get<bool>("partitioning");
     s.want_temperature_jump = op.get<bool>("temperature_jump");
-    if (s.want_temperature_jump)
+    if (s.want_temperature_jump && s.problem != "sliding")
       throw SceneError("scene '" + s.name +
-                       "': key 'outputs.temperature_jump' = true: the thermal phase is not "
-                       "available in this version; allowed: false");
+                       "': key 'outputs.temperature_jump' = true needs problem: sliding (the "
+                       "thermal phase follows the sliding test's steps); problem is '" +
+                       s.problem + "'");
+    auto& tp = p.sublist("thermal");
+    s.thermal.k_theta0 = tp.get<double>("k_theta0");
+    s.thermal.k_theta1 = tp.get<double>("k_theta1");
+    s.thermal.k_c = tp.get<double>("k_c");
+    s.thermal.exponent = tp.get<double>("exponent");
+    s.thermal.heat_flux = tp.get<double>("heat_flux");
+    s.thermal.linear = tp.sublist("linear");
+    for (int b = 0; b < 2; ++b) {
+      const double k =
+          s.thermal.k_theta0 + s.thermal.k_theta1 * (s.materials[b].theta - s.materials[b].law.theta0);
+      if (s.want_temperature_jump && !(k > 0.0))
+        throw SceneError("scene '" + s.name + "': keys 'thermal.k_theta0', 'thermal.k_theta1' give " +
+                         "the " + (b == 0 ? "slave" : "master") + " a conductivity " +
+                         std::to_string(k) + " at its temperature θ̄; allowed: positive");
+    }
     if (s.problem == "sliding" && s.average_start + s.average_duration > s.drag_time * (1 + 1e-12))
       throw SceneError("scene '" + s.name + "': keys 'averaging.start' + 'averaging.duration' = " +
                        std::to_string((s.average_start + s.average_duration) / s.T0) +

@@ -12,6 +12,7 @@
 #include "assembly/body_material.hpp"
 #include "contact/contact_options.hpp"
 #include "geometry/sample.hpp"
+#include "thermal/thermal_options.hpp"
 
 namespace slipscale::io {
 
@@ -37,6 +38,7 @@ struct Scene {
   double average_start = 5.0;     ///< t₀ of the averages, dragging time (µs)
   double average_duration = 5.0;  ///< T_avg (µs)
   contact::ContactOptions contact;
+  thermal::ThermalOptions thermal;  ///< used when want_temperature_jump
   bool want_friction = true, want_partitioning = true, want_temperature_jump = false;
   Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
   int newton_max_iterations = 25;

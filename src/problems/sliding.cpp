@@ -5,12 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <ostream>
 
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
 #include "problems/mechanics_problem.hpp"
 #include "problems/scene_options.hpp"
+#include "thermal/thermal_phase.hpp"
 
 namespace slipscale::problems {
 
@@ -32,6 +34,8 @@ Teuchos::RCP<Vector> body_mask(const assembly::Discretization& d, Teuchos::RCP<c
   return v;
 }
 
+std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& s);
+
 double counter_seconds(const std::string& name) {
   auto t = Teuchos::TimeMonitor::lookupCounter(name);
   return t.is_null() ? 0.0 : t->totalElapsedTime();
@@ -44,7 +48,7 @@ std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const
   const double F = s.F_fric + s.V1 + s.V2;
   const double g1 = gamma1_local, g2 = 1.0 - gamma1_local;
   const bool drag = s.dragging && F > 0.0;
-  return {{"step", s.step},
+  std::vector<std::pair<std::string, double>> row = {{"step", s.step},
           {"t", s.t},
           {"t_over_T0", s.t / scene.T0},
           {"pressure", s.pressure},
@@ -71,7 +75,21 @@ std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const
           {"augmentations", s.augmentations},
           {"cutbacks", s.cutbacks},
           {"violation", s.violation}};
+  if (scene.want_temperature_jump)
+    for (auto& kv : step_row_thermal(s)) row.push_back(kv);
+  return row;
 }
+
+namespace {
+std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& s) {
+  return {{"jump", s.jump},
+          {"contact_jump", s.contact_jump},
+          {"contact_heat", s.contact_heat},
+          {"outflow", s.outflow},
+          {"heat_balance", s.heat_balance},
+          {"thermal_linear_its", s.thermal_linear_its}};
+}
+}  // namespace
 
 void average(const io::Scene& scene, SlidingResult& r) {
   const double t0 = scene.average_start, t1 = scene.average_start + scene.average_duration;
@@ -91,6 +109,12 @@ void average(const io::Scene& scene, SlidingResult& r) {
       a["He2"] += s.He2 * s.dt;
       a["Hv2"] += s.Hv2 * s.dt;
       a["contact_fraction"] += s.contact_fraction * s.dt;
+      if (s.thermal) {
+        a["theta_c"] += s.jump * s.dt;
+        a["contact_jump"] += s.contact_jump * s.dt;
+        a["contact_heat"] += s.contact_heat * s.dt;
+        a["outflow"] += s.outflow * s.dt;
+      }
       pen = std::max(pen, s.max_penetration);
     }
     if (T <= 0.0) return std::map<std::string, double>{};
@@ -118,15 +142,26 @@ void average(const io::Scene& scene, SlidingResult& r) {
   r.averages = a;
   r.identities["k_d_vs_k_m"] = (a["k_d"] - a["k_m"]) / a["k_m"];
   r.identities["gamma_sum"] = a["gamma1"] + a["gamma2"];
+  if (a.count("theta_c")) {
+    // (3.25)–(3.26): h̄⁽¹⁾ = h̄ᶜ + γ̄⁽¹⁾F̄ into the slave, h̄⁽²⁾ = −h̄ᶜ + γ̄⁽²⁾F̄ into the master,
+    // with the conducted flux across the interface and the flux leaving the master as computed.
+    const double h1 = a["contact_heat"] + a["gamma1"] * F, h2 = -a["outflow"] + a["gamma2"] * F;
+    r.identities["heat_flux_sum"] = (h1 + h2 - F) / F;
+  }
   r.running_times.clear();
   r.running_k_m.clear();
   r.running_k_d.clear();
+  r.running_jump.clear();
+  r.running_gamma1.clear();
   for (double c = t0 + scene.T0; c <= t1 + eps; c += scene.T0) {
     auto w = window(t0, c);
     if (w.empty()) continue;
     r.running_times.push_back(c / scene.T0);
     r.running_k_m.push_back(w["k_m"]);
     r.running_k_d.push_back(w["k_d"]);
+    r.running_gamma1.push_back(
+        (gamma1_local * w["F_fric"] + w["V1"]) / w["F_bar"]);
+    if (w.count("theta_c")) r.running_jump.push_back(w["theta_c"]);
   }
 }
 
@@ -149,6 +184,13 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   auto unit = prob.face_traction(0, Face::top, 0.0, -1.0);  // dead load −t̄_N on the outer face
   auto slave_y = body_mask(disc, sys.owned_map(), 0, 1);
 
+  // The thermal phase (DESIGN.md §1.6 step 2, §1.9): only when ϑ̄_c is requested.
+  std::unique_ptr<thermal::ThermalPhase> thermal_phase;
+  if (scene.want_temperature_jump)
+    thermal_phase = std::make_unique<thermal::ThermalPhase>(
+        sys, prob, scene.thermal,
+        std::vector<double>{scene.materials[0].theta, scene.materials[1].theta},
+        scene.materials[0].law.theta0);
   // 2. Solvers.
   solvers::LinearSolver linear(scene.linear_solver);
   linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
@@ -296,6 +338,27 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       st.contact_t_T = contact.tangential_force() / L;
       st.cutbacks = cutbacks;
       cutbacks = 0;
+      if (thermal_phase) {
+        // Thermal phase on the frozen configuration, pressure and active set of this step; it
+        // never feeds back (exact staggering, paper §4.2).
+        try {
+          const thermal::ThermalStep ts = thermal_phase->solve(u, contact);
+          st.thermal = true;
+          st.jump = ts.jump;
+          st.contact_jump = ts.contact_jump;
+          st.contact_heat = ts.contact_heat;
+          st.outflow = ts.outflow;
+          st.heat_balance = ts.balance;
+          st.thermal_linear_its = ts.linear_iterations;
+        } catch (const std::exception& e) {
+          out.message = "step " + std::to_string(k) + " (t/T0 = " + std::to_string(t_to / scene.T0) +
+                        "): " + e.what();
+          out.wall_seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+          if (log && root) *log << "slipscale: " << out.message << "\n";
+          return out;
+        }
+      }
       prob.commit(u);
       u_previous.assign(u_committed);
       previous_dt = dt;
@@ -319,6 +382,11 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   out.timings["contact search and mortar integration"] = counter_seconds("slipscale: contact");
   out.timings["linear solver setup"] = counter_seconds("slipscale: linear setup");
   out.timings["linear solve"] = counter_seconds("slipscale: linear solve");
+  if (thermal_phase) {
+    out.timings["thermal assembly"] = counter_seconds("slipscale: thermal assembly");
+    out.timings["thermal contact"] = counter_seconds("slipscale: thermal contact");
+    out.timings["thermal solve"] = counter_seconds("slipscale: thermal solve");
+  }
   return out;
 }
 

@@ -152,7 +152,28 @@ TEST(Scene, FrictionWithConjugateGradientsIsAnErrorNamingTheKey) {
 TEST(Scene, AveragingWindowMustLieInTheDraggingTime) {
   EXPECT_THROW(parse_scene("averaging: {start: 8.0, duration: 5.0}", "x.yaml"), SceneError);
   EXPECT_THROW(parse_scene("contact: {enforcement: lagrange}", "x.yaml"), SceneError);
-  EXPECT_THROW(parse_scene("outputs: {temperature_jump: true}", "x.yaml"), SceneError);
+}
+
+TEST(Scene, ThermalKeys) {
+  const auto s = parse_scene(
+      "outputs: {temperature_jump: true}\nthermal: {k_c: 25.0, heat_flux: 2.0}", "x.yaml");
+  EXPECT_TRUE(s.want_temperature_jump);
+  EXPECT_EQ(s.thermal.k_c, 25.0);
+  EXPECT_EQ(s.thermal.heat_flux, 2.0);
+  EXPECT_EQ(s.thermal.k_theta0, 1.0);
+  // The thermal phase follows the sliding test.
+  EXPECT_THROW(parse_scene("problem: compression\noutputs: {temperature_jump: true}", "x.yaml"),
+               SceneError);
+  // A conductivity that is not positive at θ̄ names both keys.
+  try {
+    parse_scene("outputs: {temperature_jump: true}\nthermal: {k_theta1: -1.0}\n"
+                "material: {slave: {temperature_C: 30.0}}",
+                "x.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("thermal.k_theta1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_scene("thermal: {k_theta0: 0.0}", "x.yaml"), SceneError);
 }
 
 TEST(Scene, EveryShippedSceneParses) {

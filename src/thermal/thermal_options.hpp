@@ -1,0 +1,18 @@
+#pragma once
+/// \file thermal_options.hpp
+/// \brief Parameters of the thermal phase (DESIGN.md §1.1, §1.5, §1.6; paper §4, §5.1, §5.2).
+
+#include <Teuchos_ParameterList.hpp>
+
+namespace slipscale::thermal {
+
+struct ThermalOptions {
+  double k_theta0 = 1.0;   ///< conductivity k_θ0 (µW/(µm·K)) at θ₀, both bodies
+  double k_theta1 = 0.0;   ///< dk/dθ (µW/(µm·K²)): k = k_θ0 + k_θ1 (θ̄⁽ˡ⁾ − θ₀)
+  double k_c = 10.0;       ///< contact conductance coefficient: hᶜ = k_c p_N^a ϑ_c
+  double exponent = 1.0;   ///< a of p_N^a
+  double heat_flux = 1.0;  ///< h̄ᶜ imposed on the slave's outer face (µW/µm²), into the slave
+  Teuchos::ParameterList linear;  ///< LinearSolver parameters (KLU2 by default)
+};
+
+}  // namespace slipscale::thermal

@@ -1,0 +1,258 @@
+#include "thermal/thermal_phase.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "assembly/fe_system.hpp"
+#include "contact/mortar_contact.hpp"
+#include "problems/mechanics_problem.hpp"
+#include "solvers/linear_solver.hpp"
+#include "thermal/thermal_system.hpp"
+
+namespace slipscale::thermal {
+
+using Teuchos::RCP;
+using Teuchos::rcp;
+
+namespace {
+
+/// Global nodes of a face row (j = 0 or the top row) of body b, in control-point order.
+std::vector<GO> face_nodes(const assembly::Discretization& d, int b, bool top) {
+  const auto& p = d.body(b);
+  const int j = top ? p.num_cp_y() - 1 : 0;
+  std::vector<GO> n;
+  for (int i = 0; i < p.num_cp_x(); ++i) n.push_back(d.node(b, p.cp(i, j)));
+  return n;
+}
+
+Teuchos::ParameterList with_default_solver(const Teuchos::ParameterList& p) {
+  Teuchos::ParameterList q = p;
+  if (!q.isParameter("type")) q.set("type", "KLU2");
+  return q;
+}
+
+}  // namespace
+
+struct ThermalPhase::Impl {
+  assembly::FESystem& mech;
+  problems::MechanicsProblem& problem;
+  ThermalOptions opt;
+  std::vector<double> theta_bar;
+  double theta0;
+  std::vector<GO> slave_face, master_face, slave_top, master_bottom, contact_nodes;
+  std::unique_ptr<ThermalSystem> system;
+  std::unique_ptr<solvers::LinearSolver> linear;
+  RCP<Vector> theta, flux, rhs, prescribed, rmask, cmask;
+  RCP<const Map> face_map;  // slave top nodes, replicated on every rank
+  RCP<const Map> contact_map;  // slave face then master face nodes, replicated
+  RCP<const Import> face_import, contact_import, col_import;
+  std::vector<double> top_weight;  // ∫ N_a dx over the slave's outer face (Σ = L)
+  std::vector<double> conductivity;
+  double L = 1.0;
+
+  Impl(assembly::FESystem& m, problems::MechanicsProblem& p, const ThermalOptions& o,
+       std::vector<double> tb, double t0)
+      : mech(m), problem(p), opt(o), theta_bar(std::move(tb)), theta0(t0) {
+    const auto& d = mech.discretization();
+    L = d.body(0).length();
+    slave_face = face_nodes(d, 0, false);
+    master_face = face_nodes(d, 1, true);
+    slave_top = face_nodes(d, 0, true);
+    master_bottom = face_nodes(d, 1, false);
+    contact_nodes = slave_face;
+    contact_nodes.insert(contact_nodes.end(), master_face.begin(), master_face.end());
+    system = std::make_unique<ThermalSystem>(mech, contact_nodes);
+    linear = std::make_unique<solvers::LinearSolver>(with_default_solver(opt.linear));
+    auto map = system->owned_map();
+    theta = rcp(new Vector(map));
+    flux = rcp(new Vector(map));
+    rhs = rcp(new Vector(map));
+    prescribed = rcp(new Vector(map));
+    rmask = rcp(new Vector(map));
+    const Tpetra::global_size_t invalid =
+        Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+    auto comm = mech.comm();
+    face_map = rcp(new Map(invalid, slave_top.data(), slave_top.size(), 0, comm));
+    contact_map = rcp(new Map(invalid, contact_nodes.data(), contact_nodes.size(), 0, comm));
+    face_import = rcp(new Import(map, face_map));
+    contact_import = rcp(new Import(map, contact_map));
+    conductivity.resize(2);
+    for (int b = 0; b < 2; ++b) {
+      conductivity[b] = opt.k_theta0 + opt.k_theta1 * (theta_bar[b] - theta0);
+      if (!(conductivity[b] > 0.0))
+        throw std::invalid_argument(
+            std::string("ThermalPhase: the conductivity k_θ0 + k_θ1 (θ̄ − θ₀) of the ") +
+            (b == 0 ? "slave" : "master") + " is " + std::to_string(conductivity[b]) +
+            "; allowed: positive");
+    }
+    // Nodal heat inflow h̄ᶜ ∫ N_a dx on the slave's outer face (projected length; the face stays
+    // flat and unstretched: it only translates), from the unit traction's y-integrals.
+    auto unit = problem.face_traction(0, problems::Face::top, 0.0, 1.0);
+    {
+      auto uv = unit->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto fv = flux->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      auto mv = rmask->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      auto pv = prescribed->getLocalViewHost(Tpetra::Access::OverwriteAll);
+      const std::set<GO> bottom(master_bottom.begin(), master_bottom.end());
+      for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
+        const GO n = map->getGlobalElement(l);
+        const LO ly = unit->getMap()->getLocalElement(2 * n + 1);
+        fv(l, 0) = ly == Teuchos::OrdinalTraits<LO>::invalid() ? 0.0 : uv(ly, 0) * opt.heat_flux;
+        mv(l, 0) = bottom.count(n) ? 1.0 : 0.0;
+        pv(l, 0) = 0.0;
+      }
+    }
+    Vector w(face_map);
+    w.doImport(*flux, *face_import, Tpetra::INSERT);
+    auto wv = w.getLocalViewHost(Tpetra::Access::ReadOnly);
+    top_weight.resize(slave_top.size());
+    for (size_t a = 0; a < slave_top.size(); ++a)
+      top_weight[a] = opt.heat_flux != 0.0
+                          ? wv(face_map->getLocalElement(slave_top[a]), 0) / opt.heat_flux
+                          : 0.0;
+  }
+};
+
+ThermalPhase::ThermalPhase(assembly::FESystem& mech, problems::MechanicsProblem& problem,
+                           const ThermalOptions& options, std::vector<double> theta_bar,
+                           double theta0)
+    : impl_(std::make_unique<Impl>(mech, problem, options, std::move(theta_bar), theta0)) {}
+
+ThermalPhase::~ThermalPhase() = default;
+
+const Vector& ThermalPhase::temperature() const { return *impl_->theta; }
+Teuchos::RCP<const Map> ThermalPhase::node_map() const { return impl_->system->owned_map(); }
+
+ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& contact) {
+  Impl& m = *impl_;
+  ThermalStep out;
+  auto& sys = *m.system;
+  // 1. Conduction on the frozen configuration (paper §4.2: k at θ̄⁽ˡ⁾).
+  const std::vector<double> area = sys.assemble(u, m.conductivity, {0.0, 0.0});
+  // 2. Thermal contact through the frozen pressure and active set (DESIGN.md §1.5): per active
+  // slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
+  // ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
+  // carries the flux k_c p^a ϑ per unit area.
+  const auto mm = contact.mortar_matrices(u);
+  const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
+  const auto& p = contact.pressure();
+  std::vector<double> H(ns, 0.0), w(ns, 0.0), Kc(size_t(nc) * nc, 0.0), v(nc);
+  for (int A = 0; A < ns; ++A) {
+    for (int B = 0; B < ns; ++B) w[A] += mm.D[size_t(A) * ns + B];
+    if (!(p[A] > 0.0) || !(w[A] > 0.0)) continue;
+    H[A] = m.opt.k_c * std::pow(p[A], m.opt.exponent);
+    for (int B = 0; B < ns; ++B) v[B] = mm.D[size_t(A) * ns + B];
+    for (int C = 0; C < nm; ++C) v[ns + C] = -mm.M[size_t(A) * nm + C];
+    const double c = H[A] / w[A];
+    for (int i = 0; i < nc; ++i)
+      if (v[i] != 0.0)
+        for (int j = 0; j < nc; ++j) Kc[size_t(i) * nc + j] += c * v[i] * v[j];
+  }
+  sys.add_block(m.contact_nodes, Kc);
+  // 3. ABP: flat bars of the current mean heights in perfect contact at θ̄⁽²⁾.
+  const double H1 = area[0] / m.L, H2 = area[1] / m.L, h = m.opt.heat_flux;
+  out.theta_abp_master = m.theta_bar[1] - h * H2 / m.conductivity[1];
+  out.theta_abp_slave = m.theta_bar[1] + h * H1 / m.conductivity[0];
+  // 4. OHP: θ = θ_ABP⁽²⁾ on the master's outer face (eliminated symmetrically), h̄ᶜ into the
+  // slave's. The prescribed rows are kept for the reactions (the heat leaving there).
+  RCP<FECrsMatrix> K = sys.matrix();
+  m.prescribed->update(out.theta_abp_master, *m.rmask, 0.0);
+  K->apply(*m.prescribed, *m.rhs);
+  m.rhs->update(1.0, *m.flux, -1.0);
+  if (m.col_import.is_null()) {
+    m.col_import = rcp(new Import(sys.owned_map(), K->getColMap()));
+    m.cmask = rcp(new Vector(K->getColMap()));
+  }
+  m.cmask->doImport(*m.rmask, *m.col_import, Tpetra::INSERT);
+  struct Row {
+    LO row;
+    std::vector<LO> cols;
+    std::vector<double> vals;
+  };
+  std::vector<Row> fixed_rows;
+  {
+    auto local = K->getLocalMatrixHost();
+    auto rmask = m.rmask->getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto cmask = m.cmask->getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto rv = m.rhs->getLocalViewHost(Tpetra::Access::ReadWrite);
+    auto pv = m.prescribed->getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto rowmap = K->getRowMap();
+    auto colmap = K->getColMap();
+    K->beginModify();
+    for (LO r = 0; r < static_cast<LO>(local.numRows()); ++r) {
+      auto row = local.row(r);
+      const bool fix = rmask(r, 0) != 0.0;
+      const LO diag = colmap->getLocalElement(rowmap->getGlobalElement(r));
+      if (fix) {
+        Row saved{r, {}, {}};
+        for (LO k = 0; k < row.length; ++k) {
+          saved.cols.push_back(row.colidx(k));
+          saved.vals.push_back(row.value(k));
+          row.value(k) = row.colidx(k) == diag ? 1.0 : 0.0;
+        }
+        fixed_rows.push_back(std::move(saved));
+        rv(r, 0) = pv(r, 0);
+      } else {
+        for (LO k = 0; k < row.length; ++k)
+          if (cmask(row.colidx(k), 0) != 0.0) row.value(k) = 0.0;
+      }
+    }
+    K->endModify();
+  }
+  {
+    Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal solve"));
+    m.linear->set_matrix(K);
+    m.theta->assign(*m.prescribed);
+    const auto ls = m.linear->solve(*m.rhs, *m.theta);
+    out.linear_iterations = ls.iterations;
+    if (!ls.converged) throw std::runtime_error("thermal phase: linear solve failed: " + ls.message);
+  }
+  // 5. Results: reactions, jumps, conducted heat.
+  Vector theta_col(K->getColMap());
+  theta_col.doImport(*m.theta, *m.col_import, Tpetra::INSERT);
+  double local_out = 0.0;
+  {
+    auto tc = theta_col.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (const Row& r : fixed_rows) {
+      double s = 0.0;
+      for (size_t k = 0; k < r.cols.size(); ++k) s += r.vals[k] * tc(r.cols[k], 0);
+      local_out -= s;  // (Kθ)_D is the heat to supply at D; its negative leaves there
+    }
+  }
+  double outflow = 0.0;
+  Teuchos::reduceAll(*m.mech.comm(), Teuchos::REDUCE_SUM, 1, &local_out, &outflow);
+  out.outflow = outflow / m.L;
+  out.balance = h != 0.0 ? (out.outflow - h) / h : out.outflow;
+  Vector top(m.face_map), face(m.contact_map);
+  top.doImport(*m.theta, *m.face_import, Tpetra::INSERT);
+  face.doImport(*m.theta, *m.contact_import, Tpetra::INSERT);
+  {
+    auto tv = top.getLocalViewHost(Tpetra::Access::ReadOnly);
+    double mean = 0.0;
+    for (size_t a = 0; a < m.slave_top.size(); ++a)
+      mean += m.top_weight[a] * tv(m.face_map->getLocalElement(m.slave_top[a]), 0);
+    out.jump = mean / m.L - out.theta_abp_slave;
+    auto fv = face.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto node_theta = [&](int i) { return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0); };
+    double heat = 0.0, jump_w = 0.0, active_w = 0.0, total_w = 0.0;
+    for (int A = 0; A < ns; ++A) {
+      total_w += w[A];
+      if (H[A] == 0.0) continue;
+      double jump = 0.0;
+      for (int B = 0; B < ns; ++B) jump += mm.D[size_t(A) * ns + B] * node_theta(B);
+      for (int C = 0; C < nm; ++C) jump -= mm.M[size_t(A) * nm + C] * node_theta(ns + C);
+      heat += H[A] * jump;
+      jump_w += jump;
+      active_w += w[A];
+    }
+    out.contact_heat = heat / m.L;
+    out.contact_jump = active_w > 0.0 ? jump_w / active_w : 0.0;
+    out.contact_fraction = total_w > 0.0 ? active_w / total_w : 0.0;
+  }
+  return out;
+}
+
+}  // namespace slipscale::thermal

@@ -1,0 +1,72 @@
+#pragma once
+/// \file thermal_phase.hpp
+/// \brief The thermal phase of the incrementally two-phase test (DESIGN.md §1.6 step 2; paper
+/// §4.1–4.2, Fig. 2–3): stationary linear conduction on the frozen deformed configuration of a
+/// converged mechanical step, thermal contact through the frozen contact pressure and active
+/// set, the accompanying bar problem (ABP) and the original heterogeneous problem (OHP).
+///
+/// Sign conventions: y points from the master (below) to the slave (above). h̄ᶜ > 0 is heat
+/// entering the slave through its outer face and leaving the master through its outer face,
+/// i.e. flowing from the slave into the master across the interface; the contact jump is
+/// ϑ_c = θ_slave − θ_master (> 0 for h̄ᶜ > 0) and the conducted flux hᶜ = k_c p_N^a ϑ_c.
+/// ABP: flat bars of the samples' current mean heights H⁽ˡ⁾ = |Ω⁽ˡ⁾|/L in perfect contact, the
+/// interface at θ̄⁽²⁾: θ_ABP⁽²⁾ = θ̄⁽²⁾ − h̄ᶜ H⁽²⁾/k⁽²⁾ on the master's outer face, θ_ABP⁽¹⁾ =
+/// θ̄⁽²⁾ + h̄ᶜ H⁽¹⁾/k⁽¹⁾ on the slave's. OHP: the rough samples with θ = θ_ABP⁽²⁾ on the master's
+/// outer face and h̄ᶜ into the slave's; ϑ⁽¹⁾ = θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾ on the slave's outer face and
+/// the macroscopic jump of the step ⟨ϑ⁽¹⁾⟩_e (4.1).
+
+#include <memory>
+#include <vector>
+
+#include "thermal/thermal_options.hpp"
+
+namespace slipscale {
+namespace assembly {
+class FESystem;
+}
+namespace contact {
+class MortarContact;
+}
+namespace problems {
+class MechanicsProblem;
+}
+}  // namespace slipscale
+
+#include "assembly/tpetra_types.hpp"
+
+namespace slipscale::thermal {
+
+/// \brief What one thermal solve delivers (per unit projected length L where it is a flux).
+struct ThermalStep {
+  double jump = 0.0;            ///< ⟨ϑ⁽¹⁾⟩_e = ⟨θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾⟩_e on the slave's outer face
+  double contact_jump = 0.0;    ///< ⟨ϑ_c⟩: mean θ_s − θ_m over the active contact (mortar)
+  double contact_heat = 0.0;    ///< Σ_A hᶜ_A w_A / L: heat conducted across the interface
+  double outflow = 0.0;         ///< heat leaving the master's outer face / L (reactions)
+  double balance = 0.0;         ///< (outflow − h̄ᶜ)/h̄ᶜ: energy balance of the solve
+  double theta_abp_slave = 0.0;   ///< θ_ABP⁽¹⁾ (K)
+  double theta_abp_master = 0.0;  ///< θ_ABP⁽²⁾ (K)
+  double contact_fraction = 0.0;  ///< conducting share of the slave's current arc length
+  int linear_iterations = 0;
+};
+
+class ThermalPhase {
+ public:
+  /// \param theta_bar θ̄⁽ˡ⁾ of the slave and master (K), theta0 θ₀ (K)
+  ThermalPhase(assembly::FESystem& mech, problems::MechanicsProblem& problem,
+               const ThermalOptions& options, std::vector<double> theta_bar, double theta0);
+  ~ThermalPhase();
+  /// \brief Solve the ABP and the OHP on the configuration u with the contact's last pressures
+  /// and active set (both frozen). Throws std::runtime_error naming the reason if the linear
+  /// solve fails.
+  ThermalStep solve(const Vector& u, const contact::MortarContact& contact);
+  /// \brief Temperatures of the last OHP (owned nodes, K).
+  const Vector& temperature() const;
+  /// \brief The owned node map of the temperature.
+  Teuchos::RCP<const Map> node_map() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slipscale::thermal

@@ -1,0 +1,170 @@
+#include "thermal/thermal_system.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+
+#include "basis/degree_dispatch.hpp"
+#include "element/conduction.hpp"
+
+namespace slipscale::thermal {
+
+using Teuchos::rcp;
+
+ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<GO>& coupled)
+    : mech_(mech) {
+  const auto& d = mech.discretization();
+  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  // The node maps follow the displacement maps (dof 2n owned ⇔ node n owned).
+  std::vector<GO> owned, overlap;
+  for (long long dof : d.owned_dofs())
+    if (dof % 2 == 0) owned.push_back(dof / 2);
+  for (long long dof : d.owned_and_shared_dofs())
+    if (dof % 2 == 0) overlap.push_back(dof / 2);
+  auto comm = mech.comm();
+  owned_map_ = rcp(new Map(invalid, owned.data(), owned.size(), 0, comm));
+  overlap_map_ = rcp(new Map(invalid, overlap.data(), overlap.size(), 0, comm));
+  const auto& quad = mech.quadrature();
+  size_t max_row = 0;
+  for (const auto& q : quad) max_row = std::max(max_row, size_t((2 * q.degree + 1) * (2 * q.degree + 1)));
+  graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row + coupled.size()));
+  graph_->beginAssembly();
+  for (GO r : coupled)
+    if (owned_map_->isNodeGlobalElement(r)) graph_->insertGlobalIndices(r, coupled.size(), coupled.data());
+  for (const auto& q : quad) {
+    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+    std::vector<GO> en(q.num_basis);
+    for (int l = 0; l < q.num_elements(); ++l) {
+      for (int A = 0; A < q.num_basis; ++A) en[A] = nodes(l, A);
+      for (GO r : en) graph_->insertGlobalIndices(r, en.size(), en.data());
+    }
+  }
+  graph_->endAssembly();
+  matrix_ = rcp(new FECrsMatrix(graph_));
+  auto colmap = graph_->getColMap();
+  auto mech_overlap = mech.overlap_map();
+  matrix_->beginAssembly();
+  {
+    auto local = matrix_->getLocalMatrixHost();
+    for (const auto& q : quad) {
+      const int nb = q.num_basis;
+      Kokkos::View<LO**> dl("slipscale::thermal::disp_lids", q.num_elements(), 2 * nb);
+      Kokkos::View<size_t**> off("slipscale::thermal::value_offsets", q.num_elements(),
+                                 size_t(nb) * nb);
+      auto dh = Kokkos::create_mirror_view(dl);
+      auto oh = Kokkos::create_mirror_view(off);
+      auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+      std::vector<LO> rows(nb), cols(nb);
+      for (int l = 0; l < q.num_elements(); ++l) {
+        for (int A = 0; A < nb; ++A) {
+          const GO n = nodes(l, A);
+          rows[A] = overlap_map_->getLocalElement(n);
+          cols[A] = colmap->getLocalElement(n);
+          for (int i = 0; i < 2; ++i) dh(l, 2 * A + i) = mech_overlap->getLocalElement(2 * n + i);
+        }
+        for (int A = 0; A < nb; ++A) {
+          const size_t begin = local.graph.row_map(rows[A]), end = local.graph.row_map(rows[A] + 1);
+          for (int B = 0; B < nb; ++B) {
+            size_t k = begin;
+            while (k < end && local.graph.entries(k) != cols[B]) ++k;
+            TEUCHOS_TEST_FOR_EXCEPTION(k == end, std::logic_error,
+                                       "ThermalSystem: element entry missing from the FE graph");
+            oh(l, size_t(A) * nb + B) = k;
+          }
+        }
+      }
+      Kokkos::deep_copy(dl, dh);
+      Kokkos::deep_copy(off, oh);
+      disp_lids_.push_back(dl);
+      value_offsets_.push_back(off);
+    }
+  }
+  matrix_->endAssembly();
+  u_overlap_ = rcp(new Vector(mech_overlap));
+}
+
+namespace {
+
+template <int P>
+double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_dt,
+                         Kokkos::View<LO**> dl, Kokkos::View<size_t**> off,
+                         typename Vector::dual_view_type::t_dev::const_type u,
+                         typename CrsMatrix::local_matrix_device_type K) {
+  constexpr int NB = (P + 1) * (P + 1);
+  const auto N = q.N;
+  const auto dNdX = q.dNdX;
+  const auto weight = q.weight;
+  const int nq = q.points;
+  double area = 0.0;
+  Kokkos::parallel_reduce(
+      "slipscale::thermal::conduction", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
+      KOKKOS_LAMBDA(const int l, double& sum) {
+        double ue[NB][2];
+        for (int a = 0; a < 2 * NB; ++a) ue[a / 2][a % 2] = u(dl(l, a), 0);
+        double Ke[NB * NB];
+        for (int k2 = 0; k2 < NB * NB; ++k2) Ke[k2] = 0.0;
+        element::MechanicsPoint<NB> pt;
+        for (int iq = 0; iq < nq; ++iq) {
+          for (int A = 0; A < NB; ++A) {
+            pt.N[A] = N(l, iq, A);
+            pt.dNdX[A][0] = dNdX(l, iq, A, 0);
+            pt.dNdX[A][1] = dNdX(l, iq, A, 1);
+          }
+          pt.weight = weight(l, iq);
+          double F[2][2];
+          element::deformation_gradient<NB>(pt, ue, F);
+          sum += pt.weight * element::conduction_point<NB>(pt, F, k, c0_dt, Ke);
+        }
+        for (int k2 = 0; k2 < NB * NB; ++k2) Kokkos::atomic_add(&K.values(off(l, k2)), Ke[k2]);
+      },
+      area);
+  return area;
+}
+
+}  // namespace
+
+std::vector<double> ThermalSystem::assemble(const Vector& u, const std::vector<double>& k,
+                                            const std::vector<double>& c0_dt) {
+  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal assembly"));
+  const auto& quad = mech_.quadrature();
+  TEUCHOS_TEST_FOR_EXCEPTION(k.size() != quad.size() || c0_dt.size() != quad.size(),
+                             std::invalid_argument,
+                             "ThermalSystem::assemble: one conductivity and capacity per body");
+  mech_.to_overlap(u, *u_overlap_);
+  matrix_->beginAssembly();
+  matrix_->setAllToScalar(0.0);
+  std::vector<double> local(quad.size()), area(quad.size());
+  {
+    auto uv = u_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    auto K = matrix_->getLocalMatrixDevice();
+    for (size_t b = 0; b < quad.size(); ++b)
+      basis::with_degree(quad[b].degree, [&](auto p) {
+        local[b] = launch_conduction<decltype(p)::value>(quad[b], k[b], c0_dt[b], disp_lids_[b],
+                                                         value_offsets_[b], uv, K);
+      });
+  }
+  matrix_->endAssembly();
+  Teuchos::reduceAll(*mech_.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
+                     local.data(), area.data());
+  return area;
+}
+
+void ThermalSystem::add_block(const std::vector<GO>& nodes, const std::vector<double>& K) {
+  const size_t n = nodes.size();
+  std::vector<LO> cols(n);
+  auto colmap = matrix_->getColMap();
+  for (size_t b = 0; b < n; ++b) cols[b] = colmap->getLocalElement(nodes[b]);
+  matrix_->beginModify();
+  {
+    auto local = matrix_->getLocalMatrixHost();
+    for (size_t a = 0; a < n; ++a) {
+      const LO l = owned_map_->getLocalElement(nodes[a]);
+      if (l == Teuchos::OrdinalTraits<LO>::invalid()) continue;
+      const LO added = local.sumIntoValues(l, cols.data(), static_cast<LO>(n), &K[a * n]);
+      TEUCHOS_TEST_FOR_EXCEPTION(added != static_cast<LO>(n), std::logic_error,
+                                 "ThermalSystem::add_block: entries missing from the graph");
+    }
+  }
+  matrix_->endModify();
+}
+
+}  // namespace slipscale::thermal

@@ -1,0 +1,42 @@
+#pragma once
+/// \file thermal_system.hpp
+/// \brief The thermal phase's linear system (DESIGN.md §1.6 step 2): one temperature dof per
+/// control point (dof = global node), its own Tpetra maps, FE graph and matrix, the conduction
+/// matrix of every body on a frozen deformed configuration assembled by a Kokkos kernel, and
+/// dense blocks (thermal contact) summed in on the host.
+
+#include <vector>
+
+#include "assembly/fe_system.hpp"
+#include "assembly/tpetra_types.hpp"
+
+namespace slipscale::thermal {
+
+class ThermalSystem {
+ public:
+  /// \param mech the mechanical system (its quadrature and displacement maps are reused)
+  /// \param coupled_nodes a block of global nodes that couple all-to-all (the contact faces)
+  ThermalSystem(const assembly::FESystem& mech, const std::vector<GO>& coupled_nodes);
+
+  Teuchos::RCP<const Map> owned_map() const { return owned_map_; }
+  Teuchos::RCP<FECrsMatrix> matrix() const { return matrix_; }
+
+  /// \brief K = Σ_bodies ∫ k_b J C⁻¹∇N_A·∇N_B dV (+ ∫ c_b N_A N_B dV with c_b = c₀/Δt where
+  /// positive) at the displacement u (mechanical owned vector): owned matrix, fill complete.
+  /// Returns the current (deformed) area of every body, ∫ J dV (all ranks).
+  std::vector<double> assemble(const Vector& u, const std::vector<double>& conductivity,
+                               const std::vector<double>& capacity_over_dt);
+  /// \brief Add a dense block K(nodes, nodes) (row-major, replicated input) into the owned rows.
+  void add_block(const std::vector<GO>& nodes, const std::vector<double>& K);
+
+ private:
+  const assembly::FESystem& mech_;
+  Teuchos::RCP<const Map> owned_map_, overlap_map_;
+  Teuchos::RCP<FECrsGraph> graph_;
+  Teuchos::RCP<FECrsMatrix> matrix_;
+  std::vector<Kokkos::View<LO**>> disp_lids_;       // per body: (l, 2A + i) in the mech overlap map
+  std::vector<Kokkos::View<size_t**>> value_offsets_;  // per body: (l, A NB + B)
+  Teuchos::RCP<Vector> u_overlap_;
+};
+
+}  // namespace slipscale::thermal
