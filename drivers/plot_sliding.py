@@ -1,5 +1,5 @@
 """Plot a sliding run: k_m(t) and k_d(t) with their time averages, the contact fraction and the
-dissipation split.
+dissipation split, and (thermal phase) the macroscopic and microscopic temperature jumps.
 
 usage: python3 plot_sliding.py OUT_DIR   (reads OUT_DIR/series.csv and summary.json, writes
 OUT_DIR/sliding.png)
@@ -25,7 +25,8 @@ def col(name):
 
 
 t = col("t_over_T0")
-fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+thermal = "jump" in rows[0]
+fig, axes = plt.subplots(1, 4 if thermal else 3, figsize=(18 if thermal else 14, 4))
 ax = axes[0]
 ax.plot(t, col("k_m"), label=r"$\bar k_m$ (reactions)")
 kd = col("k_d")
@@ -58,5 +59,14 @@ if "gamma1" in avg:
     ax.set_title(f"$\\bar\\gamma^{{(1)}}$ = {avg['gamma1']:.4f}, "
                  f"$\\bar\\gamma^{{(2)}}$ = {avg['gamma2']:.4f}")
 ax.legend(fontsize=8)
+if thermal:
+    ax = axes[3]
+    ax.plot(t, col("jump"), label=r"$\langle\vartheta^{(1)}\rangle_e$ (OHP $-$ ABP)")
+    ax.plot(t, col("contact_jump"), label=r"$\langle\vartheta_c\rangle$ over the contact")
+    if "theta_c" in avg:
+        ax.set_title(f"$\\bar\\vartheta_c$ = {avg['theta_c']:.4f} K")
+    ax.set_xlabel(r"$t/T_0$")
+    ax.set_ylabel("temperature jump (K)")
+    ax.legend(fontsize=8)
 fig.tight_layout()
 fig.savefig(f"{out}/sliding.png", dpi=110)

@@ -281,8 +281,9 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
         {"k_c", th.k_c},
         {"exponent", th.exponent},
         {"heat_flux", th.heat_flux},
-        {"signs", "h_c > 0 flows from the slave into the master; jump = theta_slave - "
-                  "theta_master"}};
+        {"signs",
+         "h_c > 0 flows from the slave into the master; jump = theta_slave - "
+         "theta_master"}};
   } else {
     j["modeled"]["skipped"] = {
         {"thermal_phase",

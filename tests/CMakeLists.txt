@@ -34,6 +34,7 @@ slipscale_add_test(NAME test_mortar_gap SOURCES contact/test_mortar_gap.cpp LABE
 slipscale_add_test(NAME test_contact_patch SOURCES contact/test_contact_patch.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_contact_tangent SOURCES contact/test_contact_tangent.cpp LABELS unit)
 slipscale_add_test(NAME test_thermal_patch SOURCES thermal/test_thermal_patch.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_thermal_phase SOURCES thermal/test_thermal_phase.cpp LABELS unit)
 slipscale_add_test(NAME test_sliding SOURCES problems/test_sliding.cpp LABELS unit)
 slipscale_add_test(NAME test_sliding_flat SOURCES problems/test_sliding_flat.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_westergaard SOURCES contact/test_westergaard.cpp LABELS verification)

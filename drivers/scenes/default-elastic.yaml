@@ -9,3 +9,4 @@ material:
 contact: {friction: 0.2}
 solver:
   newton: {relative_tolerance: 1.0e-8}
+outputs: {temperature_jump: true}

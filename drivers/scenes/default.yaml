@@ -1,7 +1,8 @@
 # Default sample of the paper's Table 1 (DESIGN.md §1): unilateral cosine roughness on the
 # slave, quartic B-splines, 15 x 9 elements per body, both bodies viscoelastic, t_N = 1 MPa
 # (10 bar) ramped over 1 T0 in 20 steps, then 10 T0 of dragging at v_T = 10 m/s with dt = 0.01 T0;
-# averages over dragging time [5, 10] T0. Mechanical outputs only (no thermal phase).
+# averages over dragging time [5, 10] T0. Every output: k, gamma and, from the thermal phase
+# (h_c = 1 W/mm^2 into the slave, k_c = 10), the macroscopic temperature jump.
 name: default
 problem: sliding
 sample:
@@ -32,7 +33,12 @@ contact:
   penalty: 1000.0       # eps_N = eps_T (MPa/µm)
   friction: 0.2         # k0
   tolerance: 1.0e-4     # µm: penetration / stick slip accepted by the augmented Lagrangian
-outputs: {friction: true, partitioning: true, temperature_jump: false}
+outputs: {friction: true, partitioning: true, temperature_jump: true}
+thermal:
+  k_theta0: 1.0         # W/(m K), both bodies
+  k_c: 10.0             # contact conductance h_c = k_c p_N^a theta_c
+  exponent: 1.0         # a
+  heat_flux: 1.0        # h_c into the slave (W/mm^2)
 solver:
   linear:
     type: KLU2          # or Belos (GMRES + MueLu smoothed aggregation), see default-amg.yaml

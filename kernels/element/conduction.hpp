@@ -30,8 +30,7 @@ KOKKOS_INLINE_FUNCTION double conduction_point(const MechanicsPoint<NB>& q, cons
     const double ga[2] = {k * J * (Ci[0][0] * q.dNdX[A][0] + Ci[0][1] * q.dNdX[A][1]),
                           k * J * (Ci[1][0] * q.dNdX[A][0] + Ci[1][1] * q.dNdX[A][1])};
     for (int B = 0; B < NB; ++B)
-      Ke[A * NB + B] += w * (ga[0] * q.dNdX[B][0] + ga[1] * q.dNdX[B][1] +
-                             c0_dt * q.N[A] * q.N[B]);
+      Ke[A * NB + B] += w * (ga[0] * q.dNdX[B][0] + ga[1] * q.dNdX[B][1] + c0_dt * q.N[A] * q.N[B]);
   }
   return J;
 }

@@ -85,7 +85,7 @@ void MortarContact::begin_step(const std::vector<double>& fu_old) {
 }
 
 std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& fu, bool slip,
-                                                    int& num_segments) const {
+                                                     int& num_segments) const {
   const auto& sp = disc_.body(0);
   const auto& mp = disc_.body(1);
   const int nsx = sp.num_cp_x(), nmx = mp.num_cp_x(), moff = 2 * nsx;

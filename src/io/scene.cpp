@@ -632,12 +632,13 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     s.thermal.heat_flux = tp.get<double>("heat_flux");
     s.thermal.linear = tp.sublist("linear");
     for (int b = 0; b < 2; ++b) {
-      const double k =
-          s.thermal.k_theta0 + s.thermal.k_theta1 * (s.materials[b].theta - s.materials[b].law.theta0);
+      const double k = s.thermal.k_theta0 +
+                       s.thermal.k_theta1 * (s.materials[b].theta - s.materials[b].law.theta0);
       if (s.want_temperature_jump && !(k > 0.0))
-        throw SceneError("scene '" + s.name + "': keys 'thermal.k_theta0', 'thermal.k_theta1' give " +
-                         "the " + (b == 0 ? "slave" : "master") + " a conductivity " +
-                         std::to_string(k) + " at its temperature θ̄; allowed: positive");
+        throw SceneError("scene '" + s.name +
+                         "': keys 'thermal.k_theta0', 'thermal.k_theta1' give " + "the " +
+                         (b == 0 ? "slave" : "master") + " a conductivity " + std::to_string(k) +
+                         " at its temperature θ̄; allowed: positive");
     }
     if (s.problem == "sliding" && s.average_start + s.average_duration > s.drag_time * (1 + 1e-12))
       throw SceneError("scene '" + s.name + "': keys 'averaging.start' + 'averaging.duration' = " +

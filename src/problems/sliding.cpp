@@ -48,33 +48,34 @@ std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const
   const double F = s.F_fric + s.V1 + s.V2;
   const double g1 = gamma1_local, g2 = 1.0 - gamma1_local;
   const bool drag = s.dragging && F > 0.0;
-  std::vector<std::pair<std::string, double>> row = {{"step", s.step},
-          {"t", s.t},
-          {"t_over_T0", s.t / scene.T0},
-          {"pressure", s.pressure},
-          {"slip", s.slip},
-          {"k_m", s.pressure > 0 ? s.t_T / s.pressure : nan},
-          {"k_d", s.dragging ? F / (scene.pressure * scene.velocity) : nan},
-          {"F_bar", F},
-          {"F_fric", s.F_fric},
-          {"V1", s.V1},
-          {"V2", s.V2},
-          {"gamma1", drag ? (g1 * s.F_fric + s.V1) / F : nan},
-          {"gamma2", drag ? (g2 * s.F_fric + s.V2) / F : nan},
-          {"He1", s.He1},
-          {"Hv1", s.Hv1},
-          {"He2", s.He2},
-          {"Hv2", s.Hv2},
-          {"contact_fraction", s.contact_fraction},
-          {"max_penetration", s.max_penetration},
-          {"t_T", s.t_T},
-          {"contact_t_T", s.contact_t_T},
-          {"normal_force", s.normal_force},
-          {"newton_its", s.newton_its},
-          {"linear_its", s.linear_its},
-          {"augmentations", s.augmentations},
-          {"cutbacks", s.cutbacks},
-          {"violation", s.violation}};
+  std::vector<std::pair<std::string, double>> row = {
+      {"step", s.step},
+      {"t", s.t},
+      {"t_over_T0", s.t / scene.T0},
+      {"pressure", s.pressure},
+      {"slip", s.slip},
+      {"k_m", s.pressure > 0 ? s.t_T / s.pressure : nan},
+      {"k_d", s.dragging ? F / (scene.pressure * scene.velocity) : nan},
+      {"F_bar", F},
+      {"F_fric", s.F_fric},
+      {"V1", s.V1},
+      {"V2", s.V2},
+      {"gamma1", drag ? (g1 * s.F_fric + s.V1) / F : nan},
+      {"gamma2", drag ? (g2 * s.F_fric + s.V2) / F : nan},
+      {"He1", s.He1},
+      {"Hv1", s.Hv1},
+      {"He2", s.He2},
+      {"Hv2", s.Hv2},
+      {"contact_fraction", s.contact_fraction},
+      {"max_penetration", s.max_penetration},
+      {"t_T", s.t_T},
+      {"contact_t_T", s.contact_t_T},
+      {"normal_force", s.normal_force},
+      {"newton_its", s.newton_its},
+      {"linear_its", s.linear_its},
+      {"augmentations", s.augmentations},
+      {"cutbacks", s.cutbacks},
+      {"violation", s.violation}};
   if (scene.want_temperature_jump)
     for (auto& kv : step_row_thermal(s)) row.push_back(kv);
   return row;
@@ -159,8 +160,7 @@ void average(const io::Scene& scene, SlidingResult& r) {
     r.running_times.push_back(c / scene.T0);
     r.running_k_m.push_back(w["k_m"]);
     r.running_k_d.push_back(w["k_d"]);
-    r.running_gamma1.push_back(
-        (gamma1_local * w["F_fric"] + w["V1"]) / w["F_bar"]);
+    r.running_gamma1.push_back((gamma1_local * w["F_fric"] + w["V1"]) / w["F_bar"]);
     if (w.count("theta_c")) r.running_jump.push_back(w["theta_c"]);
   }
 }
@@ -351,8 +351,8 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
           st.heat_balance = ts.balance;
           st.thermal_linear_its = ts.linear_iterations;
         } catch (const std::exception& e) {
-          out.message = "step " + std::to_string(k) + " (t/T0 = " + std::to_string(t_to / scene.T0) +
-                        "): " + e.what();
+          out.message = "step " + std::to_string(k) +
+                        " (t/T0 = " + std::to_string(t_to / scene.T0) + "): " + e.what();
           out.wall_seconds =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
           if (log && root) *log << "slipscale: " << out.message << "\n";

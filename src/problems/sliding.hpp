@@ -38,7 +38,7 @@ struct SlidingStep {
   double violation = 0.0;  ///< last augmented-Lagrangian constraint violation (µm)
   // Thermal phase (only when the scene requests ϑ̄_c; thermal/thermal_phase.hpp conventions).
   bool thermal = false;
-  double jump = 0.0;          ///< ⟨ϑ⁽¹⁾⟩_e = ⟨θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾⟩_e of the step (K)
+  double jump = 0.0;  ///< ⟨ϑ⁽¹⁾⟩_e = ⟨θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾⟩_e of the step (K)
   double contact_jump = 0.0;  ///< ⟨ϑ_c⟩ over the conducting contact (K)
   double contact_heat = 0.0;  ///< heat conducted across the interface per length
   double outflow = 0.0;       ///< heat leaving the master's outer face per length
@@ -57,7 +57,7 @@ struct SlidingResult {
   /// Running average of k̄_m and k̄_d from t₀ at the end of each T₀ of the window.
   std::vector<double> running_times, running_k_m, running_k_d;
   std::vector<double> running_jump, running_gamma1;  ///< ϑ̄_c (thermal phase only), γ̄⁽¹⁾
-  std::map<std::string, double> timings;  ///< seconds per phase
+  std::map<std::string, double> timings;             ///< seconds per phase
   double wall_seconds = 0.0;
   long long num_dofs = 0;
   int num_segments = 0;

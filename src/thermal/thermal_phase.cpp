@@ -46,7 +46,7 @@ struct ThermalPhase::Impl {
   std::unique_ptr<ThermalSystem> system;
   std::unique_ptr<solvers::LinearSolver> linear;
   RCP<Vector> theta, flux, rhs, prescribed, rmask, cmask;
-  RCP<const Map> face_map;  // slave top nodes, replicated on every rank
+  RCP<const Map> face_map;     // slave top nodes, replicated on every rank
   RCP<const Map> contact_map;  // slave face then master face nodes, replicated
   RCP<const Import> face_import, contact_import, col_import;
   std::vector<double> top_weight;  // ∫ N_a dx over the slave's outer face (Σ = L)
@@ -72,8 +72,7 @@ struct ThermalPhase::Impl {
     rhs = rcp(new Vector(map));
     prescribed = rcp(new Vector(map));
     rmask = rcp(new Vector(map));
-    const Tpetra::global_size_t invalid =
-        Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+    const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
     auto comm = mech.comm();
     face_map = rcp(new Map(invalid, slave_top.data(), slave_top.size(), 0, comm));
     contact_map = rcp(new Map(invalid, contact_nodes.data(), contact_nodes.size(), 0, comm));
@@ -123,8 +122,12 @@ ThermalPhase::ThermalPhase(assembly::FESystem& mech, problems::MechanicsProblem&
 
 ThermalPhase::~ThermalPhase() = default;
 
-const Vector& ThermalPhase::temperature() const { return *impl_->theta; }
-Teuchos::RCP<const Map> ThermalPhase::node_map() const { return impl_->system->owned_map(); }
+const Vector& ThermalPhase::temperature() const {
+  return *impl_->theta;
+}
+Teuchos::RCP<const Map> ThermalPhase::node_map() const {
+  return impl_->system->owned_map();
+}
 
 ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& contact) {
   Impl& m = *impl_;
@@ -208,7 +211,8 @@ ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& c
     m.theta->assign(*m.prescribed);
     const auto ls = m.linear->solve(*m.rhs, *m.theta);
     out.linear_iterations = ls.iterations;
-    if (!ls.converged) throw std::runtime_error("thermal phase: linear solve failed: " + ls.message);
+    if (!ls.converged)
+      throw std::runtime_error("thermal phase: linear solve failed: " + ls.message);
   }
   // 5. Results: reactions, jumps, conducted heat.
   Vector theta_col(K->getColMap());
@@ -236,7 +240,9 @@ ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& c
       mean += m.top_weight[a] * tv(m.face_map->getLocalElement(m.slave_top[a]), 0);
     out.jump = mean / m.L - out.theta_abp_slave;
     auto fv = face.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto node_theta = [&](int i) { return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0); };
+    auto node_theta = [&](int i) {
+      return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0);
+    };
     double heat = 0.0, jump_w = 0.0, active_w = 0.0, total_w = 0.0;
     for (int A = 0; A < ns; ++A) {
       total_w += w[A];

@@ -25,11 +25,13 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
   overlap_map_ = rcp(new Map(invalid, overlap.data(), overlap.size(), 0, comm));
   const auto& quad = mech.quadrature();
   size_t max_row = 0;
-  for (const auto& q : quad) max_row = std::max(max_row, size_t((2 * q.degree + 1) * (2 * q.degree + 1)));
+  for (const auto& q : quad)
+    max_row = std::max(max_row, size_t((2 * q.degree + 1) * (2 * q.degree + 1)));
   graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row + coupled.size()));
   graph_->beginAssembly();
   for (GO r : coupled)
-    if (owned_map_->isNodeGlobalElement(r)) graph_->insertGlobalIndices(r, coupled.size(), coupled.data());
+    if (owned_map_->isNodeGlobalElement(r))
+      graph_->insertGlobalIndices(r, coupled.size(), coupled.data());
   for (const auto& q : quad) {
     auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
     std::vector<GO> en(q.num_basis);

@@ -34,7 +34,7 @@ class ThermalSystem {
   Teuchos::RCP<const Map> owned_map_, overlap_map_;
   Teuchos::RCP<FECrsGraph> graph_;
   Teuchos::RCP<FECrsMatrix> matrix_;
-  std::vector<Kokkos::View<LO**>> disp_lids_;       // per body: (l, 2A + i) in the mech overlap map
+  std::vector<Kokkos::View<LO**>> disp_lids_;  // per body: (l, 2A + i) in the mech overlap map
   std::vector<Kokkos::View<size_t**>> value_offsets_;  // per body: (l, A NB + B)
   Teuchos::RCP<Vector> u_overlap_;
 };

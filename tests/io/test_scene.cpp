@@ -166,9 +166,10 @@ TEST(Scene, ThermalKeys) {
                SceneError);
   // A conductivity that is not positive at θ̄ names both keys.
   try {
-    parse_scene("outputs: {temperature_jump: true}\nthermal: {k_theta1: -1.0}\n"
-                "material: {slave: {temperature_C: 30.0}}",
-                "x.yaml");
+    parse_scene(
+        "outputs: {temperature_jump: true}\nthermal: {k_theta1: -1.0}\n"
+        "material: {slave: {temperature_C: 30.0}}",
+        "x.yaml");
     ADD_FAILURE() << "no error";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("thermal.k_theta1"), std::string::npos) << e.what();

@@ -80,8 +80,8 @@ TEST(ThermalPatch, SeriesConductionThroughNonMatchingMeshesIsExact) {
     int b, cp;
     d.node_location(n, b, cp);
     const double y = y_of(n, b, cp);
-    const double exact = b == 1 ? theta_bottom + h * (y - bottom[1]) / k2
-                                : th2 + jump + h * (y - bottom[0]) / k1;
+    const double exact =
+        b == 1 ? theta_bottom + h * (y - bottom[1]) / k2 : th2 + jump + h * (y - bottom[0]) / k1;
     max_err = std::max(max_err, std::abs(tv(l, 0) - exact));
   }
   EXPECT_LT(max_err, 1e-8 * jump) << "largest deviation from the linear series solution";

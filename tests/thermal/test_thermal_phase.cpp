@@ -1,0 +1,66 @@
+// The thermal phase on a rough, sliding interface (coarse default sample, viscoelastic): every
+// solve balances its energy (heat in = heat across the contact = heat out, stationary, no
+// sources) to solver precision, and the paper's Fig. 6(c) observation: as k_c grows the
+// microscopic jump ⟨ϑ_c⟩ vanishes like 1/k_c while the macroscopic jump ϑ̄_c of the rough
+// interface tends to a finite limit (constriction of the heat flow through the contact spots).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "../problems/run_sliding_scene.hpp"
+
+namespace {
+
+using namespace slipscale;
+using slipscale::testing::run_sliding_yaml;
+
+std::string coarse(double k_c) {
+  return R"(
+roughness: {type: unilateral}
+sample:
+  slave:  {degree: 3, elements: [8, 5]}
+  master: {degree: 3, elements: [8, 5]}
+loading: {ramp_steps: 10, drag_time: 0.3, time_step: 0.02}
+averaging: {start: 0.1, duration: 0.2}
+contact: {friction: 0.2}
+outputs: {temperature_jump: true}
+thermal: {heat_flux: 1.5, k_c: )" +
+         std::to_string(k_c) + R"(}
+solver: {newton: {relative_tolerance: 1.0e-8}}
+)";
+}
+
+TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
+  const auto r = run_sliding_yaml(coarse(10.0));
+  const double h = 1.5;
+  ASSERT_FALSE(r.steps.empty());
+  for (const auto& s : r.steps) {
+    ASSERT_TRUE(s.thermal);
+    EXPECT_LT(std::abs(s.heat_balance), 1e-11) << "t " << s.t;  // heat out = h̄ᶜ
+    EXPECT_NEAR(s.contact_heat, h, 1e-11 * h) << "t " << s.t;   // all of it crosses the contact
+    EXPECT_GT(s.jump, 0.0);
+    EXPECT_GT(s.contact_jump, 0.0);
+  }
+  EXPECT_LT(std::abs(r.identities.at("heat_flux_sum")), 1e-11);  // (3.25)
+}
+
+TEST(ThermalPhase, LargeConductanceLimit) {
+  // (k_c ≫ k/ℓ makes the system ill-conditioned: its energy balance holds to ~κ·ε only, so it
+  // is checked above at the default k_c.)
+  const auto r4 = run_sliding_yaml(coarse(1e4));
+  const auto r5 = run_sliding_yaml(coarse(1e5));
+  const double c4 = r4.averages.at("contact_jump"), c5 = r5.averages.at("contact_jump");
+  const double j4 = r4.averages.at("theta_c"), j5 = r5.averages.at("theta_c");
+  std::printf("k_c 1e4: theta_c %.6f, <theta_c> %.3e;  k_c 1e5: theta_c %.6f, <theta_c> %.3e\n", j4,
+              c4, j5, c5);
+  // The mechanics does not see k_c: the same contact in both runs.
+  EXPECT_EQ(r4.averages.at("k_m"), r5.averages.at("k_m"));
+  // ⟨ϑ_c⟩ k_c → const (the contact spots' conductance resistance 1/(k_c p) scales out) ...
+  EXPECT_NEAR(c4 * 1e4, c5 * 1e5, 0.05 * c5 * 1e5);
+  // ... while ϑ̄_c converges to a finite value far above the microscopic jump.
+  EXPECT_NEAR(j4, j5, 0.01 * j5);
+  EXPECT_GT(j5, 100.0 * c5);
+}
+
+}  // namespace
