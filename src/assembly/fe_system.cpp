@@ -95,6 +95,10 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
   committed_.resize(quad_.size());
   trial_.resize(quad_.size());
   integrals_.resize(quad_.size());
+  point_theta_.resize(quad_.size());
+  for (const auto& q : quad_)
+    point_dissipation_.push_back(
+        Kokkos::View<double**>("slipscale::assembly::dissipation", q.num_elements(), q.points));
 }
 
 void FESystem::commit(const Vector& u) {
@@ -145,7 +149,8 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
                       typename Vector::dual_view_type::t_dev r,
                       typename CrsMatrix::local_matrix_device_type K,
                       Kokkos::View<double***> committed, Kokkos::View<double***> trial,
-                      Kokkos::View<double[5]> sums, bool with_matrix) {
+                      Kokkos::View<double[5]> sums, Kokkos::View<double**> point_theta,
+                      Kokkos::View<double**> dissipation, bool with_matrix) {
   using State = material::ThermoViscoelastic::State;
   constexpr int NB = (P + 1) * (P + 1);
   constexpr int nd = 2 * NB;
@@ -158,6 +163,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
   const int nq = q.points;
   const material::ThermoViscoelastic law = mat.law;
   const double theta = mat.theta;
+  const bool local_theta = point_theta.extent(0) > 0;
   Kokkos::parallel_for(
       "slipscale::assembly::mechanics", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
       KOKKOS_LAMBDA(const int l) {
@@ -189,7 +195,8 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           State old, next;
           if (has_state) law.unpack_state(&committed(l, iq, 0), old);
           material::ThermoViscoelastic::Response mr;
-          law.update(c, co, theta, dt, old, next, mr);
+          law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr);
+          dissipation(l, iq) = mr.viscous + mr.damage;
           if (has_state) law.pack_state(next, &trial(l, iq, 0));
           element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
                                                   with_matrix ? Ke : nullptr);
@@ -254,10 +261,12 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
         constexpr int P = decltype(p)::value;
         if (materials[b].law.symmetric_tangent())
           launch_mechanics<P, true>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b], uv,
-                                    uo, rv, K, committed_[b], trial_[b], sums, with_matrix);
+                                    uo, rv, K, committed_[b], trial_[b], sums, point_theta_[b],
+                                    point_dissipation_[b], with_matrix);
         else
           launch_mechanics<P, false>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b],
-                                     uv, uo, rv, K, committed_[b], trial_[b], sums, with_matrix);
+                                     uv, uo, rv, K, committed_[b], trial_[b], sums, point_theta_[b],
+                                    point_dissipation_[b], with_matrix);
       });
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
       double local[5], global[5];

@@ -47,6 +47,13 @@ class FESystem {
   void add_block(const std::vector<GO>& dofs, const std::vector<double>& R,
                  const std::vector<double>& K, Vector& Rv, bool with_matrix);
 
+  /// \brief Temperature at every quadrature point of body b, (l, q) in K, used by its material
+  /// instead of the body's θ̄ (coupled variant, DESIGN.md §1.7); an empty view restores θ̄.
+  void set_point_temperatures(int b, Kokkos::View<double**> theta) { point_theta_[b] = theta; }
+  /// \brief Dissipation density (viscous + damage, per reference volume) at every quadrature
+  /// point of body b in the last assembly, (l, q).
+  Kokkos::View<double**> point_dissipation(int b) const { return point_dissipation_[b]; }
+
   /// \brief Owned-to-overlap import of a vector (e.g. for evaluation at quadrature points).
   void to_overlap(const Vector& owned, Vector& overlap) const;
 
@@ -66,6 +73,7 @@ class FESystem {
   Teuchos::RCP<Vector> u_overlap_, r_overlap_, u_committed_overlap_;
   std::vector<Kokkos::View<double***>> committed_, trial_;
   std::vector<BodyIntegrals> integrals_;
+  std::vector<Kokkos::View<double**>> point_theta_, point_dissipation_;
 };
 
 }  // namespace slipscale::assembly

@@ -409,10 +409,13 @@ void MortarContact::commit(double dt) {
   const bool penalty = opt_.enforcement == Enforcement::penalty;
   const double eT = eps_t();
   double power = 0.0;
+  friction_power_nodes_.assign(traction_.size(), 0.0);
   for (size_t A = 0; A < traction_.size(); ++A) {
     double ds = slip_[A];
     if (penalty) ds -= (traction_[A] - traction_old_[A]) / eT;
-    power += traction_[A] * ds * weight0_[A];
+    const double pA = traction_[A] * ds * weight0_[A];
+    power += pA;
+    friction_power_nodes_[A] = dt > 0.0 ? pA / dt : 0.0;
   }
   friction_power_ = dt > 0.0 ? power / dt : 0.0;
   traction_old_ = traction_;

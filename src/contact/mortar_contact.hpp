@@ -80,6 +80,8 @@ class MortarContact {
   /// integrated over the slave period (Δs̃ᵖ = s̃ less the elastic slip change w⁰Δt_A/ε_T of the
   /// penalty regularization; the augmented Lagrangian has none).
   double friction_power() const { return friction_power_; }
+  /// \brief The same per slave control point (its share t_A Δs̃ᵖ_A/Δt; they sum to the total).
+  const std::vector<double>& friction_power_nodes() const { return friction_power_nodes_; }
   int num_segments() const { return num_segments_; }
   double eps_t() const {
     return opt_.tangential_penalty > 0 ? opt_.tangential_penalty : opt_.penalty;
@@ -129,6 +131,7 @@ class MortarContact {
   std::vector<double> weight0_, pressure_, traction_, gap_, slip_, trial_;
   std::vector<int> state_;
   double friction_power_ = 0.0;
+  std::vector<double> friction_power_nodes_;
   int num_segments_ = 0;
 };
 

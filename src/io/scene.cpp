@@ -267,6 +267,23 @@ std::vector<Key> base_schema() {
        {},
        "h̄ᶜ into the slave's outer face (µW/µm² = W/mm²); the master's outer face is held "
        "at θ_ABP⁽²⁾"},
+      {"thermal.mode",
+       Type::string,
+       "two_phase",
+       -inf,
+       inf,
+       false,
+       {"two_phase", "coupled"},
+       "two_phase: stationary, frozen, never fed back (§1.6); coupled: transient with the "
+       "dissipation as heat sources and the materials at the local temperature (§1.7)"},
+      {"thermal.c0",
+       Type::real,
+       "1.74",
+       0,
+       inf,
+       true,
+       {},
+       "heat capacity c₀ per reference volume (MPa/K), coupled mode"},
       {"thermal.linear",
        Type::verbatim,
        "",
@@ -631,6 +648,12 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     s.thermal.exponent = tp.get<double>("exponent");
     s.thermal.heat_flux = tp.get<double>("heat_flux");
     s.thermal.linear = tp.sublist("linear");
+    s.thermal.coupled = tp.get<std::string>("mode") == "coupled";
+    s.thermal.c0 = tp.get<double>("c0");
+    if (s.thermal.coupled && !s.want_temperature_jump)
+      throw SceneError("scene '" + s.name +
+                       "': key 'thermal.mode' = coupled needs the thermal phase: set "
+                       "'outputs.temperature_jump' = true");
     for (int b = 0; b < 2; ++b) {
       const double k = s.thermal.k_theta0 +
                        s.thermal.k_theta1 * (s.materials[b].theta - s.materials[b].law.theta0);

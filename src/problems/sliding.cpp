@@ -88,6 +88,10 @@ std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& 
           {"contact_heat", s.contact_heat},
           {"outflow", s.outflow},
           {"heat_balance", s.heat_balance},
+          {"mean_theta_slave", s.mean_slave},
+          {"mean_theta_master", s.mean_master},
+          {"heat_sources", s.sources},
+          {"heat_storage", s.storage},
           {"thermal_linear_its", s.thermal_linear_its}};
 }
 }  // namespace
@@ -342,7 +346,20 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
         // Thermal phase on the frozen configuration, pressure and active set of this step; it
         // never feeds back (exact staggering, paper §4.2).
         try {
-          const thermal::ThermalStep ts = thermal_phase->solve(u, contact);
+          // Coupled variant (DESIGN.md §1.7): the compression ramp as in the two-phase test;
+          // from the onset of dragging transient, with the step's dissipation as heat sources,
+          // and the temperatures go to the materials of the next step.
+          const bool coupled = scene.thermal.coupled && st.dragging;
+          const thermal::ThermalStep ts =
+              coupled ? thermal_phase->solve_coupled(u, contact, dt, gamma1_local)
+                      : thermal_phase->solve(u, contact);
+          if (coupled)
+            for (int b = 0; b < 2; ++b)
+              sys.set_point_temperatures(b, thermal_phase->point_temperatures(b));
+          st.mean_slave = ts.mean_slave;
+          st.mean_master = ts.mean_master;
+          st.sources = ts.sources;
+          st.storage = ts.storage;
           st.thermal = true;
           st.jump = ts.jump;
           st.contact_jump = ts.contact_jump;

@@ -43,6 +43,8 @@ struct SlidingStep {
   double contact_heat = 0.0;  ///< heat conducted across the interface per length
   double outflow = 0.0;       ///< heat leaving the master's outer face per length
   double heat_balance = 0.0;  ///< (outflow − h̄ᶜ)/h̄ᶜ of the thermal solve
+  double mean_slave = 0.0, mean_master = 0.0;  ///< volume-averaged temperatures (K)
+  double sources = 0.0, storage = 0.0;  ///< coupled: heat sources and storage rate per length
   int thermal_linear_its = 0;
   std::vector<std::vector<double>> residual_norms;  ///< per Newton solve of the step
 };

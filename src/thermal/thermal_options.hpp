@@ -13,6 +13,10 @@ struct ThermalOptions {
   double exponent = 1.0;   ///< a of p_N^a
   double heat_flux = 1.0;  ///< h̄ᶜ imposed on the slave's outer face (µW/µm²), into the slave
   Teuchos::ParameterList linear;  ///< LinearSolver parameters (KLU2 by default)
+  /// Coupled variant (DESIGN.md §1.7): backward-Euler transient conduction with the bulk and
+  /// frictional dissipation as sources, the temperatures fed back into the materials.
+  bool coupled = false;
+  double c0 = 1.74;  ///< heat capacity per reference volume (MPa/K = pJ/(µm³K))
 };
 
 }  // namespace slipscale::thermal

@@ -45,7 +45,8 @@ struct ThermalPhase::Impl {
   std::vector<GO> slave_face, master_face, slave_top, master_bottom, contact_nodes;
   std::unique_ptr<ThermalSystem> system;
   std::unique_ptr<solvers::LinearSolver> linear;
-  RCP<Vector> theta, flux, rhs, prescribed, rmask, cmask;
+  RCP<Vector> theta, theta_old, flux, rhs, prescribed, rmask, cmask;
+  bool started = false, solved = false;
   RCP<const Map> face_map;     // slave top nodes, replicated on every rank
   RCP<const Map> contact_map;  // slave face then master face nodes, replicated
   RCP<const Import> face_import, contact_import, col_import;
@@ -68,6 +69,7 @@ struct ThermalPhase::Impl {
     linear = std::make_unique<solvers::LinearSolver>(with_default_solver(opt.linear));
     auto map = system->owned_map();
     theta = rcp(new Vector(map));
+    theta_old = rcp(new Vector(map));
     flux = rcp(new Vector(map));
     rhs = rcp(new Vector(map));
     prescribed = rcp(new Vector(map));
@@ -130,11 +132,37 @@ Teuchos::RCP<const Map> ThermalPhase::node_map() const {
 }
 
 ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& contact) {
+  return solve_step(u, contact, 0.0, 0.0);
+}
+
+ThermalStep ThermalPhase::solve_coupled(const Vector& u, const contact::MortarContact& contact,
+                                        double dt, double gamma1) {
+  if (!(dt > 0.0)) throw std::invalid_argument("ThermalPhase::solve_coupled: dt must be positive");
+  return solve_step(u, contact, dt, gamma1);
+}
+
+Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
+  return impl_->system->point_values(*impl_->theta, b);
+}
+
+ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarContact& contact,
+                                     double dt, double gamma1) {
   Impl& m = *impl_;
   ThermalStep out;
   auto& sys = *m.system;
-  // 1. Conduction on the frozen configuration (paper §4.2: k at θ̄⁽ˡ⁾).
-  const std::vector<double> area = sys.assemble(u, m.conductivity, {0.0, 0.0});
+  const bool transient = dt > 0.0;
+  const double c_dt = transient ? m.opt.c0 / dt : 0.0;
+  if (transient && !m.started) {
+    // The transient starts from the last stationary (two-phase) field, or from this step's if
+    // there is none: it then shows the dissipative heating, not the slow relaxation of an
+    // arbitrary initial field (the diffusion time c₀H²/k is many T₀).
+    m.started = true;
+    if (!m.solved) solve_step(u, contact, 0.0, 0.0);
+    m.theta_old->assign(*m.theta);
+  }
+  m.solved = true;
+  // 1. Conduction on the frozen configuration (paper §4.2: k at θ̄⁽ˡ⁾), capacity if transient.
+  const std::vector<double> area = sys.assemble(u, m.conductivity, {c_dt, c_dt});
   // 2. Thermal contact through the frozen pressure and active set (DESIGN.md §1.5): per active
   // slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
   // ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
@@ -163,17 +191,48 @@ ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& c
   // slave's. The prescribed rows are kept for the reactions (the heat leaving there).
   RCP<FECrsMatrix> K = sys.matrix();
   m.prescribed->update(out.theta_abp_master, *m.rmask, 0.0);
+  // The full load: h̄ᶜ on the slave's outer face and, transient, (C/Δt) θₙ, the bulk dissipation
+  // as a volume source and the frictional power: γ⁽¹⁾P_A at slave control point A, the rest
+  // spread over the master by the mortar matrix (Σ_C M_AC/w_A = 1).
+  Vector load(sys.owned_map());
+  load.assign(*m.flux);
+  double sources = 0.0;
+  if (transient) {
+    const std::vector<Kokkos::View<double**>> bulk = {m.mech.point_dissipation(0),
+                                                      m.mech.point_dissipation(1)};
+    Vector capacity_and_bulk(sys.owned_map());
+    sys.load(*m.theta_old, {c_dt, c_dt}, bulk, capacity_and_bulk);
+    load.update(1.0, capacity_and_bulk, 1.0);
+    const auto& P = contact.friction_power_nodes();
+    std::vector<double> surface(nc, 0.0);
+    for (int A = 0; A < ns && A < static_cast<int>(P.size()); ++A) {
+      surface[A] += gamma1 * P[A];
+      if (w[A] > 0.0)
+        for (int C = 0; C < nm; ++C)
+          surface[ns + C] += (1.0 - gamma1) * P[A] * mm.M[size_t(A) * nm + C] / w[A];
+    }
+    auto lv = load.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (int i = 0; i < nc; ++i) {
+      sources += surface[i];
+      const LO l = sys.owned_map()->getLocalElement(m.contact_nodes[i]);
+      if (l != Teuchos::OrdinalTraits<LO>::invalid()) lv(l, 0) += surface[i];
+    }
+    for (const auto& I : m.mech.integrals()) sources += I.viscous + I.damage;
+  }
+  out.sources = sources / m.L;
+  // Symmetric elimination of θ = θ_ABP⁽²⁾: rhs = load − K θ_D, then identity rows/columns. The
+  // prescribed rows and their loads are kept for the reactions (the heat leaving there).
   K->apply(*m.prescribed, *m.rhs);
-  m.rhs->update(1.0, *m.flux, -1.0);
+  m.rhs->update(1.0, load, -1.0);
   if (m.col_import.is_null()) {
     m.col_import = rcp(new Import(sys.owned_map(), K->getColMap()));
     m.cmask = rcp(new Vector(K->getColMap()));
   }
   m.cmask->doImport(*m.rmask, *m.col_import, Tpetra::INSERT);
   struct Row {
-    LO row;
     std::vector<LO> cols;
     std::vector<double> vals;
+    double load;
   };
   std::vector<Row> fixed_rows;
   {
@@ -182,6 +241,7 @@ ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& c
     auto cmask = m.cmask->getLocalViewHost(Tpetra::Access::ReadOnly);
     auto rv = m.rhs->getLocalViewHost(Tpetra::Access::ReadWrite);
     auto pv = m.prescribed->getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto lv = load.getLocalViewHost(Tpetra::Access::ReadOnly);
     auto rowmap = K->getRowMap();
     auto colmap = K->getColMap();
     K->beginModify();
@@ -190,7 +250,7 @@ ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& c
       const bool fix = rmask(r, 0) != 0.0;
       const LO diag = colmap->getLocalElement(rowmap->getGlobalElement(r));
       if (fix) {
-        Row saved{r, {}, {}};
+        Row saved{{}, {}, lv(r, 0)};
         for (LO k = 0; k < row.length; ++k) {
           saved.cols.push_back(row.colidx(k));
           saved.vals.push_back(row.value(k));
@@ -214,22 +274,36 @@ ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& c
     if (!ls.converged)
       throw std::runtime_error("thermal phase: linear solve failed: " + ls.message);
   }
-  // 5. Results: reactions, jumps, conducted heat.
+  // 5. Results. The heat leaving through the prescribed rows: −(Kθ − load)_D summed; summing all
+  // rows, it equals inflow + sources − storage, the balance checked below with the storage
+  // ∫ c₀(θ − θₙ)/Δt dV computed on its own.
   Vector theta_col(K->getColMap());
   theta_col.doImport(*m.theta, *m.col_import, Tpetra::INSERT);
   double local_out = 0.0;
   {
     auto tc = theta_col.getLocalViewHost(Tpetra::Access::ReadOnly);
     for (const Row& r : fixed_rows) {
-      double s = 0.0;
+      double s = -r.load;
       for (size_t k = 0; k < r.cols.size(); ++k) s += r.vals[k] * tc(r.cols[k], 0);
-      local_out -= s;  // (Kθ)_D is the heat to supply at D; its negative leaves there
+      local_out -= s;
     }
   }
   double outflow = 0.0;
   Teuchos::reduceAll(*m.mech.comm(), Teuchos::REDUCE_SUM, 1, &local_out, &outflow);
   out.outflow = outflow / m.L;
-  out.balance = h != 0.0 ? (out.outflow - h) / h : out.outflow;
+  if (transient) {
+    Vector change(sys.owned_map()), stored(sys.owned_map()), ones(sys.owned_map());
+    change.update(1.0, *m.theta, -1.0, *m.theta_old, 0.0);
+    sys.load(change, {c_dt, c_dt}, {}, stored);
+    ones.putScalar(1.0);
+    out.storage = stored.dot(ones) / m.L;
+    m.theta_old->assign(*m.theta);
+  }
+  const double supplied = h + out.sources;
+  out.balance = (out.outflow + out.storage - supplied) / (supplied != 0.0 ? supplied : 1.0);
+  const auto means = sys.body_means(*m.theta);
+  out.mean_slave = means[0];
+  out.mean_master = means[1];
   Vector top(m.face_map), face(m.contact_map);
   top.doImport(*m.theta, *m.face_import, Tpetra::INSERT);
   face.doImport(*m.theta, *m.contact_import, Tpetra::INSERT);

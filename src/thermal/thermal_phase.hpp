@@ -15,6 +15,7 @@
 /// outer face and h̄ᶜ into the slave's; ϑ⁽¹⁾ = θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾ on the slave's outer face and
 /// the macroscopic jump of the step ⟨ϑ⁽¹⁾⟩_e (4.1).
 
+#include <Kokkos_Core.hpp>
 #include <memory>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct ThermalStep {
   double theta_abp_slave = 0.0;   ///< θ_ABP⁽¹⁾ (K)
   double theta_abp_master = 0.0;  ///< θ_ABP⁽²⁾ (K)
   double contact_fraction = 0.0;  ///< conducting share of the slave's current arc length
+  double sources = 0.0;   ///< coupled: bulk + frictional heat sources per length
+  double storage = 0.0;   ///< coupled: rate of stored heat ∫ c₀ (θ − θₙ)/Δt dV per length
+  double mean_slave = 0.0, mean_master = 0.0;  ///< volume-averaged temperatures (K)
   int linear_iterations = 0;
 };
 
@@ -59,12 +63,24 @@ class ThermalPhase {
   /// and active set (both frozen). Throws std::runtime_error naming the reason if the linear
   /// solve fails.
   ThermalStep solve(const Vector& u, const contact::MortarContact& contact);
+  /// \brief Coupled variant (DESIGN.md §1.7): one backward-Euler step of length dt of the
+  /// transient conduction from the last temperatures (at first the last stationary field), same
+  /// boundary conditions as the OHP, with the bulk dissipation of the last mechanical
+  /// assembly and the frictional power of the committed contact step as heat sources, γ⁽¹⁾ of
+  /// it on the slave and the rest on the master (through the mortar matrix). The energy balance
+  /// then includes the sources and the stored heat.
+  ThermalStep solve_coupled(const Vector& u, const contact::MortarContact& contact, double dt,
+                            double gamma1);
+  /// \brief The last temperatures at body b's quadrature points (for its material).
+  Kokkos::View<double**> point_temperatures(int b);
   /// \brief Temperatures of the last OHP (owned nodes, K).
   const Vector& temperature() const;
   /// \brief The owned node map of the temperature.
   Teuchos::RCP<const Map> node_map() const;
 
  private:
+  ThermalStep solve_step(const Vector& u, const contact::MortarContact& contact, double dt,
+                         double gamma1);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -50,6 +50,8 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
     for (const auto& q : quad) {
       const int nb = q.num_basis;
       Kokkos::View<LO**> dl("slipscale::thermal::disp_lids", q.num_elements(), 2 * nb);
+      Kokkos::View<LO**> nl("slipscale::thermal::node_lids", q.num_elements(), nb);
+      auto nh = Kokkos::create_mirror_view(nl);
       Kokkos::View<size_t**> off("slipscale::thermal::value_offsets", q.num_elements(),
                                  size_t(nb) * nb);
       auto dh = Kokkos::create_mirror_view(dl);
@@ -60,6 +62,7 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
         for (int A = 0; A < nb; ++A) {
           const GO n = nodes(l, A);
           rows[A] = overlap_map_->getLocalElement(n);
+          nh(l, A) = rows[A];
           cols[A] = colmap->getLocalElement(n);
           for (int i = 0; i < 2; ++i) dh(l, 2 * A + i) = mech_overlap->getLocalElement(2 * n + i);
         }
@@ -75,6 +78,8 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
         }
       }
       Kokkos::deep_copy(dl, dh);
+      Kokkos::deep_copy(nl, nh);
+      node_lids_.push_back(nl);
       Kokkos::deep_copy(off, oh);
       disp_lids_.push_back(dl);
       value_offsets_.push_back(off);
@@ -82,6 +87,10 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
   }
   matrix_->endAssembly();
   u_overlap_ = rcp(new Vector(mech_overlap));
+  t_overlap_ = rcp(new Vector(overlap_map_));
+  r_overlap_ = rcp(new Vector(overlap_map_));
+  importer_ = rcp(new Import(owned_map_, overlap_map_));
+  exporter_ = rcp(new Export(overlap_map_, owned_map_));
 }
 
 namespace {
@@ -167,6 +176,91 @@ void ThermalSystem::add_block(const std::vector<GO>& nodes, const std::vector<do
     }
   }
   matrix_->endModify();
+}
+
+void ThermalSystem::load(const Vector& theta_old, const std::vector<double>& c0_dt,
+                         const std::vector<Kokkos::View<double**>>& source, Vector& r) {
+  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal assembly"));
+  t_overlap_->doImport(theta_old, *importer_, Tpetra::INSERT);
+  r_overlap_->putScalar(0.0);
+  {
+    auto tv = t_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+    auto rv = r_overlap_->getLocalViewDevice(Tpetra::Access::ReadWrite);
+    const auto& quad = mech_.quadrature();
+    for (size_t b = 0; b < quad.size(); ++b) {
+      const auto& q = quad[b];
+      const auto N = q.N;
+      const auto weight = q.weight;
+      const auto nl = node_lids_[b];
+      const int nb = q.num_basis, nq = q.points;
+      const double c = c0_dt[b];
+      const auto s = b < source.size() ? source[b] : Kokkos::View<double**>();
+      const bool has_source = s.extent(0) > 0;
+      Kokkos::parallel_for(
+          "slipscale::thermal::load", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
+          KOKKOS_LAMBDA(const int l) {
+            for (int iq = 0; iq < nq; ++iq) {
+              double th = 0.0;
+              for (int A = 0; A < nb; ++A) th += N(l, iq, A) * tv(nl(l, A), 0);
+              const double f = weight(l, iq) * (c * th + (has_source ? s(l, iq) : 0.0));
+              for (int A = 0; A < nb; ++A) Kokkos::atomic_add(&rv(nl(l, A), 0), N(l, iq, A) * f);
+            }
+          });
+    }
+    Kokkos::fence();
+  }
+  r.putScalar(0.0);
+  r.doExport(*r_overlap_, *exporter_, Tpetra::ADD);
+}
+
+Kokkos::View<double**> ThermalSystem::point_values(const Vector& theta, int b) {
+  t_overlap_->doImport(theta, *importer_, Tpetra::INSERT);
+  const auto& q = mech_.quadrature()[b];
+  Kokkos::View<double**> out("slipscale::thermal::point_theta", q.num_elements(), q.points);
+  auto tv = t_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
+  const auto N = q.N;
+  const auto nl = node_lids_[b];
+  const int nb = q.num_basis, nq = q.points;
+  Kokkos::parallel_for(
+      "slipscale::thermal::point_values", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
+      KOKKOS_LAMBDA(const int l) {
+        for (int iq = 0; iq < nq; ++iq) {
+          double th = 0.0;
+          for (int A = 0; A < nb; ++A) th += N(l, iq, A) * tv(nl(l, A), 0);
+          out(l, iq) = th;
+        }
+      });
+  Kokkos::fence();
+  return out;
+}
+
+std::vector<double> ThermalSystem::body_means(const Vector& theta) {
+  const auto& quad = mech_.quadrature();
+  std::vector<double> local(2 * quad.size()), global(2 * quad.size()), mean(quad.size());
+  for (size_t b = 0; b < quad.size(); ++b) {
+    const auto pv = point_values(theta, static_cast<int>(b));
+    const auto weight = quad[b].weight;
+    const int nq = quad[b].points;
+    double wt = 0.0, w = 0.0;
+    Kokkos::parallel_reduce(
+        "slipscale::thermal::body_mean", Kokkos::RangePolicy<ExecSpace>(0, quad[b].num_elements()),
+        KOKKOS_LAMBDA(const int l, double& a) {
+          for (int iq = 0; iq < nq; ++iq) a += weight(l, iq) * pv(l, iq);
+        },
+        wt);
+    Kokkos::parallel_reduce(
+        "slipscale::thermal::body_volume", Kokkos::RangePolicy<ExecSpace>(0, quad[b].num_elements()),
+        KOKKOS_LAMBDA(const int l, double& a) {
+          for (int iq = 0; iq < nq; ++iq) a += weight(l, iq);
+        },
+        w);
+    local[2 * b] = wt;
+    local[2 * b + 1] = w;
+  }
+  Teuchos::reduceAll(*mech_.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
+                     local.data(), global.data());
+  for (size_t b = 0; b < quad.size(); ++b) mean[b] = global[2 * b] / global[2 * b + 1];
+  return mean;
 }
 
 }  // namespace slipscale::thermal

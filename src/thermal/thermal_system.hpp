@@ -28,6 +28,15 @@ class ThermalSystem {
                                const std::vector<double>& capacity_over_dt);
   /// \brief Add a dense block K(nodes, nodes) (row-major, replicated input) into the owned rows.
   void add_block(const std::vector<GO>& nodes, const std::vector<double>& K);
+  /// \brief Backward-Euler and volume-source load r_A = Σ_b ∫ N_A (c_b θ_old + s_b) dV (reference
+  /// volume) into the owned vector r (overwritten); s_b: per quadrature point of body b (an
+  /// empty view: none).
+  void load(const Vector& theta_old, const std::vector<double>& capacity_over_dt,
+            const std::vector<Kokkos::View<double**>>& source, Vector& r);
+  /// \brief θ at every quadrature point of body b, (l, q), from nodal values (owned vector).
+  Kokkos::View<double**> point_values(const Vector& theta, int b);
+  /// \brief The volume average of θ over each body (reference volume), all ranks.
+  std::vector<double> body_means(const Vector& theta);
 
  private:
   const assembly::FESystem& mech_;
@@ -35,8 +44,11 @@ class ThermalSystem {
   Teuchos::RCP<FECrsGraph> graph_;
   Teuchos::RCP<FECrsMatrix> matrix_;
   std::vector<Kokkos::View<LO**>> disp_lids_;  // per body: (l, 2A + i) in the mech overlap map
+  std::vector<Kokkos::View<LO**>> node_lids_;  // per body: (l, A) in the thermal overlap map
   std::vector<Kokkos::View<size_t**>> value_offsets_;  // per body: (l, A NB + B)
-  Teuchos::RCP<Vector> u_overlap_;
+  Teuchos::RCP<Vector> u_overlap_, t_overlap_, r_overlap_;
+  Teuchos::RCP<const Import> importer_;
+  Teuchos::RCP<const Export> exporter_;
 };
 
 }  // namespace slipscale::thermal
