@@ -64,3 +64,41 @@ TEST(ThermalPhase, LargeConductanceLimit) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ThermalPhase, CoupledVariantHeatsUpAndBalancesSourcesAndStorage) {
+  std::string yaml = coarse(10.0);
+  yaml += "\n";
+  // Appending a second 'thermal' map would repeat a key: rebuild the scene with mode coupled.
+  const std::string from = "thermal: {heat_flux: 1.5, k_c: ";
+  yaml.replace(yaml.find(from), from.size(), "thermal: {mode: coupled, heat_flux: 1.5, k_c: ");
+  const auto coupled = run_sliding_yaml(yaml);
+  const auto two_phase = run_sliding_yaml(coarse(10.0));
+  ASSERT_FALSE(coupled.steps.empty());
+  double previous = 0.0;
+  int heated = 0;
+  for (const auto& s : coupled.steps) {
+    // Energy: h̄ᶜ + sources = outflow + storage, to solver precision, every step.
+    EXPECT_LT(std::abs(s.heat_balance), 1e-10) << "t " << s.t;
+    if (!s.dragging) continue;
+    EXPECT_GT(s.sources, 0.0);  // viscous + frictional dissipation
+    if (previous > 0.0 && s.mean_master > previous) ++heated;
+    previous = s.mean_master;
+  }
+  // The master warms under its share of the dissipation while the slave's heat flows through.
+  EXPECT_GE(heated, 10);
+  // The materials see the local temperature: the response differs from the two-phase test's
+  // (same sample and loading) ...
+  EXPECT_GT(std::abs(coupled.averages.at("k_m") - two_phase.averages.at("k_m")), 1e-6);
+  // ... whose thermal phase never feeds back: its mechanics equals the mechanical-only run.
+  std::string mech = coarse(10.0);
+  mech.replace(mech.find("outputs: {temperature_jump: true}"), 33, "outputs: {}");
+  const auto mech_only = run_sliding_yaml(mech);
+  EXPECT_EQ(two_phase.averages.at("k_m"), mech_only.averages.at("k_m"));
+  std::printf("k_m: coupled %.8f, two-phase %.8f, mechanical only %.8f\n",
+              coupled.averages.at("k_m"), two_phase.averages.at("k_m"),
+              mech_only.averages.at("k_m"));
+}
+
+}  // namespace
