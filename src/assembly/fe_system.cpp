@@ -266,7 +266,7 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
         else
           launch_mechanics<P, false>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b],
                                      uv, uo, rv, K, committed_[b], trial_[b], sums, point_theta_[b],
-                                    point_dissipation_[b], with_matrix);
+                                     point_dissipation_[b], with_matrix);
       });
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
       double local[5], global[5];

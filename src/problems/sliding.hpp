@@ -39,10 +39,10 @@ struct SlidingStep {
   // Thermal phase (only when the scene requests ϑ̄_c; thermal/thermal_phase.hpp conventions).
   bool thermal = false;
   double jump = 0.0;  ///< ⟨ϑ⁽¹⁾⟩_e = ⟨θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾⟩_e of the step (K)
-  double contact_jump = 0.0;  ///< ⟨ϑ_c⟩ over the conducting contact (K)
-  double contact_heat = 0.0;  ///< heat conducted across the interface per length
-  double outflow = 0.0;       ///< heat leaving the master's outer face per length
-  double heat_balance = 0.0;  ///< (outflow − h̄ᶜ)/h̄ᶜ of the thermal solve
+  double contact_jump = 0.0;                   ///< ⟨ϑ_c⟩ over the conducting contact (K)
+  double contact_heat = 0.0;                   ///< heat conducted across the interface per length
+  double outflow = 0.0;                        ///< heat leaving the master's outer face per length
+  double heat_balance = 0.0;                   ///< (outflow − h̄ᶜ)/h̄ᶜ of the thermal solve
   double mean_slave = 0.0, mean_master = 0.0;  ///< volume-averaged temperatures (K)
   double sources = 0.0, storage = 0.0;  ///< coupled: heat sources and storage rate per length
   int thermal_linear_its = 0;

@@ -47,8 +47,8 @@ struct ThermalStep {
   double theta_abp_slave = 0.0;   ///< θ_ABP⁽¹⁾ (K)
   double theta_abp_master = 0.0;  ///< θ_ABP⁽²⁾ (K)
   double contact_fraction = 0.0;  ///< conducting share of the slave's current arc length
-  double sources = 0.0;   ///< coupled: bulk + frictional heat sources per length
-  double storage = 0.0;   ///< coupled: rate of stored heat ∫ c₀ (θ − θₙ)/Δt dV per length
+  double sources = 0.0;           ///< coupled: bulk + frictional heat sources per length
+  double storage = 0.0;  ///< coupled: rate of stored heat ∫ c₀ (θ − θₙ)/Δt dV per length
   double mean_slave = 0.0, mean_master = 0.0;  ///< volume-averaged temperatures (K)
   int linear_iterations = 0;
 };

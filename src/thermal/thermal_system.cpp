@@ -249,7 +249,8 @@ std::vector<double> ThermalSystem::body_means(const Vector& theta) {
         },
         wt);
     Kokkos::parallel_reduce(
-        "slipscale::thermal::body_volume", Kokkos::RangePolicy<ExecSpace>(0, quad[b].num_elements()),
+        "slipscale::thermal::body_volume",
+        Kokkos::RangePolicy<ExecSpace>(0, quad[b].num_elements()),
         KOKKOS_LAMBDA(const int l, double& a) {
           for (int iq = 0; iq < nq; ++iq) a += weight(l, iq);
         },

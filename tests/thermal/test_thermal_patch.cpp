@@ -19,7 +19,7 @@ namespace {
 using namespace slipscale;
 using slipscale::testing::flat_stack;
 
-TEST(ThermalPatch, SeriesConductionThroughNonMatchingMeshesIsExact) {
+void series_conduction(const Teuchos::ParameterList& linear) {
   auto comm = Tpetra::getDefaultComm();
   const double tN = 1.5;
   auto f = flat_stack(tN, 1e3, 0.2);
@@ -45,6 +45,7 @@ TEST(ThermalPatch, SeriesConductionThroughNonMatchingMeshesIsExact) {
   to.k_c = 4.0;
   to.exponent = 2.0;
   to.heat_flux = 0.7;
+  to.linear = linear;
   const double theta0 = 293.15, th1 = theta0 + 10.0, th2 = theta0 - 5.0;
   const double k1 = 1.0 + 0.02 * 10.0, k2 = 1.0 - 0.02 * 5.0;
   thermal::ThermalPhase phase(*f.sys, prob, to, {th1, th2}, theta0);
@@ -92,8 +93,23 @@ TEST(ThermalPatch, SeriesConductionThroughNonMatchingMeshesIsExact) {
   EXPECT_LT(std::abs(ts.balance), 1e-10);
   EXPECT_NEAR(ts.contact_fraction, 1.0, 1e-12);
   if (comm->getRank() == 0)
-    std::printf("max |theta - exact| %.3e K (jump %.6f K), jump error %.3e, balance %.3e\n",
+    std::printf("%s: max |theta - exact| %.3e K (jump %.6f K), jump error %.3e, balance %.3e\n",
+                linear.isParameter("type") ? linear.get<std::string>("type").c_str() : "KLU2",
                 max_err, jump, ts.jump - jump, ts.balance);
+}
+
+TEST(ThermalPatch, SeriesConductionThroughNonMatchingMeshesIsExact) {
+  series_conduction(Teuchos::ParameterList());  // KLU2
+}
+
+TEST(ThermalPatch, SameWithConjugateGradientsAndMueLu) {
+  Teuchos::ParameterList p;
+  p.set("type", "Belos");
+  p.sublist("Belos").set("method", "CG");
+  p.sublist("Belos").set("Convergence Tolerance", 1e-14);
+  p.sublist("Belos").set("Maximum Iterations", 500);
+  p.sublist("MueLu").set("verbosity", "none");
+  series_conduction(p);
 }
 
 }  // namespace
