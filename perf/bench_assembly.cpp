@@ -16,6 +16,7 @@
 #include "assembly/fe_system.hpp"
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
+#include "thermal/thermal_system.hpp"
 
 namespace {
 
@@ -183,6 +184,34 @@ void BM_MortarContact(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MortarContact)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Thermal phase kernels on the default sample: the conduction matrix of both bodies on a
+// deformed configuration ("slipscale::thermal::conduction"), and the mortar matrices D, M of the
+// contact face ("slipscale::contact::mortar_matrices") with the slave pressed to 1 MPa.
+void BM_ThermalConduction(benchmark::State& state) {
+  Setup s(4, 15, 9);
+  std::vector<GO> none;
+  thermal::ThermalSystem ts(*s.sys, none);
+  for (auto _ : state) ts.assemble(*s.u, {1.0, 1.0}, {0.0, 0.0});
+  state.counters["points/s"] = benchmark::Counter(static_cast<double>(s.qp) * state.iterations(),
+                                                  benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ThermalConduction)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_MortarMatrices(benchmark::State& state) {
+  Setup s(4, 15, 9);
+  contact::ContactOptions co;
+  contact::MortarContact c(*s.disc, s.sys->owned_map(), co);
+  Vector u(s.sys->owned_map());
+  const double delta = c.rigid_approach(u, 1.0 * s.sample.bodies[0].length());
+  const int ns = s.sample.bodies[0].num_cp_x();
+  std::vector<double> fu(contact::MortarContact::face_dofs(*s.disc).size(), 0.0);
+  for (int i = 0; i < ns; ++i) fu[2 * i + 1] = -delta;
+  for (auto _ : state) benchmark::DoNotOptimize(c.mortar_matrices(fu));
+  state.counters["evaluations/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MortarMatrices)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
