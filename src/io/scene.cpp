@@ -273,9 +273,10 @@ std::vector<Key> base_schema() {
        -inf,
        inf,
        false,
-       {"two_phase", "coupled"},
-       "two_phase: stationary, frozen, never fed back (§1.6); coupled: transient with the "
-       "dissipation as heat sources and the materials at the local temperature (§1.7)"},
+       {"two_phase", "two_phase_transient", "coupled"},
+       "two_phase: stationary, frozen, never fed back (§1.6); two_phase_transient: the same "
+       "with backward-Euler conduction (c0); coupled: transient with the dissipation as heat "
+       "sources and the materials at the local temperature (§1.7)"},
       {"thermal.c0",
        Type::real,
        "1.74",
@@ -283,7 +284,7 @@ std::vector<Key> base_schema() {
        inf,
        true,
        {},
-       "heat capacity c₀ per reference volume (MPa/K), coupled mode"},
+       "heat capacity c₀ per reference volume (MPa/K), transient modes"},
       {"thermal.linear",
        Type::verbatim,
        "",
@@ -649,6 +650,7 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     s.thermal.heat_flux = tp.get<double>("heat_flux");
     s.thermal.linear = tp.sublist("linear");
     s.thermal.coupled = tp.get<std::string>("mode") == "coupled";
+    s.thermal.transient = tp.get<std::string>("mode") == "two_phase_transient";
     s.thermal.c0 = tp.get<double>("c0");
     if (s.thermal.coupled && !s.want_temperature_jump)
       throw SceneError("scene '" + s.name +

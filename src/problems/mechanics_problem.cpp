@@ -182,9 +182,9 @@ RCP<MultiVector> MechanicsProblem::node_coordinates() const {
 
 namespace slipscale::problems {
 
-bool MechanicsProblem::unreduced_residual(const Vector& u, Vector& R) {
+bool MechanicsProblem::unreduced_residual(const Vector& u, Vector& R, bool with_extra_terms) {
   sys_.assemble_mechanics(materials_, dt_, u, R, false);
-  if (!extra(u, R, false)) return false;
+  if (with_extra_terms && !extra(u, R, false)) return false;
   R.update(-1.0, *f_ext_, 1.0);
   return true;
 }

@@ -60,8 +60,10 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   /// \brief Why the last residual could not be evaluated (empty if it could).
   const std::string& last_failure() const { return last_failure_; }
   /// \brief R(u) = f_int + contact − f_ext without eliminating the prescribed rows: at a
-  /// converged state its entries at prescribed dofs are the reaction forces there.
-  bool unreduced_residual(const Vector& u, Vector& R);
+  /// converged state its entries at prescribed dofs are the reaction forces there. Without the
+  /// extra terms (e.g. to leave a contact's state as the converged solve left it: its forces act
+  /// on face dofs only, so the reactions of a face away from the contact are the same).
+  bool unreduced_residual(const Vector& u, Vector& R, bool with_extra_terms = true);
   /// \brief Sum of the reaction forces (unreduced residual R) over component comp of body b's
   /// face, all ranks.
   double face_sum(const Vector& R, int b, Face face, int comp) const;

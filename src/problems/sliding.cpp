@@ -322,7 +322,11 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
         continue;
       }
       // Accepted: reactions of the outer face (unreduced residual), dissipation, heating.
-      prob.unreduced_residual(u, R);
+      // The contact is not evaluated again: its pressures, tractions, states and slips stay
+      // those of the converged solve, in equilibrium with the load (re-evaluating after the
+      // multiplier update would give p + (p − λₙ), off by up to ε_N × tolerance), and they are
+      // what the frictional power, the traction history and the thermal phase use.
+      prob.unreduced_residual(u, R, false);
       st.t_T = prob.face_sum(R, 0, Face::top, 0) / L;
       st.k_m = st.pressure > 0 ? st.t_T / st.pressure : 0.0;
       contact.commit(dt);
@@ -346,13 +350,16 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
         // Thermal phase on the frozen configuration, pressure and active set of this step; it
         // never feeds back (exact staggering, paper §4.2).
         try {
-          // Coupled variant (DESIGN.md §1.7): the compression ramp as in the two-phase test;
-          // from the onset of dragging transient, with the step's dissipation as heat sources,
-          // and the temperatures go to the materials of the next step.
+          // Transient modes start at the onset of dragging from the stationary field at full load
+          // (the ramp is the two-phase test's). Coupled variant (DESIGN.md §1.7): with the
+          // step's dissipation as heat sources, and the temperatures go to the materials of the
+          // next step.
           const bool coupled = scene.thermal.coupled && st.dragging;
           const thermal::ThermalStep ts =
               coupled ? thermal_phase->solve_coupled(u, contact, dt, gamma1_local)
-                      : thermal_phase->solve(u, contact);
+              : scene.thermal.transient && st.dragging
+                  ? thermal_phase->solve_transient(u, contact, dt)
+                                        : thermal_phase->solve(u, contact);
           if (coupled)
             for (int b = 0; b < 2; ++b)
               sys.set_point_temperatures(b, thermal_phase->point_temperatures(b));

@@ -16,6 +16,8 @@ struct ThermalOptions {
   /// Coupled variant (DESIGN.md §1.7): backward-Euler transient conduction with the bulk and
   /// frictional dissipation as sources, the temperatures fed back into the materials.
   bool coupled = false;
+  /// Two-phase test with a transient (c₀, backward Euler) instead of a stationary thermal phase.
+  bool transient = false;
   double c0 = 1.74;  ///< heat capacity per reference volume (MPa/K = pJ/(µm³K))
 };
 

@@ -132,13 +132,20 @@ Teuchos::RCP<const Map> ThermalPhase::node_map() const {
 }
 
 ThermalStep ThermalPhase::solve(const Vector& u, const contact::MortarContact& contact) {
-  return solve_step(u, contact, 0.0, 0.0);
+  return solve_step(u, contact, 0.0, 0.0, false);
+}
+
+ThermalStep ThermalPhase::solve_transient(const Vector& u, const contact::MortarContact& contact,
+                                          double dt) {
+  if (!(dt > 0.0))
+    throw std::invalid_argument("ThermalPhase::solve_transient: dt must be positive");
+  return solve_step(u, contact, dt, 0.0, false);
 }
 
 ThermalStep ThermalPhase::solve_coupled(const Vector& u, const contact::MortarContact& contact,
                                         double dt, double gamma1) {
   if (!(dt > 0.0)) throw std::invalid_argument("ThermalPhase::solve_coupled: dt must be positive");
-  return solve_step(u, contact, dt, gamma1);
+  return solve_step(u, contact, dt, gamma1, true);
 }
 
 Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
@@ -146,7 +153,7 @@ Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
 }
 
 ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarContact& contact,
-                                     double dt, double gamma1) {
+                                     double dt, double gamma1, bool with_sources) {
   Impl& m = *impl_;
   ThermalStep out;
   auto& sys = *m.system;
@@ -157,7 +164,7 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
     // there is none: it then shows the dissipative heating, not the slow relaxation of an
     // arbitrary initial field (the diffusion time c₀H²/k is many T₀).
     m.started = true;
-    if (!m.solved) solve_step(u, contact, 0.0, 0.0);
+    if (!m.solved) solve_step(u, contact, 0.0, 0.0, false);
     m.theta_old->assign(*m.theta);
   }
   m.solved = true;
@@ -198,11 +205,13 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
   load.assign(*m.flux);
   double sources = 0.0;
   if (transient) {
-    const std::vector<Kokkos::View<double**>> bulk = {m.mech.point_dissipation(0),
-                                                      m.mech.point_dissipation(1)};
+    std::vector<Kokkos::View<double**>> bulk;
+    if (with_sources) bulk = {m.mech.point_dissipation(0), m.mech.point_dissipation(1)};
     Vector capacity_and_bulk(sys.owned_map());
     sys.load(*m.theta_old, {c_dt, c_dt}, bulk, capacity_and_bulk);
     load.update(1.0, capacity_and_bulk, 1.0);
+  }
+  if (transient && with_sources) {
     const auto& P = contact.friction_power_nodes();
     std::vector<double> surface(nc, 0.0);
     for (int A = 0; A < ns && A < static_cast<int>(P.size()); ++A) {

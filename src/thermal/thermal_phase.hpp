@@ -63,6 +63,10 @@ class ThermalPhase {
   /// and active set (both frozen). Throws std::runtime_error naming the reason if the linear
   /// solve fails.
   ThermalStep solve(const Vector& u, const contact::MortarContact& contact);
+  /// \brief The two-phase test with a transient thermal phase (option): one backward-Euler step
+  /// of length dt (c₀) of the OHP from its last field (at first the last stationary one), no sources,
+  /// nothing fed back; the ABP stays stationary (its flat bars carry h̄ᶜ steadily).
+  ThermalStep solve_transient(const Vector& u, const contact::MortarContact& contact, double dt);
   /// \brief Coupled variant (DESIGN.md §1.7): one backward-Euler step of length dt of the
   /// transient conduction from the last temperatures (at first the last stationary field), same
   /// boundary conditions as the OHP, with the bulk dissipation of the last mechanical
@@ -80,7 +84,7 @@ class ThermalPhase {
 
  private:
   ThermalStep solve_step(const Vector& u, const contact::MortarContact& contact, double dt,
-                         double gamma1);
+                         double gamma1, bool with_sources);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -27,7 +27,8 @@ class CubicFolds : public solvers::NonlinearProblem {
   bool residual(const Vector& u, Vector& R) override {
     auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
     auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < x.extent(0); ++i) r(i, 0) = std::pow(x(i, 0), 3) - x(i, 0) - lam(i);
+    for (size_t i = 0; i < x.extent(0); ++i)
+      r(i, 0) = std::pow(x(i, 0), 3) - x(i, 0) - lam(u.getMap()->getGlobalElement(i));
     return true;
   }
   bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override {
@@ -44,8 +45,9 @@ class CubicFolds : public solvers::NonlinearProblem {
     K = K_;
     return true;
   }
-  // λ varies a little between unknowns, so the dofs are not all the same problem.
-  double lam(size_t i) const { return lambda_ * (1.0 + 0.01 * (i % 7)); }
+  // λ varies a little between unknowns (by global index, so every partition solves the same
+  // system), so the dofs are not all the same problem.
+  double lam(GO g) const { return lambda_ * (1.0 + 0.01 * (g % 7)); }
 
  private:
   double lambda_;
@@ -91,7 +93,7 @@ TEST(PseudoTransient, NewtonStallsAtTheFoldContinuationFindsTheRemainingRoot) {
   EXPECT_LT(R.normInf(), 1e-11);
   auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (size_t i = 0; i < x.extent(0); ++i)
-    EXPECT_NEAR(x(i, 0), root(problem.lam(i)), 1e-11) << "dof " << i;
+    EXPECT_NEAR(x(i, 0), root(problem.lam(map->getGlobalElement(i))), 1e-11) << "dof " << i;
   // It ends as Newton's method: the last residuals fall quadratically.
   const auto& n = r.residual_norms;
   ASSERT_GE(n.size(), 4u);
@@ -109,7 +111,7 @@ TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
   Vector u(map);
   {
     auto x = u.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < x.extent(0); ++i) x(i, 0) = root(problem.lam(i));
+    for (size_t i = 0; i < x.extent(0); ++i) x(i, 0) = root(problem.lam(map->getGlobalElement(i)));
   }
   Vector u0(u, Teuchos::Copy);
   const auto r = solvers::pseudo_transient_solve(problem, linear, u, opt);
