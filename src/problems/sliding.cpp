@@ -359,7 +359,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
               coupled ? thermal_phase->solve_coupled(u, contact, dt, gamma1_local)
               : scene.thermal.transient && st.dragging
                   ? thermal_phase->solve_transient(u, contact, dt)
-                                        : thermal_phase->solve(u, contact);
+                  : thermal_phase->solve(u, contact);
           if (coupled)
             for (int b = 0; b < 2; ++b)
               sys.set_point_temperatures(b, thermal_phase->point_temperatures(b));

@@ -64,8 +64,8 @@ class ThermalPhase {
   /// solve fails.
   ThermalStep solve(const Vector& u, const contact::MortarContact& contact);
   /// \brief The two-phase test with a transient thermal phase (option): one backward-Euler step
-  /// of length dt (c₀) of the OHP from its last field (at first the last stationary one), no sources,
-  /// nothing fed back; the ABP stays stationary (its flat bars carry h̄ᶜ steadily).
+  /// of length dt (c₀) of the OHP from its last field (at first the last stationary one), no
+  /// sources, nothing fed back; the ABP stays stationary (its flat bars carry h̄ᶜ steadily).
   ThermalStep solve_transient(const Vector& u, const contact::MortarContact& contact, double dt);
   /// \brief Coupled variant (DESIGN.md §1.7): one backward-Euler step of length dt of the
   /// transient conduction from the last temperatures (at first the last stationary field), same
