@@ -3,6 +3,7 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
+#include "assembly/graph_offsets.hpp"
 #include "basis/degree_dispatch.hpp"
 #include "element/mechanics.hpp"
 #include "util/profiling_region.hpp"
@@ -70,17 +71,9 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
           rh(l, a) = overlap_map_->getLocalElement(g);
           cols[a] = colmap->getLocalElement(g);
         }
-        for (int a = 0; a < nd; ++a) {
-          const size_t begin = local.graph.row_map(rh(l, a)),
-                       end = local.graph.row_map(rh(l, a) + 1);
-          for (int b = 0; b < nd; ++b) {
-            size_t k = begin;
-            while (k < end && local.graph.entries(k) != cols[b]) ++k;
-            TEUCHOS_TEST_FOR_EXCEPTION(k == end, std::logic_error,
-                                       "FESystem: element entry missing from the FE graph");
-            oh(l, size_t(a) * nd + b) = k;
-          }
-        }
+        for (int a = 0; a < nd; ++a)
+          for (int b = 0; b < nd; ++b)
+            oh(l, size_t(a) * nd + b) = entry_offset(local.graph, rh(l, a), cols[b], "FESystem");
       }
       Kokkos::deep_copy(rl, rh);
       Kokkos::deep_copy(off, oh);

@@ -3,6 +3,7 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
+#include "assembly/graph_offsets.hpp"
 #include "basis/degree_dispatch.hpp"
 #include "element/conduction.hpp"
 
@@ -66,16 +67,10 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
           cols[A] = colmap->getLocalElement(n);
           for (int i = 0; i < 2; ++i) dh(l, 2 * A + i) = mech_overlap->getLocalElement(2 * n + i);
         }
-        for (int A = 0; A < nb; ++A) {
-          const size_t begin = local.graph.row_map(rows[A]), end = local.graph.row_map(rows[A] + 1);
-          for (int B = 0; B < nb; ++B) {
-            size_t k = begin;
-            while (k < end && local.graph.entries(k) != cols[B]) ++k;
-            TEUCHOS_TEST_FOR_EXCEPTION(k == end, std::logic_error,
-                                       "ThermalSystem: element entry missing from the FE graph");
-            oh(l, size_t(A) * nb + B) = k;
-          }
-        }
+        for (int A = 0; A < nb; ++A)
+          for (int B = 0; B < nb; ++B)
+            oh(l, size_t(A) * nb + B) =
+                assembly::entry_offset(local.graph, rows[A], cols[B], "ThermalSystem");
       }
       Kokkos::deep_copy(dl, dh);
       Kokkos::deep_copy(nl, nh);
