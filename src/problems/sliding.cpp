@@ -34,7 +34,19 @@ Teuchos::RCP<Vector> body_mask(const assembly::Discretization& d, Teuchos::RCP<c
   return v;
 }
 
-std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& s);
+/// The thermal phase's columns of a series.csv row.
+std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& s) {
+  return {{"jump", s.jump},
+          {"contact_jump", s.contact_jump},
+          {"contact_heat", s.contact_heat},
+          {"outflow", s.outflow},
+          {"heat_balance", s.heat_balance},
+          {"mean_theta_slave", s.mean_slave},
+          {"mean_theta_master", s.mean_master},
+          {"heat_sources", s.sources},
+          {"heat_storage", s.storage},
+          {"thermal_linear_its", s.thermal_linear_its}};
+}
 
 double counter_seconds(const std::string& name) {
   auto t = Teuchos::TimeMonitor::lookupCounter(name);
@@ -80,21 +92,6 @@ std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const
     for (auto& kv : step_row_thermal(s)) row.push_back(kv);
   return row;
 }
-
-namespace {
-std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& s) {
-  return {{"jump", s.jump},
-          {"contact_jump", s.contact_jump},
-          {"contact_heat", s.contact_heat},
-          {"outflow", s.outflow},
-          {"heat_balance", s.heat_balance},
-          {"mean_theta_slave", s.mean_slave},
-          {"mean_theta_master", s.mean_master},
-          {"heat_sources", s.sources},
-          {"heat_storage", s.storage},
-          {"thermal_linear_its", s.thermal_linear_its}};
-}
-}  // namespace
 
 void average(const io::Scene& scene, SlidingResult& r) {
   const double t0 = scene.average_start, t1 = scene.average_start + scene.average_duration;
