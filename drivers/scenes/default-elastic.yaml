@@ -1,5 +1,6 @@
 # The default sample with elastic bodies (mu_ov = 0): no viscous state, no viscous dissipation
-# (the same physics as unilateral-elastic; kept under the name DESIGN.md §4 uses).
+# (the same mechanics as unilateral-elastic, plus the thermal phase: its temperature jump is
+# smaller than the viscoelastic default's).
 name: default-elastic
 problem: sliding
 roughness: {type: unilateral}
