@@ -54,8 +54,9 @@ TEST(ThermalPhase, LargeConductanceLimit) {
   const double j4 = r4.averages.at("theta_c"), j5 = r5.averages.at("theta_c");
   std::printf("k_c 1e4: theta_c %.6f, <theta_c> %.3e;  k_c 1e5: theta_c %.6f, <theta_c> %.3e\n", j4,
               c4, j5, c5);
-  // The mechanics does not see k_c: the same contact in both runs.
-  EXPECT_EQ(r4.averages.at("k_m"), r5.averages.at("k_m"));
+  // The mechanics does not see k_c: the same contact in both runs (to round-off: threaded
+  // atomic sums are not bit-reproducible).
+  EXPECT_NEAR(r4.averages.at("k_m"), r5.averages.at("k_m"), 1e-12 * r5.averages.at("k_m"));
   // ⟨ϑ_c⟩ k_c → const (the contact spots' conductance resistance 1/(k_c p) scales out) ...
   EXPECT_NEAR(c4 * 1e4, c5 * 1e5, 0.05 * c5 * 1e5);
   // ... while ϑ̄_c converges to a finite value far above the microscopic jump.
@@ -91,11 +92,13 @@ TEST(ThermalPhase, CoupledVariantHeatsUpAndBalancesSourcesAndStorage) {
   // The materials see the local temperature: the response differs from the two-phase test's
   // (same sample and loading) ...
   EXPECT_GT(std::abs(coupled.averages.at("k_m") - two_phase.averages.at("k_m")), 1e-6);
-  // ... whose thermal phase never feeds back: its mechanics equals the mechanical-only run.
+  // ... whose thermal phase never feeds back: its mechanics equals the mechanical-only run (to
+  // round-off, as above; the coupled run differs by percents).
   std::string mech = coarse(10.0);
   mech.replace(mech.find("outputs: {temperature_jump: true}"), 33, "outputs: {}");
   const auto mech_only = run_sliding_yaml(mech);
-  EXPECT_EQ(two_phase.averages.at("k_m"), mech_only.averages.at("k_m"));
+  EXPECT_NEAR(two_phase.averages.at("k_m"), mech_only.averages.at("k_m"),
+              1e-12 * mech_only.averages.at("k_m"));
   std::printf("k_m: coupled %.8f, two-phase %.8f, mechanical only %.8f\n",
               coupled.averages.at("k_m"), two_phase.averages.at("k_m"),
               mech_only.averages.at("k_m"));
