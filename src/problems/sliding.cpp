@@ -36,16 +36,17 @@ Teuchos::RCP<Vector> body_mask(const assembly::Discretization& d, Teuchos::RCP<c
 
 /// The thermal phase's columns of a series.csv row.
 std::vector<std::pair<std::string, double>> step_row_thermal(const SlidingStep& s) {
-  return {{"jump", s.jump},
-          {"contact_jump", s.contact_jump},
-          {"contact_heat", s.contact_heat},
-          {"outflow", s.outflow},
-          {"heat_balance", s.heat_balance},
-          {"mean_theta_slave", s.mean_slave},
-          {"mean_theta_master", s.mean_master},
-          {"heat_sources", s.sources},
-          {"heat_storage", s.storage},
-          {"thermal_linear_its", s.thermal_linear_its}};
+  const thermal::ThermalStep& h = s.heat;
+  return {{"jump", h.jump},
+          {"contact_jump", h.contact_jump},
+          {"contact_heat", h.contact_heat},
+          {"outflow", h.outflow},
+          {"heat_balance", h.balance},
+          {"mean_theta_slave", h.mean_slave},
+          {"mean_theta_master", h.mean_master},
+          {"heat_sources", h.sources},
+          {"heat_storage", h.storage},
+          {"thermal_linear_its", h.linear_iterations}};
 }
 
 double counter_seconds(const std::string& name) {
@@ -112,10 +113,10 @@ void average(const io::Scene& scene, SlidingResult& r) {
       a["Hv2"] += s.Hv2 * s.dt;
       a["contact_fraction"] += s.contact_fraction * s.dt;
       if (s.thermal) {
-        a["theta_c"] += s.jump * s.dt;
-        a["contact_jump"] += s.contact_jump * s.dt;
-        a["contact_heat"] += s.contact_heat * s.dt;
-        a["outflow"] += s.outflow * s.dt;
+        a["theta_c"] += s.heat.jump * s.dt;
+        a["contact_jump"] += s.heat.contact_jump * s.dt;
+        a["contact_heat"] += s.heat.contact_heat * s.dt;
+        a["outflow"] += s.heat.outflow * s.dt;
       }
       pen = std::max(pen, s.max_penetration);
     }
@@ -352,25 +353,14 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
           // step's dissipation as heat sources, and the temperatures go to the materials of the
           // next step.
           const bool coupled = scene.thermal.coupled && st.dragging;
-          const thermal::ThermalStep ts =
-              coupled ? thermal_phase->solve_coupled(u, contact, dt, gamma1_local)
-              : scene.thermal.transient && st.dragging
-                  ? thermal_phase->solve_transient(u, contact, dt)
-                  : thermal_phase->solve(u, contact);
+          st.heat = coupled ? thermal_phase->solve_coupled(u, contact, dt, gamma1_local)
+                    : scene.thermal.transient && st.dragging
+                        ? thermal_phase->solve_transient(u, contact, dt)
+                        : thermal_phase->solve(u, contact);
           if (coupled)
             for (int b = 0; b < 2; ++b)
               sys.set_point_temperatures(b, thermal_phase->point_temperatures(b));
-          st.mean_slave = ts.mean_slave;
-          st.mean_master = ts.mean_master;
-          st.sources = ts.sources;
-          st.storage = ts.storage;
           st.thermal = true;
-          st.jump = ts.jump;
-          st.contact_jump = ts.contact_jump;
-          st.contact_heat = ts.contact_heat;
-          st.outflow = ts.outflow;
-          st.heat_balance = ts.balance;
-          st.thermal_linear_its = ts.linear_iterations;
         } catch (const std::exception& e) {
           out.message = "step " + std::to_string(k) +
                         " (t/T0 = " + std::to_string(t_to / scene.T0) + "): " + e.what();

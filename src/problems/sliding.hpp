@@ -13,6 +13,7 @@
 
 #include "assembly/tpetra_types.hpp"
 #include "io/scene.hpp"
+#include "thermal/thermal_step.hpp"
 
 namespace slipscale::problems {
 
@@ -36,16 +37,9 @@ struct SlidingStep {
   double contact_t_T = 0.0;   ///< Σ t_A w_A⁰ / L (friction traction carried by contact)
   int newton_its = 0, linear_its = 0, augmentations = 0, cutbacks = 0;
   double violation = 0.0;  ///< last augmented-Lagrangian constraint violation (µm)
-  // Thermal phase (only when the scene requests ϑ̄_c; thermal/thermal_phase.hpp conventions).
+  /// Thermal phase of the step (only when the scene requests ϑ̄_c; thermal_phase.hpp conventions).
   bool thermal = false;
-  double jump = 0.0;  ///< ⟨ϑ⁽¹⁾⟩_e = ⟨θ_OHP⁽¹⁾ − θ_ABP⁽¹⁾⟩_e of the step (K)
-  double contact_jump = 0.0;                   ///< ⟨ϑ_c⟩ over the conducting contact (K)
-  double contact_heat = 0.0;                   ///< heat conducted across the interface per length
-  double outflow = 0.0;                        ///< heat leaving the master's outer face per length
-  double heat_balance = 0.0;                   ///< (outflow − h̄ᶜ)/h̄ᶜ of the thermal solve
-  double mean_slave = 0.0, mean_master = 0.0;  ///< volume-averaged temperatures (K)
-  double sources = 0.0, storage = 0.0;  ///< coupled: heat sources and storage rate per length
-  int thermal_linear_its = 0;
+  thermal::ThermalStep heat;
   std::vector<std::vector<double>> residual_norms;  ///< per Newton solve of the step
 };
 

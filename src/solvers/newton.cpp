@@ -32,6 +32,13 @@ void add_to_diagonal(CrsMatrix& K, const Vector& shift) {
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                const NewtonOptions& opt, double reference_scale);
 
+/// ‖R‖ ≤ absolute tolerance or ≤ relative tolerance × scale (the documented test of both solvers).
+auto convergence_test(const NewtonOptions& opt, double scale) {
+  return [abs = opt.absolute_tolerance, rel = opt.relative_tolerance * scale](double n) {
+    return n <= abs || n <= rel;
+  };
+}
+
 }  // namespace
 
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
@@ -75,9 +82,7 @@ NewtonResult pseudo_transient_solve(NonlinearProblem& problem, LinearSolver& lin
   double norm = R.norm2(), previous = norm, delta = 1.0;
   const double scale = std::max(norm, reference_scale);
   res.residual_norms.push_back(norm);
-  auto converged = [&](double n) {
-    return n <= opt.absolute_tolerance || n <= opt.relative_tolerance * scale;
-  };
+  const auto converged = convergence_test(opt, scale);
   for (int it = 0; it < opt.continuation_iterations; ++it) {
     if (converged(norm)) {
       res.converged = true;
@@ -158,9 +163,7 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
   double norm = R.norm2();
   const double scale = std::max(norm, reference_scale);
   res.residual_norms.push_back(norm);
-  auto converged = [&](double n) {
-    return n <= opt.absolute_tolerance || n <= opt.relative_tolerance * scale;
-  };
+  const auto converged = convergence_test(opt, scale);
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (converged(norm)) {
       res.converged = true;

@@ -37,10 +37,10 @@ TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
   ASSERT_FALSE(r.steps.empty());
   for (const auto& s : r.steps) {
     ASSERT_TRUE(s.thermal);
-    EXPECT_LT(std::abs(s.heat_balance), 1e-11) << "t " << s.t;  // heat out = h̄ᶜ
-    EXPECT_NEAR(s.contact_heat, h, 1e-11 * h) << "t " << s.t;   // all of it crosses the contact
-    EXPECT_GT(s.jump, 0.0);
-    EXPECT_GT(s.contact_jump, 0.0);
+    EXPECT_LT(std::abs(s.heat.balance), 1e-11) << "t " << s.t;      // heat out = h̄ᶜ
+    EXPECT_NEAR(s.heat.contact_heat, h, 1e-11 * h) << "t " << s.t;  // all of it crosses the contact
+    EXPECT_GT(s.heat.jump, 0.0);
+    EXPECT_GT(s.heat.contact_jump, 0.0);
   }
   EXPECT_LT(std::abs(r.identities.at("heat_flux_sum")), 1e-11);  // (3.25)
 }
@@ -81,11 +81,11 @@ TEST(ThermalPhase, CoupledVariantHeatsUpAndBalancesSourcesAndStorage) {
   int heated = 0;
   for (const auto& s : coupled.steps) {
     // Energy: h̄ᶜ + sources = outflow + storage, to solver precision, every step.
-    EXPECT_LT(std::abs(s.heat_balance), 1e-10) << "t " << s.t;
+    EXPECT_LT(std::abs(s.heat.balance), 1e-10) << "t " << s.t;
     if (!s.dragging) continue;
-    EXPECT_GT(s.sources, 0.0);  // viscous + frictional dissipation
-    if (previous > 0.0 && s.mean_master > previous) ++heated;
-    previous = s.mean_master;
+    EXPECT_GT(s.heat.sources, 0.0);  // viscous + frictional dissipation
+    if (previous > 0.0 && s.heat.mean_master > previous) ++heated;
+    previous = s.heat.mean_master;
   }
   // The master warms under its share of the dissipation while the slave's heat flows through.
   EXPECT_GE(heated, 10);
