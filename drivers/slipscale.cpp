@@ -317,8 +317,11 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
         (res.running_k_m[n - 1] - res.running_k_m[n - 2]) / res.running_k_m[n - 1];
   }
   j["running_average"] = run;
-  int max_newton = 0, total_newton = 0, total_linear = 0, cutbacks = 0;
+  int max_newton = 0, total_newton = 0, total_linear = 0, cutbacks = 0, grown = 0;
+  double max_factor = 1.0;
   for (const auto& st : res.steps) {
+    grown += st.penalty_factor > 1.0;
+    max_factor = std::max(max_factor, st.penalty_factor);
     max_newton = std::max(max_newton, st.newton_its);
     total_newton += st.newton_its;
     total_linear += st.linear_its;
@@ -328,7 +331,9 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
                      {"newton_total", total_newton},
                      {"newton_max_per_step", max_newton},
                      {"linear_total", total_linear},
-                     {"cutbacks", cutbacks}};
+                     {"cutbacks", cutbacks},
+                     {"penalty_grown_steps", grown},
+                     {"penalty_factor_max", max_factor}};
   j["timings"] = res.timings;
   j["wall_seconds"] = res.wall_seconds;
   j["dofs"] = res.num_dofs;
@@ -379,7 +384,11 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
     std::cout << ", (h1 + h2 - F)/F = " << res.identities["heat_flux_sum"];
   std::cout << "\n"
             << "  Newton: " << total_newton << " iterations, at most " << max_newton
-            << " in a step; " << cutbacks << " cutbacks\n  time per phase (s):";
+            << " in a step; " << cutbacks << " cutbacks";
+  if (grown)
+    std::cout << "; augmented Lagrangian: penalty grown in " << grown << " steps (up to x"
+              << max_factor << ")";
+  std::cout << "\n  time per phase (s):";
   for (const auto& [k, v] : res.timings) std::cout << "  " << k << " " << v << ";";
   std::cout << "\n"
             << std::setprecision(15) << "SUMMARY scene=" << scene.name

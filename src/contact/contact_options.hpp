@@ -13,7 +13,11 @@ struct ContactOptions {
   double friction = 0.0;            ///< Coulomb coefficient k₀
   double tolerance = 1e-4;          ///< AL: largest constraint violation accepted (µm)
   int max_augmentations = 50;       ///< AL: Uzawa updates per step before it counts as failed
-  int gauss_points = 0;             ///< per mortar segment (≤ 8); 0: min(PS + PM + 2, 8)
+  /// AL: factor on ε_N and ε_T after an update that does not reduce the violation fourfold
+  /// (method of multipliers with penalty growth); 1: never grow.
+  double penalty_growth = 10.0;
+  double max_penalty_factor = 1000.0;  ///< AL: largest total growth within one step
+  int gauss_points = 0;                ///< per mortar segment (≤ 8); 0: min(PS + PM + 2, 8)
 };
 
 }  // namespace slipscale::contact

@@ -320,7 +320,7 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
   util::ProfilingRegion region("slipscale::contact::face_block");
   const int nsx = disc_.body(0).num_cp_x();
   const bool friction = opt_.friction > 0.0;
-  const double eN = opt_.penalty, eT = eps_t(), k0 = opt_.friction;
+  const double eN = eps_n(), eT = eps_t(), k0 = opt_.friction;
   Evaluation ev;
   ev.slip = friction;
   // Pass 1: weighted gaps and slips → pressures, tractions, contact states.
@@ -395,7 +395,7 @@ double MortarContact::augment() {
   const double eT = eps_t();
   double violation = 0.0;
   for (size_t A = 0; A < lambda_.size(); ++A) {
-    violation = std::max(violation, std::abs(pressure_[A] - lambda_[A]) / opt_.penalty);
+    violation = std::max(violation, std::abs(pressure_[A] - lambda_[A]) / eps_n());
     lambda_[A] = pressure_[A];
     if (opt_.friction > 0.0) {
       violation = std::max(violation, std::abs(traction_[A] - lambda_t_[A]) / eT);
@@ -433,10 +433,10 @@ double MortarContact::rigid_approach(const Vector& u, double force) {
     if (weight0_.empty()) weight0_ = ev.w;
     double total = 0.0;
     for (int A = 0; A < nsx; ++A)
-      total += std::max(0.0, lambda_[A] - opt_.penalty * ev.g[A] / weight0_[A]) * weight0_[A];
+      total += std::max(0.0, lambda_[A] - eps_n() * ev.g[A] / weight0_[A]) * weight0_[A];
     return total;
   };
-  double lo = 0.0, hi = force / (opt_.penalty * disc_.body(0).length());
+  double lo = 0.0, hi = force / (eps_n() * disc_.body(0).length());
   for (int k = 0; k < 60 && contact_force(hi) < force; ++k) lo = hi, hi *= 2.0;
   for (int k = 0; k < 50; ++k) {
     const double mid = 0.5 * (lo + hi);

@@ -83,9 +83,15 @@ class MortarContact {
   /// \brief The same per slave control point (its share t_A Δs̃ᵖ_A/Δt; they sum to the total).
   const std::vector<double>& friction_power_nodes() const { return friction_power_nodes_; }
   int num_segments() const { return num_segments_; }
+  /// ε_N and ε_T in effect: the scene's values times the penalty factor.
+  double eps_n() const { return opt_.penalty * penalty_factor_; }
   double eps_t() const {
-    return opt_.tangential_penalty > 0 ? opt_.tangential_penalty : opt_.penalty;
+    return (opt_.tangential_penalty > 0 ? opt_.tangential_penalty : opt_.penalty) * penalty_factor_;
   }
+  /// \brief Augmented Lagrangian: scale ε_N and ε_T by f ≥ 1 (the multipliers are kept; the
+  /// converged state satisfies the constraints to the tolerance whatever the penalty).
+  void set_penalty_factor(double f) { penalty_factor_ = f; }
+  double penalty_factor() const { return penalty_factor_; }
 
   /// Weighted gaps g̃, slips s̃, weights w (order 0), their gradients G, S over the face dofs
   /// (row-major per slave control point, order ≥ 1) and the Hessian part
@@ -118,6 +124,7 @@ class MortarContact {
 
  private:
   std::vector<double> face_values(const Vector& u) const;
+  double penalty_factor_ = 1.0;
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;
 

@@ -213,6 +213,23 @@ std::vector<Key> base_schema() {
        false,
        {},
        "augmented Lagrangian: multiplier updates per step before the step counts as failed"},
+      {"contact.penalty_growth",
+       Type::real,
+       "10.0",
+       1,
+       1e6,
+       false,
+       {},
+       "augmented Lagrangian: factor on ε_N, ε_T after an update that does not reduce the "
+       "constraint violation fourfold (1: never)"},
+      {"contact.max_penalty_factor",
+       Type::real,
+       "1000.0",
+       1,
+       1e12,
+       false,
+       {},
+       "augmented Lagrangian: largest growth of ε_N, ε_T within a step"},
       {"contact.gauss_points",
        Type::integer,
        "0",
@@ -632,6 +649,8 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     s.contact.friction = cp.get<double>("friction");
     s.contact.tolerance = cp.get<double>("tolerance");
     s.contact.max_augmentations = cp.get<int>("max_augmentations");
+    s.contact.penalty_growth = cp.get<double>("penalty_growth");
+    s.contact.max_penalty_factor = cp.get<double>("max_penalty_factor");
     s.contact.gauss_points = cp.get<int>("gauss_points");
     auto& op = p.sublist("outputs");
     s.want_friction = op.get<bool>("friction");

@@ -88,7 +88,8 @@ std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const
       {"linear_its", s.linear_its},
       {"augmentations", s.augmentations},
       {"cutbacks", s.cutbacks},
-      {"violation", s.violation}};
+      {"violation", s.violation},
+      {"penalty_factor", s.penalty_factor}};
   if (scene.want_temperature_jump)
     for (auto& kv : step_row_thermal(s)) row.push_back(kv);
   return row;
@@ -276,6 +277,8 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       // constraint violation is below the tolerance (penalty: one solve).
       bool ok = false;
       std::string failure;
+      double factor = 1.0, previous_violation = 0.0;
+      contact.set_penalty_factor(factor);
       for (int aug = 0; aug < scene.contact.max_augmentations; ++aug) {
         prob.apply_dirichlet(u);
         // At the smallest step Newton may fail because the nearby equilibrium has ceased to
@@ -299,7 +302,21 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
           ok = true;
           break;
         }
+        // Method of multipliers with penalty growth (Bertsekas 1982, §2.2; Nocedal & Wright
+        // 2006, Alg. 17.4): an update that does not reduce the violation fourfold — typically a
+        // point cycling between stick and slip or in and out of contact, whose cycle the
+        // multiplier update alone does not close — multiplies ε_N and ε_T. The cycle's amplitude
+        // in length shrinks with 1/ε; the accepted state still meets the same tolerance.
+        if (aug > 0 && st.violation > 0.25 * previous_violation &&
+            factor * scene.contact.penalty_growth <=
+                scene.contact.max_penalty_factor * (1 + 1e-12)) {
+          factor *= scene.contact.penalty_growth;
+          contact.set_penalty_factor(factor);
+        }
+        previous_violation = st.violation;
       }
+      st.penalty_factor = factor;
+      contact.set_penalty_factor(1.0);
       if (!ok && failure.empty())
         failure = "augmented Lagrangian: constraint violation " + std::to_string(st.violation) +
                   " µm after " + std::to_string(scene.contact.max_augmentations) +

@@ -37,6 +37,7 @@ struct SlidingStep {
   double contact_t_T = 0.0;   ///< Σ t_A w_A⁰ / L (friction traction carried by contact)
   int newton_its = 0, linear_its = 0, augmentations = 0, cutbacks = 0;
   double violation = 0.0;  ///< last augmented-Lagrangian constraint violation (µm)
+  double penalty_factor = 1.0;  ///< growth of ε_N, ε_T the augmented Lagrangian needed
   /// Thermal phase of the step (only when the scene requests ϑ̄_c; thermal_phase.hpp conventions).
   bool thermal = false;
   thermal::ThermalStep heat;

@@ -2,12 +2,14 @@
 // unilateral elastic roughness the response is periodic in the slip distance with period
 // L (periodic embedding: the slave slides over more than 3 L of master images); the identities
 // γ̄⁽¹⁾ + γ̄⁽²⁾ = 1 and k̄_d ≈ k̄_m hold; without microscopic friction the softer master takes the
-// heat.
+// heat; with a soft penalty the augmented Lagrangian needs its penalty growth, and reaches the
+// constrained solution of a stiff penalty.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "io/scene.hpp"
 #include "run_sliding_scene.hpp"
 
 namespace {
@@ -101,6 +103,46 @@ TEST(Sliding, WithoutMicroscopicFrictionTheSofterMasterTakesTheHeat) {
   EXPECT_GT(a.at("gamma2"), 0.95);
   EXPECT_GT(a.at("k_m"), 0.0);  // viscoelastic hysteresis alone resists sliding
   EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);
+}
+
+// A soft penalty (ε_N = ε_T = 2 MPa/µm, of the order of the moduli): plain Uzawa updates cycle
+// (a point in and out of contact, or between stick and slip) and stall above the tolerance;
+// growing ε on stagnation (method of multipliers) closes the cycle, every accepted step meets the
+// tolerance, and the result is the constrained solution a stiff penalty (1000 MPa/µm) reaches.
+TEST(Sliding, PenaltyGrowthLetsASoftAugmentedLagrangianReachTheConstrainedSolution) {
+  auto yaml = [](double eps, double growth) {
+    return R"(
+roughness: {type: unilateral}
+sample:
+  slave:  {degree: 3, elements: [8, 5]}
+  master: {degree: 3, elements: [8, 5]}
+loading: {ramp_steps: 10, drag_time: 0.4, time_step: 0.02}
+averaging: {start: 0.0, duration: 0.4}
+contact: {friction: 0.2, penalty: )" +
+           std::to_string(eps) + ", penalty_growth: " + std::to_string(growth) + R"(}
+solver: {newton: {relative_tolerance: 1.0e-8}}
+)";
+  };
+  {
+    const auto scene = io::parse_scene(yaml(2.0, 1.0), "test.yaml");
+    const auto r = problems::run_sliding(scene, Tpetra::getDefaultComm(), nullptr);
+    EXPECT_FALSE(r.converged);
+    EXPECT_NE(r.message.find("augmented Lagrangian: constraint violation"), std::string::npos)
+        << r.message;
+  }
+  const auto soft = run_sliding_yaml(yaml(2.0, 10.0));
+  const auto stiff = run_sliding_yaml(yaml(1000.0, 10.0));
+  ASSERT_FALSE(soft.averages.empty());
+  ASSERT_FALSE(stiff.averages.empty());
+  double grown = 1.0;
+  for (const auto& s : soft.steps) {
+    EXPECT_LE(s.violation, 1e-4) << "step " << s.step;
+    grown = std::max(grown, s.penalty_factor);
+  }
+  EXPECT_GE(grown, 10.0);
+  const double km_soft = soft.averages.at("k_m"), km_stiff = stiff.averages.at("k_m");
+  std::printf("k_m soft %.9f stiff %.9f, largest growth %g\n", km_soft, km_stiff, grown);
+  EXPECT_LT(std::abs(km_soft - km_stiff), 1e-3 * km_stiff);
 }
 
 }  // namespace
