@@ -317,10 +317,13 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
         (res.running_k_m[n - 1] - res.running_k_m[n - 2]) / res.running_k_m[n - 1];
   }
   j["running_average"] = run;
-  int max_newton = 0, total_newton = 0, total_linear = 0, cutbacks = 0, grown = 0;
-  double max_factor = 1.0;
+  int max_newton = 0, total_newton = 0, total_linear = 0, cutbacks = 0, grown = 0, stabilized = 0;
+  double max_factor = 1.0, stabilization_work = 0.0, dissipated = 0.0;
   for (const auto& st : res.steps) {
     grown += st.penalty_factor > 1.0;
+    stabilized += st.stabilization > 0.0;
+    stabilization_work += st.stabilization_power * st.dt;
+    if (st.dragging) dissipated += (st.F_fric + st.V1 + st.V2) * st.dt;
     max_factor = std::max(max_factor, st.penalty_factor);
     max_newton = std::max(max_newton, st.newton_its);
     total_newton += st.newton_its;
@@ -333,7 +336,10 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
                      {"linear_total", total_linear},
                      {"cutbacks", cutbacks},
                      {"penalty_grown_steps", grown},
-                     {"penalty_factor_max", max_factor}};
+                     {"penalty_factor_max", max_factor},
+                     {"stabilized_steps", stabilized},
+                     {"stabilization_work_over_dissipation",
+                      dissipated > 0 ? stabilization_work / dissipated : 0.0}};
   j["timings"] = res.timings;
   j["wall_seconds"] = res.wall_seconds;
   j["dofs"] = res.num_dofs;
@@ -388,6 +394,10 @@ int run_sliding_scene(const slipscale::io::Scene& scene, Teuchos::RCP<const slip
   if (grown)
     std::cout << "; augmented Lagrangian: penalty grown in " << grown << " steps (up to x"
               << max_factor << ")";
+  if (stabilized)
+    std::cout << "; stabilized (not in equilibrium) " << stabilized
+              << " steps, stabilization work / dissipated work "
+              << (dissipated > 0 ? stabilization_work / dissipated : 0.0);
   std::cout << "\n  time per phase (s):";
   for (const auto& [k, v] : res.timings) std::cout << "  " << k << " " << v << ";";
   std::cout << "\n"

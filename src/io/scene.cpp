@@ -341,6 +341,23 @@ std::vector<Key> base_schema() {
        {},
        "pseudo-transient continuation iterations tried when Newton fails at the smallest step "
        "(snap-through of elastic pairs); 0 = off"},
+      {"solver.newton.stabilization",
+       Type::real,
+       "1.0e-3",
+       0,
+       1e6,
+       false,
+       {},
+       "last resort at the smallest step: the first factor c/k of the stabilization "
+       "c (u - u_pred) (k: mean tangent diagonal), grown tenfold until Newton converges; 0 = off"},
+      {"solver.newton.max_stabilization",
+       Type::real,
+       "1.0",
+       0,
+       1e6,
+       false,
+       {},
+       "largest factor of the stabilization before the run stops"},
   };
 }
 
@@ -711,6 +728,8 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   s.newton_line_search = np.get<bool>("line_search");
   s.newton_max_cutbacks = np.get<int>("max_cutbacks");
   s.newton_continuation_iterations = np.get<int>("continuation_iterations");
+  s.newton_stabilization = np.get<double>("stabilization");
+  s.newton_max_stabilization = np.get<double>("max_stabilization");
   // Cross-key consistency.
   if (r.type == "unilateral" || r.type == "bilateral") {
     const double ratio = s.sample.length / r.wavelength;

@@ -47,7 +47,9 @@ struct Scene {
   bool newton_line_search = true;
   int newton_max_cutbacks = 4;
   int newton_continuation_iterations = 300;  ///< pseudo-transient fallback at the smallest step
-  Teuchos::ParameterList parameters;         ///< the whole validated scene with defaults
+  double newton_stabilization = 1e-3;        ///< first stabilization factor (last resort); 0 = off
+  double newton_max_stabilization = 1.0;
+  Teuchos::ParameterList parameters;  ///< the whole validated scene with defaults
 };
 
 /// \brief Read, override (`key.path=value` strings, as `--set` gives them) and validate.

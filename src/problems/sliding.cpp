@@ -89,7 +89,10 @@ std::vector<std::pair<std::string, double>> step_row(const SlidingStep& s, const
       {"augmentations", s.augmentations},
       {"cutbacks", s.cutbacks},
       {"violation", s.violation},
-      {"penalty_factor", s.penalty_factor}};
+      {"penalty_factor", s.penalty_factor},
+      {"stabilization", s.stabilization},
+      {"stabilization_force", s.stabilization_force},
+      {"stabilization_power", s.stabilization_power}};
   if (scene.want_temperature_jump)
     for (auto& kv : step_row_thermal(s)) row.push_back(kv);
   return row;
@@ -223,6 +226,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   Vector u_previous(sys.owned_map());
   bool have_previous = false, previous_dragging = false;
   double previous_dt = 1.0;
+  bool previous_stabilized = false;
   double t_done = 0.0;
   int step_index = 0;
   bool first = true;
@@ -279,18 +283,55 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       std::string failure;
       double factor = 1.0, previous_violation = 0.0;
       contact.set_penalty_factor(factor);
+      prob.apply_dirichlet(u);
+      Vector u_pred(u, Teuchos::Copy);
+      const bool last_level = level == base + scene.newton_max_cutbacks;
+      double stabilization = 0.0;  // factor of the stabilization in use (0: none)
       for (int aug = 0; aug < scene.contact.max_augmentations; ++aug) {
         prob.apply_dirichlet(u);
-        // At the smallest step Newton may fail because the nearby equilibrium has ceased to
-        // exist (a snap-through of an elastic pair): pseudo-transient continuation then looks
-        // for the equilibrium the system snaps to.
-        solvers::NewtonOptions o = nopt;
-        if (level == base + scene.newton_max_cutbacks)
-          o.continuation_iterations = scene.newton_continuation_iterations;
-        const auto nr = solvers::newton_solve(prob, linear, u, o, full_load);
-        st.newton_its += nr.iterations;
-        st.linear_its += nr.linear_iterations;
-        st.residual_norms.push_back(nr.residual_norms);
+        const Vector u_start(u, Teuchos::Copy);
+        solvers::NewtonResult nr;
+        if (stabilization == 0.0) {
+          // At the smallest step Newton may fail because the nearby equilibrium has ceased to
+          // exist (a snap-through of an elastic pair): pseudo-transient continuation then looks
+          // for the equilibrium the system snaps to (not right after a stabilized step: the
+          // snap is then under way).
+          solvers::NewtonOptions o = nopt;
+          if (last_level && !previous_stabilized)
+            o.continuation_iterations = scene.newton_continuation_iterations;
+          nr = solvers::newton_solve(prob, linear, u, o, full_load);
+          st.newton_its += nr.iterations;
+          st.linear_its += nr.linear_iterations;
+          st.residual_norms.push_back(nr.residual_norms);
+          if (!nr.converged && last_level && scene.newton_stabilization > 0.0) {
+            failure = nr.message;
+            stabilization = scene.newton_stabilization;
+            u.assign(u_start);
+          }
+        }
+        if (stabilization > 0.0) {
+          // Last resort: R(u) + c (u − u_pred) = 0, a numerical damper towards the predictor
+          // (a backward-Euler inertia-like force: the snap is spread over steps), c grown
+          // tenfold until Newton converges. The step is then not in equilibrium; its force
+          // and power are reported (series.csv `stabilization`, `stabilization_power`).
+          for (;;) {
+            const auto sr =
+                solvers::stabilized_solve(prob, linear, u, u_pred, stabilization, nopt, full_load);
+            nr = sr.newton;
+            st.newton_its += nr.iterations;
+            st.linear_its += nr.linear_iterations;
+            st.residual_norms.push_back(nr.residual_norms);
+            st.stabilization_stiffness = sr.stiffness;
+            if (nr.converged) break;
+            if (stabilization * 10.0 > scene.newton_max_stabilization * (1 + 1e-12)) {
+              nr.message = failure + "; stabilized Newton (factor " +
+                           std::to_string(stabilization) + "): " + nr.message;
+              break;
+            }
+            stabilization *= 10.0;
+            u.assign(u_start);
+          }
+        }
         if (!nr.converged) {
           failure = nr.message;
           if (!prob.last_failure().empty()) failure += " (" + prob.last_failure() + ")";
@@ -316,6 +357,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
         previous_violation = st.violation;
       }
       st.penalty_factor = factor;
+      st.stabilization = stabilization;
       contact.set_penalty_factor(1.0);
       if (!ok && failure.empty())
         failure = "augmented Lagrangian: constraint violation " + std::to_string(st.violation) +
@@ -344,6 +386,15 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       prob.unreduced_residual(u, R, false);
       st.t_T = prob.face_sum(R, 0, Face::top, 0) / L;
       st.k_m = st.pressure > 0 ? st.t_T / st.pressure : 0.0;
+      if (st.stabilization > 0.0) {
+        // The stabilization force f = c (u − u_pred): its norm relative to the load, and its
+        // power f·(u − uₙ)/Δt per length (energy the damper took out of the step).
+        Vector force(u, Teuchos::Copy), increment(u, Teuchos::Copy);
+        force.update(-st.stabilization_stiffness, u_pred, st.stabilization_stiffness);
+        increment.update(-1.0, u_committed, 1.0);
+        st.stabilization_force = force.norm2() / full_load;
+        st.stabilization_power = force.dot(increment) / dt / L;
+      }
       contact.commit(dt);
       st.F_fric = contact.friction_power() / L;
       const auto& I = sys.integrals();
@@ -391,6 +442,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       u_previous.assign(u_committed);
       previous_dt = dt;
       previous_dragging = st.dragging;
+      previous_stabilized = st.stabilization > 0.0;
       have_previous = !first;  // the first step's rigid approach is no trend to extrapolate
       u_committed.assign(u);
       t_done = t_to;

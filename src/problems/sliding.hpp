@@ -36,8 +36,12 @@ struct SlidingStep {
   double normal_force = 0.0;  ///< Σ p_A w_A⁰ / L (= t̄_N at equilibrium)
   double contact_t_T = 0.0;   ///< Σ t_A w_A⁰ / L (friction traction carried by contact)
   int newton_its = 0, linear_its = 0, augmentations = 0, cutbacks = 0;
-  double violation = 0.0;  ///< last augmented-Lagrangian constraint violation (µm)
+  double violation = 0.0;       ///< last augmented-Lagrangian constraint violation (µm)
   double penalty_factor = 1.0;  ///< growth of ε_N, ε_T the augmented Lagrangian needed
+  /// Last-resort stabilization c (u − u_pred) (0: none): its factor, c, ‖f‖/‖f_ext‖ and the
+  /// power f·(u − uₙ)/Δt per length.
+  double stabilization = 0.0, stabilization_stiffness = 0.0;
+  double stabilization_force = 0.0, stabilization_power = 0.0;
   /// Thermal phase of the step (only when the scene requests ϑ̄_c; thermal_phase.hpp conventions).
   bool thermal = false;
   thermal::ThermalStep heat;

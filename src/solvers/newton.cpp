@@ -32,6 +32,48 @@ void add_to_diagonal(CrsMatrix& K, const Vector& shift) {
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                const NewtonOptions& opt, double reference_scale);
 
+/// The geometric mean of |K_ii| over all ranks (zero diagonals skipped): one stiffness scale.
+double diagonal_scale(const CrsMatrix& K) {
+  Vector d(K.getRowMap());
+  K.getLocalDiagCopy(d);
+  auto h = d.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};
+  for (size_t i = 0; i < h.extent(0); ++i)
+    if (h(i, 0) != 0.0) local[0] += std::log(std::abs(h(i, 0))), local[1] += 1.0;
+  Teuchos::reduceAll(*K.getRowMap()->getComm(), Teuchos::REDUCE_SUM, 2, local, global);
+  return global[1] > 0 ? std::exp(global[0] / global[1]) : 1.0;
+}
+
+/// R̃(u) = R(u) + c (u − u_ref), ∂R̃/∂u = ∂R/∂u + c I: the stabilized system.
+class StabilizedProblem : public NonlinearProblem {
+ public:
+  StabilizedProblem(NonlinearProblem& p, const Vector& u_ref, double c)
+      : p_(p), ref_(u_ref), shift_(u_ref.getMap()) {
+    shift_.putScalar(c);
+  }
+  bool residual(const Vector& u, Vector& R) override {
+    if (!p_.residual(u, R)) return false;
+    add(u, R);
+    return true;
+  }
+  bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override {
+    if (!p_.residual_and_jacobian(u, R, K)) return false;
+    add(u, R);
+    add_to_diagonal(*K, shift_);
+    return true;
+  }
+
+ private:
+  void add(const Vector& u, Vector& R) const {
+    Vector d(u, Teuchos::Copy);
+    d.update(-1.0, ref_, 1.0);
+    R.elementWiseMultiply(1.0, shift_, d, 1.0);
+  }
+  NonlinearProblem& p_;
+  const Vector& ref_;
+  Vector shift_;
+};
+
 /// ‖R‖ ≤ absolute tolerance or ≤ relative tolerance × scale (the documented test of both solvers).
 auto convergence_test(const NewtonOptions& opt, double scale) {
   return [abs = opt.absolute_tolerance, rel = opt.relative_tolerance * scale](double n) {
@@ -67,18 +109,10 @@ NewtonResult pseudo_transient_solve(NonlinearProblem& problem, LinearSolver& lin
     res.message = "residual cannot be evaluated at the initial guess";
     return res;
   }
-  {
-    // D = the geometric mean of |K_ii| (all ranks) times the identity: the penalty-stiff contact
-    // rows must not slow the relaxation of the interface (with D = |diag K| the contact nodes
-    // barely move per step), and one scale keeps the path independent of the partition.
-    K->getLocalDiagCopy(D);
-    auto h = D.getLocalViewHost(Tpetra::Access::ReadOnly);
-    double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};
-    for (size_t i = 0; i < h.extent(0); ++i)
-      if (h(i, 0) != 0.0) local[0] += std::log(std::abs(h(i, 0))), local[1] += 1.0;
-    Teuchos::reduceAll(*u.getMap()->getComm(), Teuchos::REDUCE_SUM, 2, local, global);
-    D.putScalar(global[1] > 0 ? std::exp(global[0] / global[1]) : 1.0);
-  }
+  // D = the geometric mean of |K_ii| (all ranks) times the identity: the penalty-stiff contact
+  // rows must not slow the relaxation of the interface (with D = |diag K| the contact nodes
+  // barely move per step), and one scale keeps the path independent of the partition.
+  D.putScalar(diagonal_scale(*K));
   double norm = R.norm2(), previous = norm, delta = 1.0;
   const double scale = std::max(norm, reference_scale);
   res.residual_norms.push_back(norm);
@@ -147,6 +181,24 @@ NewtonResult pseudo_transient_solve(NonlinearProblem& problem, LinearSolver& lin
       << ")";
   res.message = msg.str();
   return res;
+}
+
+StabilizedResult stabilized_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                                  const Vector& u_ref, double factor, const NewtonOptions& opt,
+                                  double reference_scale) {
+  StabilizedResult out;
+  Vector R(u.getMap());
+  Teuchos::RCP<CrsMatrix> K;
+  if (!problem.residual_and_jacobian(u_ref, R, K)) {
+    out.newton.message = "residual cannot be evaluated at the reference state";
+    return out;
+  }
+  out.stiffness = factor * diagonal_scale(*K);
+  StabilizedProblem stabilized(problem, u_ref, out.stiffness);
+  NewtonOptions o = opt;
+  o.continuation_iterations = 0;
+  out.newton = newton_iterations(stabilized, linear, u, o, reference_scale);
+  return out;
 }
 
 namespace {

@@ -57,4 +57,20 @@ NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vecto
 NewtonResult pseudo_transient_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                     const NewtonOptions& options, double reference_scale = 0.0);
 
+/// \brief Result of stabilized_solve: Newton's result and the stiffness c of the stabilization.
+struct StabilizedResult {
+  NewtonResult newton;
+  double stiffness = 0.0;  ///< c = factor × the geometric mean of |∂R/∂u_ii| at u_ref
+};
+
+/// \brief Solve the stabilized system R(u) + c (u − u_ref) = 0 by Newton from u (no
+/// continuation), c = factor × the geometric mean of the tangent's |diagonal| at u_ref. The
+/// term is a numerical damper that ties u to the reference state (in the sliding test the
+/// step's predictor: a backward-Euler inertia-like force), well posed for large enough c where
+/// R(u) = 0 has no nearby solution (a snap-through); the converged u does not satisfy R(u) = 0:
+/// the caller accounts for the force c (u − u_ref). Same convergence test as newton_solve.
+StabilizedResult stabilized_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
+                                  const Vector& u_ref, double factor, const NewtonOptions& options,
+                                  double reference_scale = 0.0);
+
 }  // namespace slipscale::solvers

@@ -3,6 +3,8 @@
 // the 1D picture of a snap-through): from a point left of the fold Newton with line search
 // stalls at the fold, where ‖R‖ has a local minimum; pseudo-transient continuation follows the
 // relaxation u̇ = −R(u) to the one remaining root. Exact answer: the real root of u³ − u = λ.
+// The stabilized solve R(u) + c (u − u_ref) = 0 is the same relaxation in implicit steps: each
+// step solves its equation exactly, and the steps approach the root.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,6 +120,43 @@ TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
   ASSERT_TRUE(r.converged) << r.message;
   u0.update(-1.0, u, 1.0);
   EXPECT_LT(u0.normInf(), 1e-14);
+}
+
+TEST(Stabilized, EachStepSolvesItsEquationAndTheStepsRelaxToTheRoot) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(20, 0, comm));
+  CubicFolds problem(map, 0.5);
+  solvers::LinearSolver linear(klu());
+  solvers::NewtonOptions opt;
+  opt.max_iterations = 50;
+  opt.relative_tolerance = 1e-13;
+  Vector u(map), u_ref(map), R(map), f(map);
+  u.putScalar(-0.6);  // beyond the fold, where Newton alone fails
+  // factor 20: c = 20 · (3·0.36 − 1) = 1.6 > 1 = max(1 − 3u²), every step's equation monotone.
+  double c = 0.0;
+  for (int step = 0; step < 600; ++step) {
+    u_ref.assign(u);
+    const auto r = solvers::stabilized_solve(problem, linear, u, u_ref, 20.0, opt);
+    ASSERT_TRUE(r.newton.converged) << "step " << step << ": " << r.newton.message;
+    if (step == 0) c = r.stiffness;
+    if (step == 0) EXPECT_NEAR(c, 20.0 * (3.0 * 0.36 - 1.0), 1e-12);
+    // R(u) = −c (u − u_ref): the step's own equation holds to round-off.
+    problem.residual(u, R);
+    f.update(r.stiffness, u, -r.stiffness, u_ref, 0.0);
+    R.update(1.0, f, 1.0);
+    EXPECT_LT(R.normInf(), 1e-11) << "step " << step;
+    // Below the root R < 0, so every step moves every unknown up, never past the root: a
+    // monotone relaxation (no overshoot, unlike an undamped Newton step across the fold).
+    auto xs = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+    auto xr = u_ref.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t i = 0; i < xs.extent(0); ++i) {
+      EXPECT_GE(xs(i, 0), xr(i, 0)) << "step " << step;
+      EXPECT_LE(xs(i, 0), root(problem.lam(map->getGlobalElement(i))) + 1e-12) << "step " << step;
+    }
+  }
+  auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < x.extent(0); ++i)
+    EXPECT_NEAR(x(i, 0), root(problem.lam(map->getGlobalElement(i))), 1e-8) << "dof " << i;
 }
 
 }  // namespace
