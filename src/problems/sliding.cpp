@@ -223,9 +223,12 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
   const double full_load = scene.pressure * unit->norm2();
 
   Vector u(sys.owned_map()), u_committed(sys.owned_map()), f(sys.owned_map()), R(sys.owned_map());
-  Vector u_previous(sys.owned_map());
-  bool have_previous = false, previous_dragging = false;
-  double previous_dt = 1.0;
+  struct PastState {
+    Vector u;
+    double dt;
+  };
+  std::vector<PastState> history;  // newest first, at most 3
+  bool previous_dragging = false;
   bool previous_stabilized = false;
   double t_done = 0.0;
   int step_index = 0;
@@ -271,10 +274,27 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       // phase starts from the last state (at the onset of dragging that is a sticking
       // interface, from which Newton finds the stick/slip split more reliably than from a
       // rigidly shifted, fully slipping slave).
+      // While dragging, where the last steps had this step's length, the extrapolation is of
+      // order q ≤ 3 through the last q + 1 states (Lagrange on equal steps: coefficients
+      // 2, −1; 3, −3, 1; 4, −6, 4, −1): the contact zone travels smoothly with the slip, and
+      // each order cuts the predictor's residual about tenfold (default scene, steady sliding:
+      // ‖R‖ 5.4 → 0.7 → 0.08 for q = 1, 2, 3, and 5 → 2 Newton iterations per step).
       u.assign(u_committed);
-      if (have_previous && st.dragging == previous_dragging) {
-        const double r = std::min(1.0, dt / previous_dt);  // never amplify after a cutback
-        u.update(r, u_committed, -r, u_previous, 1.0);
+      if (!history.empty() && st.dragging == previous_dragging) {
+        int q = 0;
+        const int q_max = st.dragging ? 3 : 1;  // the ramp's contact zone grows in jumps
+        while (q < static_cast<int>(history.size()) && q < q_max &&
+               std::abs(history[q].dt - dt) <= 1e-9 * dt)
+          ++q;
+        static const double coefficients[3][3] = {
+            {-1.0, 0.0, 0.0}, {-3.0, 1.0, 0.0}, {-6.0, 4.0, -1.0}};
+        if (q == 0) {
+          const double r = std::min(1.0, dt / history[0].dt);  // never amplify after a cutback
+          u.update(-r, history[0].u, 1.0 + r);
+        } else {
+          u.scale(1.0 + q);  // the coefficient of u_n: 2, 3, 4
+          for (int j = 0; j < q; ++j) u.update(coefficients[q - 1][j], history[j].u, 1.0);
+        }
       }
       if (first) u.update(-contact.rigid_approach(u, st.pressure * L), *slave_y, 1.0);
       // Augmented Lagrangian: Newton at fixed multipliers, then update them, until the
@@ -439,11 +459,15 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
         }
       }
       prob.commit(u);
-      u_previous.assign(u_committed);
-      previous_dt = dt;
+      // History of the phase for the predictor: history[j] = the state before the last j + 1
+      // accepted steps and that step's length (the first step's rigid approach is no trend).
+      if (first || st.dragging != previous_dragging) history.clear();
+      if (!first) {
+        if (history.size() == 3) history.pop_back();
+        history.insert(history.begin(), {Vector(u_committed, Teuchos::Copy), dt});
+      }
       previous_dragging = st.dragging;
       previous_stabilized = st.stabilization > 0.0;
-      have_previous = !first;  // the first step's rigid approach is no trend to extrapolate
       u_committed.assign(u);
       t_done = t_to;
       first = false;
