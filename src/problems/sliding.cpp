@@ -171,6 +171,19 @@ void average(const io::Scene& scene, SlidingResult& r) {
   }
 }
 
+namespace {
+
+/// Lagrange extrapolation on equal steps of order q (1–3): out = (1 + q) newest + Σ_j c_qj
+/// older[j] with c = (−1); (−3, 1); (−6, 4, −1).
+template <class State>
+void extrapolate(int q, const Vector& newest, const State* older, Vector& out) {
+  static const double c[3][3] = {{-1.0, 0.0, 0.0}, {-3.0, 1.0, 0.0}, {-6.0, 4.0, -1.0}};
+  out.update(1.0 + q, newest, 0.0);
+  for (int j = 0; j < q; ++j) out.update(c[q - 1][j], older[j].u, 1.0);
+}
+
+}  // namespace
+
 SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm, std::ostream* log,
                           const std::function<void(const SlidingStep&)>& on_step) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -227,7 +240,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
     Vector u;
     double dt;
   };
-  std::vector<PastState> history;  // newest first, at most 3
+  std::vector<PastState> history;  // newest first, at most 4
   bool previous_dragging = false;
   bool previous_stabilized = false;
   double t_done = 0.0;
@@ -276,24 +289,36 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       // rigidly shifted, fully slipping slave).
       // While dragging, where the last steps had this step's length, the extrapolation is of
       // order q ≤ 3 through the last q + 1 states (Lagrange on equal steps: coefficients
-      // 2, −1; 3, −3, 1; 4, −6, 4, −1): the contact zone travels smoothly with the slip, and
-      // each order cuts the predictor's residual about tenfold (default scene, steady sliding:
-      // ‖R‖ 5.4 → 0.7 → 0.08 for q = 1, 2, 3, and 5 → 2 Newton iterations per step).
+      // 2, −1; 3, −3, 1; 4, −6, 4, −1), q chosen as the order that would have predicted the
+      // last state best: in smooth sliding the contact zone travels with the slip and each
+      // order cuts the predictor's residual about tenfold (default scene, steady sliding:
+      // ‖R‖ 5.4 → 0.7 → 0.08 for q = 1, 2, 3, and 5 → 2 Newton iterations per step), while
+      // after a snap-through (elastic pairs) a high order would extrapolate the jump.
       u.assign(u_committed);
       if (!history.empty() && st.dragging == previous_dragging) {
-        int q = 0;
+        auto equal = [&](int j, double h) { return std::abs(history[j].dt - h) <= 1e-9 * h; };
+        const int n = static_cast<int>(history.size());
+        int q = 0;                              // orders usable for this step
         const int q_max = st.dragging ? 3 : 1;  // the ramp's contact zone grows in jumps
-        while (q < static_cast<int>(history.size()) && q < q_max &&
-               std::abs(history[q].dt - dt) <= 1e-9 * dt)
-          ++q;
-        static const double coefficients[3][3] = {
-            {-1.0, 0.0, 0.0}, {-3.0, 1.0, 0.0}, {-6.0, 4.0, -1.0}};
+        while (q < n && q < q_max && equal(q, dt)) ++q;
         if (q == 0) {
           const double r = std::min(1.0, dt / history[0].dt);  // never amplify after a cutback
           u.update(-r, history[0].u, 1.0 + r);
         } else {
-          u.scale(1.0 + q);  // the coefficient of u_n: 2, 3, 4
-          for (int j = 0; j < q; ++j) u.update(coefficients[q - 1][j], history[j].u, 1.0);
+          // Order test on the last state: predict u_n from history[0..k] (equal steps).
+          int best = 1;
+          double best_error = std::numeric_limits<double>::infinity();
+          Vector trial(u.getMap());
+          for (int k = 1; k <= q && k < n; ++k) {
+            bool ok_steps = true;
+            for (int j = 0; j <= k; ++j) ok_steps = ok_steps && equal(j, history[0].dt);
+            if (!ok_steps) break;
+            extrapolate(k, history[0].u, &history[1], trial);
+            trial.update(-1.0, u_committed, 1.0);
+            const double e = trial.norm2();
+            if (e < best_error) best_error = e, best = k;
+          }
+          extrapolate(best, u_committed, &history[0], u);
         }
       }
       if (first) u.update(-contact.rigid_approach(u, st.pressure * L), *slave_y, 1.0);
@@ -463,7 +488,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       // accepted steps and that step's length (the first step's rigid approach is no trend).
       if (first || st.dragging != previous_dragging) history.clear();
       if (!first) {
-        if (history.size() == 3) history.pop_back();
+        if (history.size() == 4) history.pop_back();
         history.insert(history.begin(), {Vector(u_committed, Teuchos::Copy), dt});
       }
       previous_dragging = st.dragging;

@@ -57,6 +57,29 @@ struct RootGather {
   }
 };
 
+/// The inverse of an earlier matrix through its KLU2 factors, as a Belos preconditioner.
+class FactorsOperator : public Operator {
+ public:
+  FactorsOperator(RCP<Amesos2::Solver<CrsMatrix, MultiVector>> direct, RCP<const Map> map)
+      : direct_(direct), map_(map) {}
+  RCP<const Map> getDomainMap() const override { return map_; }
+  RCP<const Map> getRangeMap() const override { return map_; }
+  void apply(const MultiVector& X, MultiVector& Y, Teuchos::ETransp mode = Teuchos::NO_TRANS,
+             Scalar alpha = 1.0, Scalar beta = 0.0) const override {
+    TEUCHOS_TEST_FOR_EXCEPTION(mode != Teuchos::NO_TRANS, std::logic_error,
+                               "FactorsOperator: only the non-transposed inverse");
+    MultiVector Z(map_, X.getNumVectors());
+    direct_->setX(rcpFromRef(Z));
+    direct_->setB(rcpFromRef(X));
+    direct_->solve();
+    Y.update(alpha, Z, beta);
+  }
+
+ private:
+  RCP<Amesos2::Solver<CrsMatrix, MultiVector>> direct_;
+  RCP<const Map> map_;
+};
+
 }  // namespace
 
 struct LinearSolver::Impl {
@@ -69,11 +92,32 @@ struct LinearSolver::Impl {
   RCP<MultiVector> nullspace, coords;
   int block = 1;
   bool symbolic_done = false;
+  // "reuse factorization" (KLU2, one rank): GMRES preconditioned by the factors of an earlier
+  // matrix, at most `reuse` iterations, before the matrix is factored again.
+  int reuse = 0;
+  bool stale = false;     // the factors are of an earlier matrix
+  bool refactor = false;  // the last lagged solve was slow: factor the next matrix
+  void factor();
 };
+
+void LinearSolver::Impl::factor() {
+  if (!symbolic_done) {
+    direct->symbolicFactorization();
+    symbolic_done = true;
+  }
+  direct->numericFactorization();
+  stale = false;
+  refactor = false;
+}
 
 LinearSolver::LinearSolver(const Teuchos::ParameterList& params) : impl_(new Impl) {
   impl_->params = params;
   impl_->type = impl_->params.get<std::string>("type", "KLU2");
+  impl_->reuse = impl_->params.get<int>("reuse factorization", 0);
+  if (impl_->reuse < 0)
+    throw std::invalid_argument(
+        "LinearSolver: key 'reuse factorization' = " + std::to_string(impl_->reuse) +
+        "; allowed: 0 (factor every matrix) or a positive iteration limit");
   if (impl_->type != "KLU2" && impl_->type != "Belos")
     throw std::invalid_argument("LinearSolver: key 'type' = '" + impl_->type +
                                 "'; allowed: KLU2, Belos");
@@ -110,14 +154,13 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
       if (s.direct.is_null() || s.A.get() != A.get()) {
         s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
         s.symbolic_done = false;
+        s.factor();
+      } else if (s.reuse > 0 && s.gather == nullptr && !s.refactor) {
+        s.stale = true;  // the same matrix object with new values: factored only if needed
       } else {
         s.direct->setA(M, Amesos2::SYMBFACT);
+        s.factor();
       }
-      if (!s.symbolic_done) {
-        s.direct->symbolicFactorization();
-        s.symbolic_done = true;
-      }
-      s.direct->numericFactorization();
     }
     s.A = A;
     return;
@@ -152,7 +195,35 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
                              "LinearSolver::solve: set_matrix was not called");
   RCP<MultiVector> X = rcpFromRef(static_cast<MultiVector&>(x));
   RCP<const MultiVector> B = rcpFromRef(static_cast<const MultiVector&>(b));
-  if (s.type == "KLU2" && s.gather == nullptr) {
+  bool lagged = false;  // solved by GMRES on lagged factors
+  if (s.type == "KLU2" && s.gather == nullptr && s.stale) {
+    // GMRES on the current matrix, right-preconditioned by the factors of an earlier one; if it
+    // does not reach 1e-12 within `reuse` iterations the matrix is factored and solved directly.
+    Teuchos::ParameterList bp;
+    bp.set("Convergence Tolerance", 1e-12);
+    bp.set("Maximum Iterations", s.reuse);
+    bp.set("Num Blocks", s.reuse);
+    Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
+    auto solver = factory.create("GMRES", rcpFromRef(bp));
+    RCP<Operator> Aop = s.A;
+    auto problem = rcp(new Belos::LinearProblem<Scalar, MultiVector, Operator>(Aop, X, B));
+    problem->setRightPrec(rcp(new FactorsOperator(s.direct, s.A->getRowMap())));
+    problem->setProblem();
+    solver->setProblem(problem);
+    lagged = solver->solve() == Belos::Converged;
+    res.iterations = solver->getNumIters();
+    res.converged = lagged;
+    if (!lagged) {
+      s.direct->setA(s.A, Amesos2::SYMBFACT);
+      s.factor();
+      x.putScalar(0.0);
+    } else if (2 * res.iterations > s.reuse) {
+      s.refactor = true;  // the factors have aged: the next matrix is factored
+    }
+  }
+  if (lagged) {
+    // solved above
+  } else if (s.type == "KLU2" && s.gather == nullptr) {
     s.direct->setX(X);
     s.direct->setB(B);
     s.direct->solve();

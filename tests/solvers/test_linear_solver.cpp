@@ -1,4 +1,6 @@
-// LinearSolver on a matrix with a known solution: 1D Dirichlet Laplacian, x = ones.
+// LinearSolver on a matrix with a known solution: 1D Dirichlet Laplacian, x = ones; KLU2 with
+// reused factors: after the values change, GMRES on the old factors reaches the new solution,
+// and a matrix too far from the factored one is factored again.
 #include <gtest/gtest.h>
 
 #include "solvers/linear_solver.hpp"
@@ -48,6 +50,58 @@ TEST(LinearSolver, KLU2SolvesLaplacian) {
 }
 TEST(LinearSolver, BelosMueLuSolvesLaplacian) {
   check("Belos");
+}
+
+// Scale the matrix values in place (the same matrix object, new values, as Newton's tangent).
+void scale_values(CrsMatrix& A, double diagonal, double off) {
+  A.resumeFill();
+  for (size_t l = 0; l < A.getNodeNumRows(); ++l) {
+    const GO g = A.getRowMap()->getGlobalElement(l);
+    CrsMatrix::nonconst_global_inds_host_view_type cols("c", A.getNumEntriesInGlobalRow(g));
+    CrsMatrix::nonconst_values_host_view_type vals("v", A.getNumEntriesInGlobalRow(g));
+    size_t n = 0;
+    A.getGlobalRowCopy(g, cols, vals, n);
+    for (size_t k = 0; k < n; ++k) vals(k) = cols(k) == g ? diagonal : off;
+    A.replaceGlobalValues(g, n, vals.data(), cols.data());
+  }
+  A.fillComplete();
+}
+
+TEST(LinearSolver, KLU2ReusedFactorsSolveAChangedMatrix) {
+  auto comm = Tpetra::getDefaultComm();
+  if (comm->getSize() > 1) GTEST_SKIP() << "reuse is a one-rank option";
+  auto map = Teuchos::rcp(new Map(400, 0, comm));
+  auto A = laplacian(map);
+  Teuchos::ParameterList p;
+  p.set("type", "KLU2");
+  p.set("reuse factorization", 20);
+  solvers::LinearSolver ls(p);
+  ls.set_matrix(A);  // factored
+  Vector ones(map), b(map), x(map);
+  ones.putScalar(1.0);
+  // A slightly changed matrix (diagonal 2 → 2.05): a few GMRES iterations on the old factors.
+  scale_values(*A, 2.05, -1.0);
+  ls.set_matrix(A);
+  A->apply(ones, b);
+  auto r = ls.solve(b, x);
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_LE(r.iterations, 20);
+  EXPECT_LT(r.relative_residual, 1e-11);
+  x.update(-1.0, ones, 1.0);
+  EXPECT_LT(x.normInf(), 1e-8);
+  // A very different matrix (a scaled and sign-changed stencil): GMRES fails within the limit,
+  // the matrix is factored and solved directly.
+  scale_values(*A, 10.0, 1.0);
+  ls.set_matrix(A);
+  A->apply(ones, b);
+  x.putScalar(0.0);
+  r = ls.solve(b, x);
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(r.iterations, 20);  // GMRES used its limit, then the direct solve
+  EXPECT_LT(r.relative_residual, 1e-12);
+  x.update(-1.0, ones, 1.0);
+  EXPECT_LT(x.normInf(), 1e-10);
 }
 
 TEST(LinearSolver, UnknownTypeIsRejected) {
