@@ -63,8 +63,30 @@ bool MechanicsProblem::extra(const Vector& u, Vector& R, bool with_matrix) {
   return true;
 }
 
+void MechanicsProblem::remember_bulk(const Vector& u, const Vector& R) {
+  if (last_u_.is_null()) {
+    last_u_ = rcp(new Vector(u.getMap()));
+    last_bulk_ = rcp(new Vector(R.getMap()));
+  }
+  last_u_->assign(u);
+  last_bulk_->update(1.0, R, -1.0, *f_ext_, 0.0);
+}
+
+bool MechanicsProblem::bulk_residual(const Vector& u, Vector& R) {
+  if (!last_u_.is_null()) {
+    Vector d(u, Teuchos::Copy);
+    d.update(-1.0, *last_u_, 1.0);
+    if (d.normInf() == 0.0) {
+      R.assign(*last_bulk_);
+      return true;
+    }
+  }
+  return unreduced_residual(u, R, false);
+}
+
 bool MechanicsProblem::residual(const Vector& u, Vector& R) {
   sys_.assemble_mechanics(materials_, dt_, u, R, false);
+  remember_bulk(u, R);
   if (!extra(u, R, false)) return false;
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);
@@ -106,6 +128,7 @@ void MechanicsProblem::eliminate_in_matrix() {
 
 bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<CrsMatrix>& K) {
   sys_.assemble_mechanics(materials_, dt_, u, R, true);
+  remember_bulk(u, R);
   if (!extra(u, R, true)) return false;
   R.update(-1.0, *f_ext_, 1.0);
   eliminate_rows(R);

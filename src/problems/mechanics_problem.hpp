@@ -64,12 +64,18 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   /// extra terms (e.g. to leave a contact's state as the converged solve left it: its forces act
   /// on face dofs only, so the reactions of a face away from the contact are the same).
   bool unreduced_residual(const Vector& u, Vector& R, bool with_extra_terms = true);
+  /// \brief The same without the extra terms, taken from the last evaluation when it was at
+  /// exactly this u (Newton's converged iterate: no second assembly; the material trial states
+  /// and integrals are then already those of u), else assembled.
+  bool bulk_residual(const Vector& u, Vector& R);
   /// \brief Sum of the reaction forces (unreduced residual R) over component comp of body b's
   /// face, all ranks.
   double face_sum(const Vector& R, int b, Face face, int comp) const;
 
  private:
   bool extra(const Vector& u, Vector& R, bool with_matrix);
+  void remember_bulk(const Vector& u, const Vector& R);
+  Teuchos::RCP<Vector> last_u_, last_bulk_;  // the last evaluation's u and R_bulk − f_ext
   void eliminate_rows(Vector& R) const;
   void eliminate_in_matrix();
   assembly::FESystem& sys_;

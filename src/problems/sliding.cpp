@@ -428,7 +428,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       // those of the converged solve, in equilibrium with the load (re-evaluating after the
       // multiplier update would give p + (p − λₙ), off by up to ε_N × tolerance), and they are
       // what the frictional power, the traction history and the thermal phase use.
-      prob.unreduced_residual(u, R, false);
+      prob.bulk_residual(u, R);
       st.t_T = prob.face_sum(R, 0, Face::top, 0) / L;
       st.k_m = st.pressure > 0 ? st.t_T / st.pressure : 0.0;
       if (st.stabilization > 0.0) {
