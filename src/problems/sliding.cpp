@@ -382,6 +382,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
           if (!prob.last_failure().empty()) failure += " (" + prob.last_failure() + ")";
           break;
         }
+        failure.clear();  // a fallback succeeded
         ++st.augmentations;
         st.violation = contact.augment();
         if (st.violation <= scene.contact.tolerance) {
