@@ -718,12 +718,14 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
     // factorization (0: factor every tangent). Default 20.
     const char* key = "reuse factorization";
     if (!s.linear_solver.isParameter(key)) s.linear_solver.set(key, 20);
-    if (!s.linear_solver.isType<int>(key) || s.linear_solver.get<int>(key) < 0)
-      throw SceneError("scene '" + s.name + "': key 'solver.linear.reuse factorization' = " +
-                       s.linear_solver.getEntry(key).getAny().typeName() + " value " +
-                       Teuchos::toString(s.linear_solver.getEntry(key)) +
+    if (!s.linear_solver.isType<int>(key) || s.linear_solver.get<int>(key) < 0) {
+      std::ostringstream value;
+      value << s.linear_solver.getEntry(key).getAny();
+      throw SceneError("scene '" + s.name +
+                       "': key 'solver.linear.reuse factorization' = " + value.str() +
                        ": not allowed; allowed: an integer >= 0 (GMRES iterations on earlier "
                        "factors before refactoring; 0 = factor every matrix)");
+    }
   }
   if (s.problem == "sliding" && lt == "Belos" && p.sublist("contact").get<double>("friction") > 0) {
     const auto& bl = s.linear_solver.sublist("Belos");

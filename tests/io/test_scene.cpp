@@ -83,6 +83,15 @@ TEST(Scene, WrongTypes) {
                   "key 'solver.linear.type' = MUMPS: not allowed; allowed: KLU2, Belos");
   expect_contains(message_of("solver: {newton: {line_search: maybe}}"),
                   "key 'solver.newton.line_search' = maybe: not true or false");
+  expect_contains(message_of("solver: {linear: {type: KLU2, reuse factorization: -3}}"),
+                  "key 'solver.linear.reuse factorization' = -3: not allowed; "
+                  "allowed: an integer >= 0");
+  expect_contains(message_of("solver: {linear: {type: KLU2, reuse factorization: often}}"),
+                  "key 'solver.linear.reuse factorization' = often: not allowed");
+  expect_contains(message_of("contact: {penalty_growth: 0.5}"),
+                  "key 'contact.penalty_growth' = 0.5");
+  expect_contains(message_of("solver: {newton: {stabilization: -1}}"),
+                  "key 'solver.newton.stabilization' = -1");
 }
 
 TEST(Scene, MaterialKeys) {
