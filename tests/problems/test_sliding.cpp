@@ -63,17 +63,23 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
 }
 
 // A coarse version of the default sample (viscoelastic bodies, unilateral roughness): the
-// macroscopic identities of DESIGN.md §1.8 over a steady sliding window.
-std::string coarse_default(double k0) {
+// macroscopic identities of DESIGN.md §1.8 over a steady sliding window. `drag` gives the
+// dragging time, averaging start and duration (T₀); `contact` more contact keys.
+struct Drag {
+  double time = 3.0, start = 1.5, duration = 1.5;
+};
+std::string coarse_default(double k0, Drag drag = {}, const std::string& contact = "") {
   return R"(
 roughness: {type: unilateral}
 sample:
   slave:  {degree: 3, elements: [8, 5]}
   master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: 3.0, time_step: 0.02}
-averaging: {start: 1.5, duration: 1.5}
+loading: {ramp_steps: 10, drag_time: )" +
+         std::to_string(drag.time) + R"(, time_step: 0.02}
+averaging: {start: )" +
+         std::to_string(drag.start) + ", duration: " + std::to_string(drag.duration) + R"(}
 contact: {friction: )" +
-         std::to_string(k0) + R"(}
+         std::to_string(k0) + (contact.empty() ? "" : ", " + contact) + R"(}
 solver: {newton: {relative_tolerance: 1.0e-8}}
 )";
 }
@@ -111,17 +117,9 @@ TEST(Sliding, WithoutMicroscopicFrictionTheSofterMasterTakesTheHeat) {
 // tolerance, and the result is the constrained solution a stiff penalty (1000 MPa/µm) reaches.
 TEST(Sliding, PenaltyGrowthLetsASoftAugmentedLagrangianReachTheConstrainedSolution) {
   auto yaml = [](double eps, double growth) {
-    return R"(
-roughness: {type: unilateral}
-sample:
-  slave:  {degree: 3, elements: [8, 5]}
-  master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: 0.4, time_step: 0.02}
-averaging: {start: 0.0, duration: 0.4}
-contact: {friction: 0.2, penalty: )" +
-           std::to_string(eps) + ", penalty_growth: " + std::to_string(growth) + R"(}
-solver: {newton: {relative_tolerance: 1.0e-8}}
-)";
+    return coarse_default(
+        0.2, {0.4, 0.0, 0.4},
+        "penalty: " + std::to_string(eps) + ", penalty_growth: " + std::to_string(growth));
   };
   {
     const auto scene = io::parse_scene(yaml(2.0, 1.0), "test.yaml");
