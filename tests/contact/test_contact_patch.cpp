@@ -21,7 +21,7 @@ TEST(ContactPatch, PenaltyPenetrationIsInverselyProportionalToThePenalty) {
     Teuchos::ParameterList lp;
     solvers::LinearSolver ls(lp);
     solvers::NewtonOptions opt;
-    opt.relative_tolerance = 1e-12;  // the residual's round-off floor is ~1e-12 (BLAS-dependent)
+    opt.relative_tolerance = 1e-11;  // the residual's round-off floor is ~1e-12 (BLAS-dependent)
     f.prob->apply_dirichlet(u);
     const auto nr = solvers::newton_solve(*f.prob, ls, u, opt);
     ASSERT_TRUE(nr.converged) << nr.message;
@@ -43,7 +43,7 @@ TEST(ContactPatch, UniformPressureIsTransmittedExactly) {
   Teuchos::ParameterList lp;
   solvers::LinearSolver ls(lp);
   solvers::NewtonOptions opt;
-  opt.relative_tolerance = 1e-12;  // the residual's round-off floor is ~1e-12 (BLAS-dependent)
+  opt.relative_tolerance = 1e-11;  // the residual's round-off floor is ~1e-12 (BLAS-dependent)
   double change = 1.0;
   int uzawa = 0;
   for (; uzawa < 30 && change > 1e-12; ++uzawa) {

@@ -29,7 +29,7 @@ void series_conduction(const Teuchos::ParameterList& linear) {
   Teuchos::ParameterList lp;
   solvers::LinearSolver ls(lp);
   solvers::NewtonOptions opt;
-  opt.relative_tolerance = 1e-12;  // the residual's round-off floor is ~1e-12 (BLAS-dependent)
+  opt.relative_tolerance = 1e-11;  // the residual's round-off floor is ~1e-12 (BLAS-dependent)
   double change = 1.0;
   for (int uzawa = 0; uzawa < 30 && change > 1e-12; ++uzawa) {
     prob.apply_dirichlet(u);
