@@ -96,6 +96,49 @@ KOKKOS_INLINE_FUNCTION void bspline_second_derivatives(const double* knots, cons
   }
 }
 
+/// \brief Every derivative of the P+1 functions of a span at x: ders[k][r] = d^k N_r/dx^k,
+/// k = 0..P (Piegl & Tiller A2.3 with n = P; higher ones vanish on a span). In double: the
+/// Taylor coefficients of the span's polynomials about x.
+template <int P>
+KOKKOS_INLINE_FUNCTION void bspline_all_derivatives(const double* knots, double x,
+                                                    double (*ders)[P + 1]) {
+  double ndu[P + 1][P + 1];
+  bspline_table<P, double>(knots, x, ndu);
+  for (int r = 0; r <= P; ++r) {
+    ders[0][r] = ndu[r][P];
+    double a[2][P + 1] = {};
+    int s1 = 0, s2 = 1;
+    a[0][0] = 1.0;
+    for (int k = 1; k <= P; ++k) {
+      double d = 0.0;
+      const int rk = r - k, pk = P - k;
+      if (r >= k) {
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        d = a[s2][0] * ndu[rk][pk];
+      }
+      const int j1 = rk >= -1 ? 1 : -rk;
+      const int j2 = (r - 1 <= pk) ? k - 1 : P - r;
+      for (int j = j1; j <= j2; ++j) {
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        d += a[s2][j] * ndu[rk + j][pk];
+      }
+      if (r <= pk) {
+        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+        d += a[s2][k] * ndu[r][pk];
+      }
+      ders[k][r] = d;
+      const int t = s1;
+      s1 = s2;
+      s2 = t;
+    }
+  }
+  double factor = P;  // P!/(P − k)!
+  for (int k = 1; k <= P; ++k) {
+    for (int r = 0; r <= P; ++r) ders[k][r] *= factor;
+    factor *= P - k;
+  }
+}
+
 /// \brief Tensor-product basis on one element: N_A(ξ,η) = N_a(ξ) M_b(η), A = a + (P+1) b.
 template <int P>
 struct TensorBasis {

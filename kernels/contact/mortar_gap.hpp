@@ -123,13 +123,49 @@ KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap
   if (!ok) xi = in.xi_start;
   if (!ok && !(in.xi_start == in.xi_start)) return false;
   const int steps = !regular ? 0 : (in.with_slip ? 2 : 1);
+  // In T the master curve is evaluated by its Taylor polynomial about the double ξ (exact: the
+  // span's curve is a polynomial of degree PM), c⁽ᵏ⁾(ξ + δ) = Σⱼ c⁽ᵏ⁺ʲ⁾(ξ) δʲ/j! by Horner, with
+  // the coefficients c⁽ʲ⁾(ξ) = Σ_b N_b⁽ʲ⁾(ξ) x_b: a few products in T instead of the Cox–de Boor
+  // recursion on a T argument (the costliest part of the Hessian pass).
+  T ck[PM + 1][2];
+  if constexpr (!std::is_same_v<T, double>) {
+    double D[PM + 1][PM + 1];
+    basis::bspline_all_derivatives<PM>(in.knots_m, xi, D);
+    for (int k = 0; k <= PM; ++k)
+      for (int i = 0; i < 2; ++i) {
+        ck[k][i] = 0.0;
+        for (int b = 0; b <= PM; ++b) ck[k][i] += D[k][b] * in.xm[b][i];
+      }
+  }
+  auto master_t = [&](const T& x, T* c, T* dc, T& f, T& df) {
+    if constexpr (std::is_same_v<T, double>) {
+      master(x, in.xm, p, c, dc, f, df);
+    } else {
+      const T dl = x - xi;
+      T dlj[PM + 1], d2c[2];  // δ/j
+      for (int j = 1; j <= PM; ++j) dlj[j] = dl / double(j);
+      // The k-th derivative's polynomial: Σⱼ ck[k + j] dlʲ/j!, j = 0..PM − k, by Horner.
+      auto derivative = [&](int k, int i) {
+        T r = ck[PM][i];
+        for (int j = PM - k; j >= 1; --j) r = ck[k + j - 1][i] + r * dlj[j];
+        return r;
+      };
+      for (int i = 0; i < 2; ++i) {
+        c[i] = derivative(0, i);
+        dc[i] = derivative(1, i);
+        d2c[i] = PM >= 2 ? derivative(2, i) : T(0.0);
+      }
+      f = (c[0] - p[0]) * dc[0] + (c[1] - p[1]) * dc[1];
+      df = dc[0] * dc[0] + dc[1] * dc[1] + (c[0] - p[0]) * d2c[0] + (c[1] - p[1]) * d2c[1];
+    }
+  };
   T c[2], dc[2], f, df;
   T xit = xi;
   for (int s = 0; s < steps; ++s) {
-    master(xit, in.xm, p, c, dc, f, df);
+    master_t(xit, c, dc, f, df);
     xit = xit - f / df;
   }
-  master(xit, in.xm, p, c, dc, f, df);
+  master_t(xit, c, dc, f, df);
   const T tn = sqrt(dc[0] * dc[0] + dc[1] * dc[1]);
   const T g = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / tn;
   for (int a = 0; a <= PS; ++a) {
