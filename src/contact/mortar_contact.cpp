@@ -33,6 +33,13 @@ struct MortarPoint {
 
 using PointData = detail::MortarPoint;
 
+struct MortarContact::PointCache {
+  bool valid = false, slip = false;
+  std::vector<double> fu;
+  std::vector<PointData> points;
+  int num_segments = 0;
+};
+
 namespace {
 
 template <int PS, int PM, int Order>
@@ -81,6 +88,7 @@ void MortarContact::begin_step(const Vector& u_old) {
 
 void MortarContact::begin_step(const std::vector<double>& fu_old) {
   fu_old_ = fu_old;
+  if (cache_) cache_->valid = false;  // the slip's closest points at the step start changed
   lambda_t_ = traction_old_;
 }
 
@@ -179,12 +187,27 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
   return data;
 }
 
+const std::vector<PointData>& MortarContact::points(const std::vector<double>& fu, bool slip,
+                                                    int& num_segments) const {
+  auto& c = const_cast<MortarContact*>(this)->cache_;
+  if (!c) c = std::make_shared<PointCache>();
+  if (!c->valid || c->slip != slip || c->fu != fu) {
+    c->valid = false;
+    c->points = prepare_points(fu, slip, c->num_segments);
+    c->fu = fu;
+    c->slip = slip;
+    c->valid = true;
+  }
+  num_segments = c->num_segments;
+  return c->points;
+}
+
 void MortarContact::evaluate(const std::vector<double>& fu, int order, Evaluation& ev) const {
   const auto& sp = disc_.body(0);
   const int nsx = sp.num_cp_x(), PS = sp.degree(), PM = disc_.body(1).degree();
   const bool slip = ev.slip;
   int num_segments = 0;
-  std::vector<PointData> data = prepare_points(fu, slip, num_segments);
+  std::vector<PointData> data = points(fu, slip, num_segments);
   ev.n = static_cast<int>(dofs_.size());
   ev.g.assign(nsx, 0.0);
   ev.s.assign(nsx, 0.0);

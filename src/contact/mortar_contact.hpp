@@ -6,6 +6,7 @@
 /// control point, enforced by the augmented Lagrangian method (Uzawa) or pure penalty, Coulomb
 /// friction by a return map, consistent tangent from nested Sacado AD of the segment integrand.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ class MortarContact {
  public:
   MortarContact(const assembly::Discretization& d, Teuchos::RCP<const Map> owned_map,
                 const ContactOptions& options);
+  MortarContact(const MortarContact&) = delete;  // holds a cache of its own evaluations
+  MortarContact& operator=(const MortarContact&) = delete;
 
   /// \brief The face dofs (slave bottom row, master top row): the all-to-all graph block.
   static std::vector<GO> face_dofs(const assembly::Discretization& d);
@@ -127,6 +130,12 @@ class MortarContact {
   double penalty_factor_ = 1.0;
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;
+  /// prepare_points, reusing the last result for the same face displacements (the two passes of
+  /// one evaluation see the same segments and closest points).
+  const std::vector<detail::MortarPoint>& points(const std::vector<double>& fu, bool slip,
+                                                 int& num_segments) const;
+  struct PointCache;
+  std::shared_ptr<PointCache> cache_;
 
   const assembly::Discretization& disc_;
   ContactOptions opt_;
