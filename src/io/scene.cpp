@@ -324,6 +324,15 @@ std::vector<Key> base_schema() {
       {"solver.newton.relative_tolerance", Type::real, "1e-10", 0, 1, true, {}, ""},
       {"solver.newton.absolute_tolerance", Type::real, "1e-12", 0, inf, false, {}, ""},
       {"solver.newton.line_search", Type::boolean, "true", -inf, inf, false, {}, ""},
+      {"solver.newton.forcing",
+       Type::real,
+       "0.1",
+       0,
+       1e3,
+       false,
+       {},
+       "inexact Newton: an iterative linear solve (reuse factorization) stops at the relative "
+       "residual min(1e-6, forcing |R|/scale); 0 = every solve to 1e-12"},
       {"solver.newton.max_cutbacks",
        Type::integer,
        "4",
@@ -715,9 +724,10 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
                      ": not allowed; allowed: KLU2, Belos");
   if (lt == "KLU2") {
     // GMRES on the factors of an earlier tangent, at most this many iterations, before a new
-    // factorization (0: factor every tangent). Default 20.
+    // factorization (0: factor every tangent). Default 40 (one KLU2 factorization of the default
+    // sample costs ~70 iterations).
     const char* key = "reuse factorization";
-    if (!s.linear_solver.isParameter(key)) s.linear_solver.set(key, 20);
+    if (!s.linear_solver.isParameter(key)) s.linear_solver.set(key, 40);
     if (!s.linear_solver.isType<int>(key) || s.linear_solver.get<int>(key) < 0) {
       std::ostringstream value;
       value << s.linear_solver.getEntry(key).getAny();
@@ -740,6 +750,7 @@ Scene to_scene(const Teuchos::ParameterList& p0) {
   s.newton_relative_tolerance = np.get<double>("relative_tolerance");
   s.newton_absolute_tolerance = np.get<double>("absolute_tolerance");
   s.newton_line_search = np.get<bool>("line_search");
+  s.newton_forcing = np.get<double>("forcing");
   s.newton_max_cutbacks = np.get<int>("max_cutbacks");
   s.newton_continuation_iterations = np.get<int>("continuation_iterations");
   s.newton_stabilization = np.get<double>("stabilization");

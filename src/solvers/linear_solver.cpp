@@ -6,6 +6,7 @@
 #include <BelosTpetraAdapter.hpp>
 #include <MueLu_CreateTpetraPreconditioner.hpp>
 #include <Teuchos_TimeMonitor.hpp>
+#include <algorithm>
 
 #include "util/profiling_region.hpp"
 
@@ -186,7 +187,7 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   s.prec = MueLu::CreateTpetraPreconditioner(op, mp);
 }
 
-LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
+LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double tolerance) {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: linear solve"));
   util::ProfilingRegion region("slipscale::solvers::linear_solve");
   Impl& s = *impl_;
@@ -198,9 +199,11 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
   bool lagged = false;  // solved by GMRES on lagged factors
   if (s.type == "KLU2" && s.gather == nullptr && s.stale) {
     // GMRES on the current matrix, right-preconditioned by the factors of an earlier one; if it
-    // does not reach 1e-12 within `reuse` iterations the matrix is factored and solved directly.
+    // does not reach the tolerance (1e-12 or the caller's) within `reuse` iterations, or its true
+    // residual exceeds ten times that, the matrix is factored and solved directly.
+    const double tol = std::max(1e-12, tolerance);
     Teuchos::ParameterList bp;
-    bp.set("Convergence Tolerance", 1e-12);
+    bp.set("Convergence Tolerance", tol);
     bp.set("Maximum Iterations", s.reuse);
     bp.set("Num Blocks", s.reuse);
     Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
@@ -211,6 +214,12 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
     problem->setProblem();
     solver->setProblem(problem);
     lagged = solver->solve() == Belos::Converged;
+    if (lagged) {
+      Vector r(b, Teuchos::Copy);
+      s.A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
+      const double nb = b.norm2();
+      lagged = r.norm2() <= 10.0 * tol * (nb > 0 ? nb : 1.0);
+    }
     res.iterations = solver->getNumIters();
     res.converged = lagged;
     if (!lagged) {
@@ -275,7 +284,7 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x) {
   s.A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
   const double nb = b.norm2();
   res.relative_residual = nb > 0 ? r.norm2() / nb : r.norm2();
-  if (s.type == "KLU2" && !(res.relative_residual < 1e-6)) {
+  if (s.type == "KLU2" && !lagged && !(res.relative_residual < 1e-6)) {
     res.converged = false;
     res.message = "KLU2 residual " + std::to_string(res.relative_residual) +
                   " (singular or ill-conditioned matrix)";

@@ -37,8 +37,12 @@ class LinearSolver {
                           int block);
   /// \brief Factor or build the preconditioner for A (same pattern every call).
   void set_matrix(Teuchos::RCP<CrsMatrix> A);
-  /// \brief Solve A x = b; x is the initial guess on entry (Belos).
-  LinearSolveResult solve(const Vector& b, Vector& x);
+  /// \brief Solve A x = b; x is the initial guess on entry (Belos). `tolerance` > 0: the
+  /// relative residual ‖b − A x‖/‖b‖ that suffices for this solve (an inexact Newton step); it
+  /// applies where the solve is iterative on the factors of an earlier matrix ("reuse
+  /// factorization"), which otherwise iterates to 1e-12 (a direct solve is exact anyway; Belos
+  /// keeps its own "Convergence Tolerance").
+  LinearSolveResult solve(const Vector& b, Vector& x, double tolerance = 0.0);
   const std::string& type() const;
 
  private:

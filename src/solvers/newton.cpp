@@ -223,7 +223,8 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     }
     linear.set_matrix(K);
     du.putScalar(0.0);
-    const LinearSolveResult ls = linear.solve(R, du);
+    const double eta = opt.forcing > 0.0 ? std::min(1e-6, opt.forcing * norm / scale) : 0.0;
+    const LinearSolveResult ls = linear.solve(R, du, eta);
     res.linear_iterations += ls.iterations;
     if (!ls.converged) {
       res.message = "linear solve failed: " + ls.message;

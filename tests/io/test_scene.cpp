@@ -92,6 +92,8 @@ TEST(Scene, WrongTypes) {
                   "key 'contact.penalty_growth' = 0.5");
   expect_contains(message_of("solver: {newton: {stabilization: -1}}"),
                   "key 'solver.newton.stabilization' = -1");
+  expect_contains(message_of("solver: {newton: {forcing: -0.1}}"),
+                  "key 'solver.newton.forcing' = -0.1");
 }
 
 TEST(Scene, MaterialKeys) {

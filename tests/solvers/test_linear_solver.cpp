@@ -3,6 +3,9 @@
 // and a matrix too far from the factored one is factored again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "solvers/linear_solver.hpp"
 
 namespace {
@@ -102,6 +105,42 @@ TEST(LinearSolver, KLU2ReusedFactorsSolveAChangedMatrix) {
   EXPECT_LT(r.relative_residual, 1e-12);
   x.update(-1.0, ones, 1.0);
   EXPECT_LT(x.normInf(), 1e-10);
+}
+
+TEST(LinearSolver, KLU2ReusedFactorsStopAtTheRequestedTolerance) {
+  auto comm = Tpetra::getDefaultComm();
+  if (comm->getSize() > 1) GTEST_SKIP() << "reuse is a one-rank option";
+  auto map = Teuchos::rcp(new Map(400, 0, comm));
+  Vector ones(map), b(map), x(map), r(map);
+  ones.putScalar(1.0);
+  int its[2];
+  const double tol[2] = {0.0, 1e-6};  // 0: the default 1e-12
+  for (int k = 0; k < 2; ++k) {
+    auto A = laplacian(map);
+    Teuchos::ParameterList p;
+    p.set("type", "KLU2");
+    p.set("reuse factorization", 40);
+    solvers::LinearSolver ls(p);
+    ls.set_matrix(A);  // factored
+    scale_values(*A, 2.05, -1.0);
+    ls.set_matrix(A);  // GMRES on the old factors
+    A->apply(ones, b);
+    x.putScalar(0.0);
+    const auto res = ls.solve(b, x, tol[k]);
+    ASSERT_TRUE(res.converged) << res.message;
+    its[k] = res.iterations;
+    // The true residual, computed here: within the request, and not far below it either (the
+    // looser request must have stopped early).
+    r.assign(b);
+    A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
+    const double rel = r.norm2() / b.norm2();
+    EXPECT_LE(rel, 10.0 * std::max(1e-12, tol[k]));
+    if (k == 1) EXPECT_GT(rel, 1e-12);
+  }
+  std::printf("GMRES on reused factors: %d iterations to 1e-12, %d to 1e-6\n", its[0], its[1]);
+  EXPECT_GT(its[1], 0);
+  EXPECT_LT(its[0], 40);  // converged on the old factors, no refactorization
+  EXPECT_LT(its[1], its[0]);
 }
 
 TEST(LinearSolver, UnknownTypeIsRejected) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "solvers/newton.hpp"
 
@@ -101,6 +102,42 @@ TEST(PseudoTransient, NewtonStallsAtTheFoldContinuationFindsTheRemainingRoot) {
   ASSERT_GE(n.size(), 4u);
   const double e2 = n[n.size() - 2], e3 = n[n.size() - 3];
   if (e3 < 1e-2 && e2 > 1e-13) EXPECT_LT(e2, 10.0 * e3 * e3);
+}
+
+// Inexact Newton: with the linear solves on reused factors stopping at η_k = min(1e-6,
+// forcing ‖R_k‖/scale), Newton reaches the same root to the same tolerance with the quadratic
+// rate, and the linear solver works less than when every solve goes to 1e-12.
+TEST(InexactNewton, ForcingKeepsTheRootAndTheRateAndSavesLinearIterations) {
+  auto comm = Tpetra::getDefaultComm();
+  if (comm->getSize() > 1) GTEST_SKIP() << "reuse factorization is a one-rank option";
+  auto map = Teuchos::rcp(new Map(40, 0, comm));
+  CubicFolds problem(map, 0.5);
+  int linear_its[2], newton_its[2];
+  for (int k = 0; k < 2; ++k) {
+    Teuchos::ParameterList p = klu();
+    p.set("reuse factorization", 40);
+    solvers::LinearSolver linear(p);
+    solvers::NewtonOptions opt;
+    opt.relative_tolerance = 1e-12;
+    opt.forcing = k == 0 ? 0.0 : 0.1;
+    Vector u(map);
+    u.putScalar(2.0);  // upper branch: Newton converges from here
+    const auto r = solvers::newton_solve(problem, linear, u, opt);
+    ASSERT_TRUE(r.converged) << r.message;
+    linear_its[k] = r.linear_iterations;
+    newton_its[k] = r.iterations;
+    auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t i = 0; i < x.extent(0); ++i)
+      EXPECT_NEAR(x(i, 0), root(problem.lam(map->getGlobalElement(i))), 1e-12) << "dof " << i;
+    // Quadratic at the end: ‖R_{k+1}‖ ≤ 10 ‖R_k‖² once ‖R‖ < 1e-2.
+    const auto& n = r.residual_norms;
+    for (size_t j = 1; j + 1 < n.size(); ++j)
+      if (n[j] < 1e-2 && n[j + 1] > 1e-13) EXPECT_LT(n[j + 1], 10.0 * n[j] * n[j]) << "k " << k;
+  }
+  std::printf("Newton iterations %d / %d, linear iterations %d (1e-12) / %d (forcing 0.1)\n",
+              newton_its[0], newton_its[1], linear_its[0], linear_its[1]);
+  EXPECT_EQ(newton_its[1], newton_its[0]);
+  EXPECT_LT(linear_its[1], linear_its[0]);
 }
 
 TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
