@@ -102,6 +102,8 @@ struct LinearSolver::Impl {
 };
 
 void LinearSolver::Impl::factor() {
+  Teuchos::TimeMonitor timer(
+      *Teuchos::TimeMonitor::getNewCounter("slipscale: KLU2 numeric factorization"));
   if (!symbolic_done) {
     direct->symbolicFactorization();
     symbolic_done = true;
