@@ -54,54 +54,13 @@ struct BSpline {
   }
 };
 
-/// \brief Values, first and second derivatives of the P+1 functions of a span (Piegl & Tiller
-/// A2.3 with two derivatives); d2N is zero for P = 1. Only +, −, ×, ÷ on x: any scalar type
-/// (e.g. Sacado) gets exact derivatives with respect to x.
-template <int P, class T = double>
-KOKKOS_INLINE_FUNCTION void bspline_second_derivatives(const double* knots, const T& x, T* N, T* dN,
-                                                       T* d2N) {
-  T ndu[P + 1][P + 1];
-  bspline_table<P, T>(knots, x, ndu);
-  constexpr int n = P < 2 ? P : 2;
-  for (int r = 0; r <= P; ++r) {
-    N[r] = ndu[r][P];
-    T a[2][P + 1];
-    int s1 = 0, s2 = 1;
-    a[0][0] = 1.0;
-    T ders[3] = {ndu[r][P], 0.0, 0.0};
-    for (int k = 1; k <= n; ++k) {
-      T d = 0.0;
-      const int rk = r - k, pk = P - k;
-      if (r >= k) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
-      }
-      const int j1 = rk >= -1 ? 1 : -rk;
-      const int j2 = (r - 1 <= pk) ? k - 1 : P - r;
-      for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
-      }
-      if (r <= pk) {
-        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-        d += a[s2][k] * ndu[r][pk];
-      }
-      ders[k] = d;
-      const int t = s1;
-      s1 = s2;
-      s2 = t;
-    }
-    dN[r] = P * ders[1];
-    d2N[r] = P * (P - 1) * ders[2];
-  }
-}
-
-/// \brief Every derivative of the P+1 functions of a span at x: ders[k][r] = d^k N_r/dx^k,
-/// k = 0..P (Piegl & Tiller A2.3 with n = P; higher ones vanish on a span). In double: the
-/// Taylor coefficients of the span's polynomials about x.
-template <int P>
+/// \brief Derivatives 0..ND of the P+1 functions of a span at x: ders[k][r] = d^k N_r/dx^k
+/// (Piegl & Tiller A2.3; ND ≤ P, higher ones vanish on a span). With ND = P, in double, they are
+/// the Taylor coefficients of the span's polynomials about x.
+template <int P, int ND = P>
 KOKKOS_INLINE_FUNCTION void bspline_all_derivatives(const double* knots, double x,
                                                     double (*ders)[P + 1]) {
+  static_assert(ND >= 0 && ND <= P, "bspline_all_derivatives: 0 <= ND <= P");
   double ndu[P + 1][P + 1];
   bspline_table<P, double>(knots, x, ndu);
   for (int r = 0; r <= P; ++r) {
@@ -109,7 +68,7 @@ KOKKOS_INLINE_FUNCTION void bspline_all_derivatives(const double* knots, double 
     double a[2][P + 1] = {};
     int s1 = 0, s2 = 1;
     a[0][0] = 1.0;
-    for (int k = 1; k <= P; ++k) {
+    for (int k = 1; k <= ND; ++k) {
       double d = 0.0;
       const int rk = r - k, pk = P - k;
       if (r >= k) {
@@ -133,9 +92,24 @@ KOKKOS_INLINE_FUNCTION void bspline_all_derivatives(const double* knots, double 
     }
   }
   double factor = P;  // P!/(P − k)!
-  for (int k = 1; k <= P; ++k) {
+  for (int k = 1; k <= ND; ++k) {
     for (int r = 0; r <= P; ++r) ders[k][r] *= factor;
     factor *= P - k;
+  }
+}
+
+/// \brief Values, first and second derivatives of the P+1 functions of a span; d2N is zero for
+/// P = 1.
+template <int P>
+KOKKOS_INLINE_FUNCTION void bspline_second_derivatives(const double* knots, double x, double* N,
+                                                       double* dN, double* d2N) {
+  constexpr int nd = P < 2 ? P : 2;
+  double ders[P + 1][P + 1];
+  bspline_all_derivatives<P, nd>(knots, x, ders);
+  for (int r = 0; r <= P; ++r) {
+    N[r] = ders[0][r];
+    dN[r] = ders[1][r];
+    d2N[r] = nd >= 2 ? ders[2][r] : 0.0;
   }
 }
 

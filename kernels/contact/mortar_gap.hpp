@@ -78,13 +78,12 @@ KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap
       dp[i] += dNs[a] * in.xs[a][i];
     }
   const T dgamma = in.weight * sqrt(dp[0] * dp[0] + dp[1] * dp[1]);
-  // f(ξ) = (c(ξ) − p)·c′(ξ) = 0, f′ = c′·c′ + (c − p)·c″; the master span basis is evaluated
-  // at ξ in the scalar of ξ (exact derivatives in ξ to every order).
-  auto master = [&](const auto& xi, const auto& xm, const auto* pt, auto* c, auto* dc, auto& f,
+  // f(ξ) = (c(ξ) − p)·c′(ξ) = 0, f′ = c′·c′ + (c − p)·c″ at a double ξ (control points and p
+  // in double or, for T = double, in T).
+  auto master = [&](double xi, const auto& xm, const auto* pt, auto* c, auto* dc, auto& f,
                     auto& df) {
-    using S = std::decay_t<decltype(xi)>;
-    S Nm[PM + 1], dNm[PM + 1], d2Nm[PM + 1];
-    basis::bspline_second_derivatives<PM, S>(in.knots_m, xi, Nm, dNm, d2Nm);
+    double Nm[PM + 1], dNm[PM + 1], d2Nm[PM + 1];
+    basis::bspline_second_derivatives<PM>(in.knots_m, xi, Nm, dNm, d2Nm);
     std::decay_t<decltype(c[0])> d2c[2];
     for (int i = 0; i < 2; ++i) {
       c[i] = 0.0, dc[i] = 0.0, d2c[i] = 0.0;

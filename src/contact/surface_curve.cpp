@@ -114,8 +114,7 @@ SurfaceCurve::Projection SurfaceCurve::newton(double px, double py, double xi) c
     const int e = kv_.find_span(xi);
     const double xl = xi - kv_.extent() * std::floor(xi / kv_.extent());
     basis::with_degree(kv_.degree(), [&](auto p) {
-      basis::bspline_second_derivatives<decltype(p)::value, double>(kv_.span_knots(e), xl, N, dN,
-                                                                    d2N);
+      basis::bspline_second_derivatives<decltype(p)::value>(kv_.span_knots(e), xl, N, dN, d2N);
     });
     double c[2] = {xi, 0.0}, dc[2] = {1.0, 0.0}, d2c[2] = {0.0, 0.0};
     for (int a = 0; a <= kv_.degree(); ++a) {
