@@ -70,15 +70,20 @@ void scale_values(CrsMatrix& A, double diagonal, double off) {
   A.fillComplete();
 }
 
+// KLU2 with GMRES on the factors of an earlier matrix, at most `iterations` per solve.
+Teuchos::ParameterList klu_reusing(int iterations) {
+  Teuchos::ParameterList p;
+  p.set("type", "KLU2");
+  p.set("reuse factorization", iterations);
+  return p;
+}
+
 TEST(LinearSolver, KLU2ReusedFactorsSolveAChangedMatrix) {
   auto comm = Tpetra::getDefaultComm();
   if (comm->getSize() > 1) GTEST_SKIP() << "reuse is a one-rank option";
   auto map = Teuchos::rcp(new Map(400, 0, comm));
   auto A = laplacian(map);
-  Teuchos::ParameterList p;
-  p.set("type", "KLU2");
-  p.set("reuse factorization", 20);
-  solvers::LinearSolver ls(p);
+  solvers::LinearSolver ls(klu_reusing(20));
   ls.set_matrix(A);  // factored
   Vector ones(map), b(map), x(map);
   ones.putScalar(1.0);
@@ -117,10 +122,7 @@ TEST(LinearSolver, KLU2ReusedFactorsStopAtTheRequestedTolerance) {
   const double tol[2] = {0.0, 1e-6};  // 0: the default 1e-12
   for (int k = 0; k < 2; ++k) {
     auto A = laplacian(map);
-    Teuchos::ParameterList p;
-    p.set("type", "KLU2");
-    p.set("reuse factorization", 40);
-    solvers::LinearSolver ls(p);
+    solvers::LinearSolver ls(klu_reusing(40));
     ls.set_matrix(A);  // factored
     scale_values(*A, 2.05, -1.0);
     ls.set_matrix(A);  // GMRES on the old factors
