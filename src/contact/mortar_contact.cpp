@@ -189,7 +189,7 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
 
 const std::vector<PointData>& MortarContact::points(const std::vector<double>& fu, bool slip,
                                                     int& num_segments) const {
-  auto& c = const_cast<MortarContact*>(this)->cache_;
+  auto& c = cache_;
   if (!c) c = std::make_shared<PointCache>();
   if (!c->valid || c->slip != slip || c->fu != fu) {
     c->valid = false;

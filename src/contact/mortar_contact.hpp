@@ -135,7 +135,7 @@ class MortarContact {
   const std::vector<detail::MortarPoint>& points(const std::vector<double>& fu, bool slip,
                                                  int& num_segments) const;
   struct PointCache;
-  std::shared_ptr<PointCache> cache_;
+  mutable std::shared_ptr<PointCache> cache_;
 
   const assembly::Discretization& disc_;
   ContactOptions opt_;
