@@ -326,13 +326,14 @@ std::vector<Key> base_schema() {
       {"solver.newton.line_search", Type::boolean, "true", -inf, inf, false, {}, ""},
       {"solver.newton.forcing",
        Type::real,
-       "0.1",
+       "0",
        0,
        1e3,
        false,
        {},
        "inexact Newton: an iterative linear solve (reuse factorization) stops at the relative "
-       "residual min(1e-6, forcing |R|/scale); 0 = every solve to 1e-12"},
+       "residual min(1e-6, forcing |R|/scale); 0 (default) = every solve to 1e-12. Off by default: "
+       "elastic pairs pass snap-throughs along a path that depends on it"},
       {"solver.newton.max_cutbacks",
        Type::integer,
        "4",

@@ -49,7 +49,7 @@ struct Scene {
   int newton_continuation_iterations = 300;  ///< pseudo-transient fallback at the smallest step
   double newton_stabilization = 1e-3;        ///< first stabilization factor (last resort); 0 = off
   double newton_max_stabilization = 1.0;
-  double newton_forcing = 0.1;        ///< inexact Newton: η_k = min(1e-6, forcing ‖R_k‖/scale)
+  double newton_forcing = 0.0;        ///< inexact Newton: η_k = min(1e-6, forcing ‖R_k‖/scale)
   Teuchos::ParameterList parameters;  ///< the whole validated scene with defaults
 };
 
