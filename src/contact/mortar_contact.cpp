@@ -34,7 +34,7 @@ struct MortarPoint {
 using PointData = detail::MortarPoint;
 
 struct MortarContact::PointCache {
-  bool valid = false, slip = false;
+  bool slip = false;
   std::vector<double> fu;
   std::vector<PointData> points;
   int num_segments = 0;
@@ -88,7 +88,7 @@ void MortarContact::begin_step(const Vector& u_old) {
 
 void MortarContact::begin_step(const std::vector<double>& fu_old) {
   fu_old_ = fu_old;
-  if (cache_) cache_->valid = false;  // the slip's closest points at the step start changed
+  cache_.reset();  // the slip's closest points at the step start changed
   lambda_t_ = traction_old_;
 }
 
@@ -191,12 +191,11 @@ const std::vector<PointData>& MortarContact::points(const std::vector<double>& f
                                                     int& num_segments) const {
   auto& c = cache_;
   if (!c) c = std::make_shared<PointCache>();
-  if (!c->valid || c->slip != slip || c->fu != fu) {
-    c->valid = false;
+  if (c->fu.empty() || c->slip != slip || c->fu != fu) {
+    c->fu.clear();  // stays empty (no cache) if prepare_points throws
     c->points = prepare_points(fu, slip, c->num_segments);
     c->fu = fu;
     c->slip = slip;
-    c->valid = true;
   }
   num_segments = c->num_segments;
   return c->points;
