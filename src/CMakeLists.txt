@@ -11,10 +11,12 @@ add_library(slipscale
   geometry/sample.cpp
   assembly/discretization.cpp
   assembly/body_quadrature.cpp
+  assembly/fe_graph.cpp
   assembly/fe_system.cpp
+  assembly/face_loads.cpp
+  assembly/mechanics_problem.cpp
   solvers/linear_solver.cpp
   solvers/newton.cpp
-  problems/mechanics_problem.cpp
   io/scene.cpp
   problems/compression.cpp
   problems/sliding.cpp

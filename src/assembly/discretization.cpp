@@ -98,6 +98,13 @@ void Discretization::node_location(int node, int& b, int& cp) const {
   cp = n - node_offset_[b];
 }
 
+std::vector<long long> Discretization::face_nodes(int b, geometry::Face f) const {
+  const geometry::Patch& p = body(b);
+  std::vector<long long> nodes(p.num_cp_x());
+  for (int i = 0; i < p.num_cp_x(); ++i) nodes[i] = node(b, p.face_cp(f, i));
+  return nodes;
+}
+
 void Discretization::element_location(int e, int& b, int& ex, int& ey) const {
   b = static_cast<int>(std::upper_bound(element_offset_.begin(), element_offset_.end(), e) -
                        element_offset_.begin()) -

@@ -35,6 +35,8 @@ class Discretization {
   int natural(int node) const { return natural_of_global_[node]; }
   /// \brief Body and control point of a global node.
   void node_location(int node, int& b, int& cp) const;
+  /// \brief Global nodes of the control row of face f of body b, in control-point order i.
+  std::vector<long long> face_nodes(int b, geometry::Face f) const;
 
   /// \brief Rank that assembles each global element (METIS k-way on the face-adjacency graph).
   const std::vector<int>& element_rank() const { return element_rank_; }

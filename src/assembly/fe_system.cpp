@@ -3,7 +3,7 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
-#include "assembly/graph_offsets.hpp"
+#include "assembly/fe_graph.hpp"
 #include "basis/degree_dispatch.hpp"
 #include "element/mechanics.hpp"
 #include "util/profiling_region.hpp"
@@ -14,74 +14,16 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
                    const std::vector<std::vector<GO>>& coupled_dofs)
     : disc_(d), comm_(comm) {
   using Teuchos::rcp;
-  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  std::vector<GO> owned(d.owned_dofs().begin(), d.owned_dofs().end());
-  std::vector<GO> overlap(d.owned_and_shared_dofs().begin(), d.owned_and_shared_dofs().end());
-  owned_map_ = rcp(new Map(invalid, owned.data(), owned.size(), 0, comm));
-  overlap_map_ = rcp(new Map(invalid, overlap.data(), overlap.size(), 0, comm));
+  for (int b = 0; b < d.num_bodies(); ++b) quad_.push_back(build_body_quadrature(d, b, ppd));
+  FEGraph g = build_fe_graph(d, quad_, 2, coupled_dofs, comm, "FESystem");
+  owned_map_ = g.owned_map;
+  overlap_map_ = g.overlap_map;
+  graph_ = g.graph;
+  matrix_ = g.matrix;
+  row_lids_ = g.row_lids;
+  value_offsets_ = g.value_offsets;
   importer_ = rcp(new Import(owned_map_, overlap_map_));
   exporter_ = rcp(new Export(overlap_map_, owned_map_));
-
-  for (int b = 0; b < d.num_bodies(); ++b) quad_.push_back(build_body_quadrature(d, b, ppd));
-
-  // Graph: every dof of an element couples with every other; built once per run.
-  size_t max_row = 0;
-  for (const auto& q : quad_) {
-    const size_t w = 2 * (2 * q.degree + 1);
-    max_row = std::max(max_row, w * w);
-  }
-  size_t extra = 0;
-  for (const auto& block : coupled_dofs) extra += block.size();
-  graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row + extra));
-  graph_->beginAssembly();
-  for (const auto& block : coupled_dofs)
-    for (GO r : block)
-      if (owned_map_->isNodeGlobalElement(r))
-        graph_->insertGlobalIndices(r, block.size(), block.data());
-  for (const auto& q : quad_) {
-    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
-    std::vector<GO> dofs(2 * q.num_basis);
-    for (int l = 0; l < q.num_elements(); ++l) {
-      for (int A = 0; A < q.num_basis; ++A)
-        for (int i = 0; i < 2; ++i) dofs[2 * A + i] = 2 * GO(nodes(l, A)) + i;
-      for (GO r : dofs) graph_->insertGlobalIndices(r, dofs.size(), dofs.data());
-    }
-  }
-  graph_->endAssembly();
-  matrix_ = rcp(new FECrsMatrix(graph_));
-
-  // Local rows (owned+shared map: the rows of the matrix while it is filled) of every element
-  // dof, and the value offsets of every element matrix entry, found once in the local graph.
-  auto colmap = graph_->getColMap();
-  matrix_->beginAssembly();
-  {
-    auto local = matrix_->getLocalMatrixHost();
-    for (const auto& q : quad_) {
-      const int nd = 2 * q.num_basis;
-      Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), nd);
-      Kokkos::View<size_t**> off("slipscale::assembly::value_offsets", q.num_elements(),
-                                 size_t(nd) * nd);
-      auto rh = Kokkos::create_mirror_view(rl);
-      auto oh = Kokkos::create_mirror_view(off);
-      auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
-      std::vector<LO> cols(nd);
-      for (int l = 0; l < q.num_elements(); ++l) {
-        for (int a = 0; a < nd; ++a) {
-          const GO g = 2 * GO(nodes(l, a / 2)) + a % 2;
-          rh(l, a) = overlap_map_->getLocalElement(g);
-          cols[a] = colmap->getLocalElement(g);
-        }
-        for (int a = 0; a < nd; ++a)
-          for (int b = 0; b < nd; ++b)
-            oh(l, size_t(a) * nd + b) = entry_offset(local.graph, rh(l, a), cols[b], "FESystem");
-      }
-      Kokkos::deep_copy(rl, rh);
-      Kokkos::deep_copy(off, oh);
-      row_lids_.push_back(rl);
-      value_offsets_.push_back(off);
-    }
-  }
-  matrix_->endAssembly();
   u_overlap_ = rcp(new Vector(overlap_map_));
   r_overlap_ = rcp(new Vector(overlap_map_));
   u_committed_overlap_ = rcp(new Vector(overlap_map_));

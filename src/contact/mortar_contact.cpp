@@ -49,12 +49,9 @@ int integrate(const std::vector<PointData>& points, bool with_slip, MortarContac
 
 std::vector<GO> MortarContact::face_dofs(const assembly::Discretization& d) {
   std::vector<GO> dofs;
-  for (int b = 0; b < 2; ++b) {
-    const auto& p = d.body(b);
-    const int j = b == 0 ? 0 : p.num_cp_y() - 1;
-    for (int i = 0; i < p.num_cp_x(); ++i)
-      for (int c = 0; c < 2; ++c) dofs.push_back(2 * GO(d.node(b, p.cp(i, j))) + c);
-  }
+  for (int b : {geometry::slave, geometry::master})
+    for (long long n : d.face_nodes(b, geometry::contact_face(b)))
+      for (int c = 0; c < 2; ++c) dofs.push_back(2 * GO(n) + c);
   return dofs;
 }
 
@@ -101,8 +98,8 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
     std::vector<double> sux(nsx), suy(nsx), mux(nmx), muy(nmx);
     for (int i = 0; i < nsx; ++i) sux[i] = f[2 * i], suy[i] = f[2 * i + 1];
     for (int i = 0; i < nmx; ++i) mux[i] = f[moff + 2 * i], muy[i] = f[moff + 2 * i + 1];
-    return std::make_pair(SurfaceCurve(sp, Side::bottom, sux, suy),
-                          SurfaceCurve(mp, Side::top, mux, muy));
+    return std::make_pair(SurfaceCurve(sp, geometry::contact_face(geometry::slave), sux, suy),
+                          SurfaceCurve(mp, geometry::contact_face(geometry::master), mux, muy));
   };
   const auto [slave, master] = curves(fu);
   // With slip, the closest-point map of the step start has kinks where it crosses master knots:
@@ -124,7 +121,6 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
   // the segment from the midpoint's), the master span holding it (image unwrapped) and, for the
   // slip, the closest master point ξₙ of its material point at the step start.
   const double L = sp.length(), hm = mp.kx().span_width();
-  const int jm = mp.num_cp_y() - 1;
   std::vector<PointData> data(segs.size() * nq);
   for (size_t k = 0; k < segs.size(); ++k) {
     const MortarSegment& seg = segs[k];
@@ -156,7 +152,7 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
         pd.node[a] = iw;
         pd.X[v] = sp.kx().greville(i) + fu[2 * iw];
         pd.loc[v++] = 2 * iw;
-        pd.X[v] = sp.cp_y(sp.cp(iw, 0)) + fu[2 * iw + 1];
+        pd.X[v] = sp.cp_y(sp.face_cp(geometry::contact_face(geometry::slave), iw)) + fu[2 * iw + 1];
         pd.loc[v++] = 2 * iw + 1;
       }
       const long span = static_cast<long>(std::floor(xi[q] / hm));
@@ -168,7 +164,7 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
         const double* u = &fu[moff + 2 * iw];
         pd.X[v] = mp.kx().greville(i) + shift + u[0];
         pd.loc[v++] = moff + 2 * iw;
-        pd.X[v] = mp.cp_y(mp.cp(iw, jm)) + u[1];
+        pd.X[v] = mp.cp_y(mp.face_cp(geometry::contact_face(geometry::master), iw)) + u[1];
         pd.loc[v++] = moff + 2 * iw + 1;
       }
       for (int r = 0; r < 2 * PS; ++r) pd.knots_s[r] = sp.kx().span_knots(es)[r];

@@ -8,16 +8,15 @@
 
 namespace slipscale::contact {
 
-SurfaceCurve::SurfaceCurve(const geometry::Patch& patch, Side side, const std::vector<double>& ux,
-                           const std::vector<double>& uy)
+SurfaceCurve::SurfaceCurve(const geometry::Patch& patch, geometry::Face face,
+                           const std::vector<double>& ux, const std::vector<double>& uy)
     : kv_(patch.kx()) {
   const int n = patch.num_cp_x();
   if (static_cast<int>(ux.size()) != n || static_cast<int>(uy.size()) != n)
     throw std::invalid_argument("SurfaceCurve: one displacement per control point of the face");
-  const int j = side == Side::bottom ? 0 : patch.num_cp_y() - 1;
   cx_ = ux;
   cy_.resize(n);
-  for (int i = 0; i < n; ++i) cy_[i] = patch.cp_y(patch.cp(i, j)) + uy[i];
+  for (int i = 0; i < n; ++i) cy_[i] = patch.cp_y(patch.face_cp(face, i)) + uy[i];
 }
 
 SurfaceCurve::Point SurfaceCurve::eval(double xi) const {

@@ -10,16 +10,13 @@
 
 namespace slipscale::contact {
 
-/// \brief Face of a patch: η = 0 (bottom) or η = 1 (top).
-enum class Side { bottom, top };
-
 /// \brief x(ξ) = ξ + Σ_i N_i(ξ) u_x,i, y(ξ) = Σ_i N_i(ξ) (Y_i + u_y,i) over the face's control
 /// row, for every real ξ: x(ξ + kL) = x(ξ) + kL, y(ξ + kL) = y(ξ) — the curve and all its
 /// periodic images, so a slave point that has slid any distance finds the master beneath it.
 class SurfaceCurve {
  public:
   /// \param ux, uy displacements of the face's control points (index i of the row)
-  SurfaceCurve(const geometry::Patch& patch, Side side, const std::vector<double>& ux,
+  SurfaceCurve(const geometry::Patch& patch, geometry::Face face, const std::vector<double>& ux,
                const std::vector<double>& uy);
 
   struct Point {

@@ -20,7 +20,8 @@ int evaluate_basis(const KnotVector& kv, double t, double* N, double* dN) {
   return e;
 }
 
-Patch::Patch(int degree, int nx, int ny, double length, const Face& bottom, const Face& top)
+Patch::Patch(int degree, int nx, int ny, double length, const FaceShape& bottom,
+             const FaceShape& top)
     : kx_(degree, nx, length, true), ky_(degree, ny, 1.0, false) {
   const int n = num_cp_x();
   std::vector<double> zb(n), zt(n);

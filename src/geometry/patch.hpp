@@ -5,13 +5,14 @@
 #include <array>
 #include <vector>
 
+#include "geometry/face.hpp"
 #include "geometry/fourier_profile.hpp"
 #include "geometry/knot_vector.hpp"
 
 namespace slipscale::geometry {
 
 /// \brief Where a face of a patch lies: y = offset + profile(x).
-struct Face {
+struct FaceShape {
   FourierProfile profile;
   double offset = 0.0;
 };
@@ -24,7 +25,7 @@ struct Face {
 /// blend linearly, so y(ξ, η) = S₀(ξ)(1 − η) + S₁(ξ) η exactly (linear reproduction in η).
 class Patch {
  public:
-  Patch(int degree, int nx, int ny, double length, const Face& bottom, const Face& top);
+  Patch(int degree, int nx, int ny, double length, const FaceShape& bottom, const FaceShape& top);
 
   int degree() const { return kx_.degree(); }
   int nx() const { return kx_.num_spans(); }
@@ -42,6 +43,10 @@ class Patch {
   int cp_i(int A) const { return A % num_cp_x(); }
   int cp_j(int A) const { return A / num_cp_x(); }
   double cp_y(int A) const { return y_[A]; }
+  /// \brief The control row j of a face (0 at the bottom, num_cp_y() − 1 at the top).
+  int face_row(Face f) const { return f == Face::bottom ? 0 : num_cp_y() - 1; }
+  /// \brief Control point i (wrapped) of the row of face f.
+  int face_cp(Face f, int i) const { return cp(i, face_row(f)); }
   /// \brief Representative coordinates of control point A (Greville x, control y), e.g. for
   /// MueLu aggregation.
   std::array<double, 2> cp_coordinates(int A) const;

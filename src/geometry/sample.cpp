@@ -44,9 +44,10 @@ Sample build_sample(const SampleSpec& spec) {
   s.slave_offset = zm.max() - zs.min();
   const FourierProfile flat = FourierProfile::flat(spec.length);
   s.bodies.emplace_back(spec.slave.degree, spec.slave.nx, spec.slave.ny, spec.length,
-                        Face{zs, s.slave_offset}, Face{flat, s.slave_offset + spec.height});
+                        FaceShape{zs, s.slave_offset},
+                        FaceShape{flat, s.slave_offset + spec.height});
   s.bodies.emplace_back(spec.master.degree, spec.master.nx, spec.master.ny, spec.length,
-                        Face{flat, -spec.height}, Face{zm, 0.0});
+                        FaceShape{flat, -spec.height}, FaceShape{zm, 0.0});
   return s;
 }
 

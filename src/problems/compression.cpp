@@ -7,11 +7,14 @@
 #include <iomanip>
 #include <ostream>
 
+#include "assembly/face_loads.hpp"
+#include "assembly/mechanics_problem.hpp"
 #include "geometry/sample.hpp"
-#include "problems/mechanics_problem.hpp"
 #include "problems/scene_options.hpp"
 
 namespace slipscale::problems {
+
+using geometry::Face;
 
 double uniaxial_strain_step(const assembly::BodyMaterial& m, double p, double dt,
                             material::ThermoViscoelastic::State& state, double lam_old) {
@@ -52,17 +55,7 @@ namespace {
 /// basis ∫N_i dx = h, so the mean is the average of the face's control values.
 double face_mean(const assembly::Discretization& d, const Vector& u, int b, Face face, int comp,
                  const Comm& comm) {
-  const geometry::Patch& p = d.body(b);
-  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
-  auto uh = u.getLocalViewHost(Tpetra::Access::ReadOnly);
-  double local = 0.0;
-  for (int i = 0; i < p.num_cp_x(); ++i) {
-    const LO l = u.getMap()->getLocalElement(2 * GO(d.node(b, p.cp(i, j))) + comp);
-    if (l != Teuchos::OrdinalTraits<LO>::invalid()) local += uh(l, 0);
-  }
-  double global = 0.0;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
-  return global / p.num_cp_x();
+  return assembly::face_sum(d, comm, u, b, face, comp) / d.body(b).num_cp_x();
 }
 
 }  // namespace
@@ -78,7 +71,7 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
                                 comm->getRank());
   assembly::FESystem sys(disc, comm);
   out.num_dofs = disc.num_dofs();
-  MechanicsProblem prob(sys, scene.materials);
+  assembly::MechanicsProblem prob(sys, scene.materials);
 
   // 2. Boundary conditions: slave bonded at its rough face, outer face u_x = 0; master clamped
   //    at its outer face. Dead-load pressure on the slave's outer face and the master surface.
@@ -88,8 +81,8 @@ CompressionResult run_compression(const io::Scene& scene, Teuchos::RCP<const Com
   prob.prescribe_face(0, Face::top, 0, zero);
   prob.prescribe_face(1, Face::bottom, 0, zero);
   prob.prescribe_face(1, Face::bottom, 1, zero);
-  auto unit_slave = prob.face_traction(0, Face::top, 0.0, -1.0);
-  auto unit_master = prob.face_traction(1, Face::top, 0.0, -1.0);
+  auto unit_slave = assembly::face_traction(sys, 0, Face::top, 0.0, -1.0);
+  auto unit_master = assembly::face_traction(sys, 1, Face::top, 0.0, -1.0);
   Vector unit(sys.owned_map());
   unit.update(1.0, *unit_slave, 1.0, *unit_master, 0.0);
 

@@ -8,13 +8,16 @@
 #include <memory>
 #include <ostream>
 
+#include "assembly/face_loads.hpp"
+#include "assembly/mechanics_problem.hpp"
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
-#include "problems/mechanics_problem.hpp"
 #include "problems/scene_options.hpp"
 #include "thermal/thermal_phase.hpp"
 
 namespace slipscale::problems {
+
+using geometry::Face;
 
 namespace {
 
@@ -195,20 +198,20 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
                                 comm->getRank());
   assembly::FESystem sys(disc, comm, 0, {contact::MortarContact::face_dofs(disc)});
   out.num_dofs = disc.num_dofs();
-  MechanicsProblem prob(sys, scene.materials);
+  assembly::MechanicsProblem prob(sys, scene.materials);
   contact::MortarContact contact(disc, sys.owned_map(), scene.contact);
   prob.set_extra_terms(
       [&](const Vector& u, Vector& R, bool with_matrix) { contact.add(u, sys, R, with_matrix); });
   const double L = scene.sample.length;
-  auto unit = prob.face_traction(0, Face::top, 0.0, -1.0);  // dead load −t̄_N on the outer face
+  auto unit =
+      assembly::face_traction(sys, 0, Face::top, 0.0, -1.0);  // dead load −t̄_N on the outer face
   auto slave_y = body_mask(disc, sys.owned_map(), 0, 1);
 
   // The thermal phase (DESIGN.md §1.6 step 2, §1.9): only when ϑ̄_c is requested.
   std::unique_ptr<thermal::ThermalPhase> thermal_phase;
   if (scene.want_temperature_jump)
     thermal_phase = std::make_unique<thermal::ThermalPhase>(
-        sys, prob, scene.thermal,
-        std::vector<double>{scene.materials[0].theta, scene.materials[1].theta},
+        sys, scene.thermal, std::vector<double>{scene.materials[0].theta, scene.materials[1].theta},
         scene.materials[0].law.theta0);
   // 2. Solvers.
   solvers::LinearSolver linear(scene.linear_solver);
@@ -430,7 +433,7 @@ SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
       // multiplier update would give p + (p − λₙ), off by up to ε_N × tolerance), and they are
       // what the frictional power, the traction history and the thermal phase use.
       prob.bulk_residual(u, R);
-      st.t_T = prob.face_sum(R, 0, Face::top, 0) / L;
+      st.t_T = assembly::face_sum(disc, *comm, R, 0, Face::top, 0) / L;
       st.k_m = st.pressure > 0 ? st.t_T / st.pressure : 0.0;
       if (st.stabilization > 0.0) {
         // The stabilization force f = c (u − u_pred): its norm relative to the load, and its

@@ -3,12 +3,11 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 #include <cmath>
-#include <set>
 #include <stdexcept>
 
+#include "assembly/face_loads.hpp"
 #include "assembly/fe_system.hpp"
 #include "contact/mortar_contact.hpp"
-#include "problems/mechanics_problem.hpp"
 #include "solvers/linear_solver.hpp"
 #include "thermal/thermal_system.hpp"
 
@@ -19,13 +18,10 @@ using Teuchos::rcp;
 
 namespace {
 
-/// Global nodes of a face row (j = 0 or the top row) of body b, in control-point order.
-std::vector<GO> face_nodes(const assembly::Discretization& d, int b, bool top) {
-  const auto& p = d.body(b);
-  const int j = top ? p.num_cp_y() - 1 : 0;
-  std::vector<GO> n;
-  for (int i = 0; i < p.num_cp_x(); ++i) n.push_back(d.node(b, p.cp(i, j)));
-  return n;
+/// Global nodes of face f of body b, in control-point order.
+std::vector<GO> face_nodes(const assembly::Discretization& d, int b, geometry::Face f) {
+  const std::vector<long long> n = d.face_nodes(b, f);
+  return std::vector<GO>(n.begin(), n.end());
 }
 
 Teuchos::ParameterList with_default_solver(const Teuchos::ParameterList& p) {
@@ -38,7 +34,6 @@ Teuchos::ParameterList with_default_solver(const Teuchos::ParameterList& p) {
 
 struct ThermalPhase::Impl {
   assembly::FESystem& mech;
-  problems::MechanicsProblem& problem;
   ThermalOptions opt;
   std::vector<double> theta_bar;
   double theta0;
@@ -54,15 +49,16 @@ struct ThermalPhase::Impl {
   std::vector<double> conductivity;
   double L = 1.0;
 
-  Impl(assembly::FESystem& m, problems::MechanicsProblem& p, const ThermalOptions& o,
-       std::vector<double> tb, double t0)
-      : mech(m), problem(p), opt(o), theta_bar(std::move(tb)), theta0(t0) {
+  Impl(assembly::FESystem& m, const ThermalOptions& o, std::vector<double> tb, double t0)
+      : mech(m), opt(o), theta_bar(std::move(tb)), theta0(t0) {
+    using geometry::master;
+    using geometry::slave;
     const auto& d = mech.discretization();
-    L = d.body(0).length();
-    slave_face = face_nodes(d, 0, false);
-    master_face = face_nodes(d, 1, true);
-    slave_top = face_nodes(d, 0, true);
-    master_bottom = face_nodes(d, 1, false);
+    L = d.body(slave).length();
+    slave_face = face_nodes(d, slave, geometry::contact_face(slave));
+    master_face = face_nodes(d, master, geometry::contact_face(master));
+    slave_top = face_nodes(d, slave, geometry::outer_face(slave));
+    master_bottom = face_nodes(d, master, geometry::outer_face(master));
     contact_nodes = slave_face;
     contact_nodes.insert(contact_nodes.end(), master_face.begin(), master_face.end());
     system = std::make_unique<ThermalSystem>(mech, contact_nodes);
@@ -90,37 +86,28 @@ struct ThermalPhase::Impl {
             "; allowed: positive");
     }
     // Nodal heat inflow h̄ᶜ ∫ N_a dx on the slave's outer face (projected length; the face stays
-    // flat and unstretched: it only translates), from the unit traction's y-integrals.
-    auto unit = problem.face_traction(0, problems::Face::top, 0.0, 1.0);
+    // flat and unstretched: it only translates); the master's outer face is prescribed.
+    top_weight = assembly::face_weights(d.body(slave));
     {
-      auto uv = unit->getLocalViewHost(Tpetra::Access::ReadOnly);
       auto fv = flux->getLocalViewHost(Tpetra::Access::OverwriteAll);
       auto mv = rmask->getLocalViewHost(Tpetra::Access::OverwriteAll);
       auto pv = prescribed->getLocalViewHost(Tpetra::Access::OverwriteAll);
-      const std::set<GO> bottom(master_bottom.begin(), master_bottom.end());
-      for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
-        const GO n = map->getGlobalElement(l);
-        const LO ly = unit->getMap()->getLocalElement(2 * n + 1);
-        fv(l, 0) = ly == Teuchos::OrdinalTraits<LO>::invalid() ? 0.0 : uv(ly, 0) * opt.heat_flux;
-        mv(l, 0) = bottom.count(n) ? 1.0 : 0.0;
-        pv(l, 0) = 0.0;
+      for (size_t l = 0; l < map->getNodeNumElements(); ++l) fv(l, 0) = mv(l, 0) = pv(l, 0) = 0.0;
+      for (size_t a = 0; a < slave_top.size(); ++a) {
+        const LO l = map->getLocalElement(slave_top[a]);
+        if (l != Teuchos::OrdinalTraits<LO>::invalid()) fv(l, 0) = top_weight[a] * opt.heat_flux;
+      }
+      for (GO n : master_bottom) {
+        const LO l = map->getLocalElement(n);
+        if (l != Teuchos::OrdinalTraits<LO>::invalid()) mv(l, 0) = 1.0;
       }
     }
-    Vector w(face_map);
-    w.doImport(*flux, *face_import, Tpetra::INSERT);
-    auto wv = w.getLocalViewHost(Tpetra::Access::ReadOnly);
-    top_weight.resize(slave_top.size());
-    for (size_t a = 0; a < slave_top.size(); ++a)
-      top_weight[a] = opt.heat_flux != 0.0
-                          ? wv(face_map->getLocalElement(slave_top[a]), 0) / opt.heat_flux
-                          : 0.0;
   }
 };
 
-ThermalPhase::ThermalPhase(assembly::FESystem& mech, problems::MechanicsProblem& problem,
-                           const ThermalOptions& options, std::vector<double> theta_bar,
-                           double theta0)
-    : impl_(std::make_unique<Impl>(mech, problem, options, std::move(theta_bar), theta0)) {}
+ThermalPhase::ThermalPhase(assembly::FESystem& mech, const ThermalOptions& options,
+                           std::vector<double> theta_bar, double theta0)
+    : impl_(std::make_unique<Impl>(mech, options, std::move(theta_bar), theta0)) {}
 
 ThermalPhase::~ThermalPhase() = default;
 

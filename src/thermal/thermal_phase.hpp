@@ -29,9 +29,6 @@ class FESystem;
 namespace contact {
 class MortarContact;
 }
-namespace problems {
-class MechanicsProblem;
-}
 }  // namespace slipscale
 
 #include "assembly/tpetra_types.hpp"
@@ -41,8 +38,8 @@ namespace slipscale::thermal {
 class ThermalPhase {
  public:
   /// \param theta_bar θ̄⁽ˡ⁾ of the slave and master (K), theta0 θ₀ (K)
-  ThermalPhase(assembly::FESystem& mech, problems::MechanicsProblem& problem,
-               const ThermalOptions& options, std::vector<double> theta_bar, double theta0);
+  ThermalPhase(assembly::FESystem& mech, const ThermalOptions& options,
+               std::vector<double> theta_bar, double theta0);
   ~ThermalPhase();
   /// \brief Solve the ABP and the OHP on the configuration u with the contact's last pressures
   /// and active set (both frozen). Throws std::runtime_error naming the reason if the linear

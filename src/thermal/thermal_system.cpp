@@ -3,7 +3,7 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
-#include "assembly/graph_offsets.hpp"
+#include "assembly/fe_graph.hpp"
 #include "basis/degree_dispatch.hpp"
 #include "element/conduction.hpp"
 
@@ -13,74 +13,30 @@ using Teuchos::rcp;
 
 ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<GO>& coupled)
     : mech_(mech) {
-  const auto& d = mech.discretization();
-  const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  // The node maps follow the displacement maps (dof 2n owned ⇔ node n owned).
-  std::vector<GO> owned, overlap;
-  for (long long dof : d.owned_dofs())
-    if (dof % 2 == 0) owned.push_back(dof / 2);
-  for (long long dof : d.owned_and_shared_dofs())
-    if (dof % 2 == 0) overlap.push_back(dof / 2);
-  auto comm = mech.comm();
-  owned_map_ = rcp(new Map(invalid, owned.data(), owned.size(), 0, comm));
-  overlap_map_ = rcp(new Map(invalid, overlap.data(), overlap.size(), 0, comm));
   const auto& quad = mech.quadrature();
-  size_t max_row = 0;
-  for (const auto& q : quad)
-    max_row = std::max(max_row, size_t((2 * q.degree + 1) * (2 * q.degree + 1)));
-  graph_ = rcp(new FECrsGraph(owned_map_, overlap_map_, max_row + coupled.size()));
-  graph_->beginAssembly();
-  for (GO r : coupled)
-    if (owned_map_->isNodeGlobalElement(r))
-      graph_->insertGlobalIndices(r, coupled.size(), coupled.data());
-  for (const auto& q : quad) {
-    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
-    std::vector<GO> en(q.num_basis);
-    for (int l = 0; l < q.num_elements(); ++l) {
-      for (int A = 0; A < q.num_basis; ++A) en[A] = nodes(l, A);
-      for (GO r : en) graph_->insertGlobalIndices(r, en.size(), en.data());
-    }
-  }
-  graph_->endAssembly();
-  matrix_ = rcp(new FECrsMatrix(graph_));
-  auto colmap = graph_->getColMap();
+  assembly::FEGraph g = assembly::build_fe_graph(mech.discretization(), quad, 1, {coupled},
+                                                 mech.comm(), "ThermalSystem");
+  owned_map_ = g.owned_map;
+  overlap_map_ = g.overlap_map;
+  graph_ = g.graph;
+  matrix_ = g.matrix;
+  node_lids_ = g.row_lids;
+  value_offsets_ = g.value_offsets;
+  // The displacement rows of every element node in the mechanical overlap map (the conduction
+  // kernel evaluates the frozen deformed configuration).
   auto mech_overlap = mech.overlap_map();
-  matrix_->beginAssembly();
-  {
-    auto local = matrix_->getLocalMatrixHost();
-    for (const auto& q : quad) {
-      const int nb = q.num_basis;
-      Kokkos::View<LO**> dl("slipscale::thermal::disp_lids", q.num_elements(), 2 * nb);
-      Kokkos::View<LO**> nl("slipscale::thermal::node_lids", q.num_elements(), nb);
-      auto nh = Kokkos::create_mirror_view(nl);
-      Kokkos::View<size_t**> off("slipscale::thermal::value_offsets", q.num_elements(),
-                                 size_t(nb) * nb);
-      auto dh = Kokkos::create_mirror_view(dl);
-      auto oh = Kokkos::create_mirror_view(off);
-      auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
-      std::vector<LO> rows(nb), cols(nb);
-      for (int l = 0; l < q.num_elements(); ++l) {
-        for (int A = 0; A < nb; ++A) {
-          const GO n = nodes(l, A);
-          rows[A] = overlap_map_->getLocalElement(n);
-          nh(l, A) = rows[A];
-          cols[A] = colmap->getLocalElement(n);
-          for (int i = 0; i < 2; ++i) dh(l, 2 * A + i) = mech_overlap->getLocalElement(2 * n + i);
-        }
-        for (int A = 0; A < nb; ++A)
-          for (int B = 0; B < nb; ++B)
-            oh(l, size_t(A) * nb + B) =
-                assembly::entry_offset(local.graph, rows[A], cols[B], "ThermalSystem");
-      }
-      Kokkos::deep_copy(dl, dh);
-      Kokkos::deep_copy(nl, nh);
-      node_lids_.push_back(nl);
-      Kokkos::deep_copy(off, oh);
-      disp_lids_.push_back(dl);
-      value_offsets_.push_back(off);
-    }
+  for (const auto& q : quad) {
+    const int nb = q.num_basis;
+    Kokkos::View<LO**> dl("slipscale::thermal::disp_lids", q.num_elements(), 2 * nb);
+    auto dh = Kokkos::create_mirror_view(dl);
+    auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+    for (int l = 0; l < q.num_elements(); ++l)
+      for (int A = 0; A < nb; ++A)
+        for (int i = 0; i < 2; ++i)
+          dh(l, 2 * A + i) = mech_overlap->getLocalElement(2 * GO(nodes(l, A)) + i);
+    Kokkos::deep_copy(dl, dh);
+    disp_lids_.push_back(dl);
   }
-  matrix_->endAssembly();
   u_overlap_ = rcp(new Vector(mech_overlap));
   t_overlap_ = rcp(new Vector(overlap_map_));
   r_overlap_ = rcp(new Vector(overlap_map_));

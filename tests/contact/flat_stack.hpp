@@ -4,9 +4,10 @@
 // master clamped; the slave is held vertically by contact alone.
 #include <memory>
 
+#include "assembly/face_loads.hpp"
+#include "assembly/mechanics_problem.hpp"
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
-#include "problems/mechanics_problem.hpp"
 
 namespace slipscale::testing {
 
@@ -14,7 +15,7 @@ struct FlatStack {
   geometry::Sample sample;
   std::unique_ptr<assembly::Discretization> disc;
   std::unique_ptr<assembly::FESystem> sys;
-  std::unique_ptr<problems::MechanicsProblem> prob;
+  std::unique_ptr<assembly::MechanicsProblem> prob;
   std::unique_ptr<contact::MortarContact> contact;
 };
 
@@ -36,12 +37,12 @@ inline FlatStack flat_stack(double tN, double penalty, double friction = 0.0) {
   for (auto& m : mats) m.law.mu_v = 0.0;
   mats[1].law.mu_e = 0.625;
   mats[1].law.kappa_e = 7.5;
-  f.prob.reset(new problems::MechanicsProblem(*f.sys, mats));
+  f.prob.reset(new assembly::MechanicsProblem(*f.sys, mats));
   auto zero = [](double, double) { return 0.0; };
-  f.prob->prescribe_face(0, problems::Face::top, 0, zero);
-  f.prob->prescribe_face(1, problems::Face::bottom, 0, zero);
-  f.prob->prescribe_face(1, problems::Face::bottom, 1, zero);
-  f.prob->set_external_force(*f.prob->face_traction(0, problems::Face::top, 0.0, -tN));
+  f.prob->prescribe_face(0, geometry::Face::top, 0, zero);
+  f.prob->prescribe_face(1, geometry::Face::bottom, 0, zero);
+  f.prob->prescribe_face(1, geometry::Face::bottom, 1, zero);
+  f.prob->set_external_force(*assembly::face_traction(*f.sys, 0, geometry::Face::top, 0.0, -tN));
   contact::ContactOptions co;
   co.penalty = penalty;
   co.friction = friction;

@@ -20,7 +20,7 @@ TEST(SurfaceCurve, ProjectionOfPointsOnAndOffTheCurveAndItsImages) {
   const auto s = geometry::build_sample(spec);
   const auto& m = s.bodies[1];
   const int n = m.num_cp_x();
-  contact::SurfaceCurve c(m, contact::Side::top, std::vector<double>(n, 0.0),
+  contact::SurfaceCurve c(m, geometry::Face::top, std::vector<double>(n, 0.0),
                           std::vector<double>(n, 0.0));
   for (double xi : {0.37, 2.5, 6.1, 9.93}) {
     const auto p = c.eval(xi);
@@ -49,12 +49,12 @@ TEST(MortarSegments, PartitionTheSlavePeriodFacingOneMasterSpanEach) {
   const auto s = geometry::build_sample(spec);
   const auto& sp = s.bodies[0];
   const auto& mp = s.bodies[1];
-  const contact::SurfaceCurve master(mp, contact::Side::top,
+  const contact::SurfaceCurve master(mp, geometry::Face::top,
                                      std::vector<double>(mp.num_cp_x(), 0.0),
                                      std::vector<double>(mp.num_cp_x(), 0.0));
   for (double slide : {0.0, 0.3, 3.37 * spec.length}) {
     // Rigid slide of the slave: u_x = slide on its face.
-    const contact::SurfaceCurve slave(sp, contact::Side::bottom,
+    const contact::SurfaceCurve slave(sp, geometry::Face::bottom,
                                       std::vector<double>(sp.num_cp_x(), slide),
                                       std::vector<double>(sp.num_cp_x(), 0.0));
     const auto segs = contact::mortar_segments(slave, master);
@@ -93,12 +93,12 @@ TEST(WeightedGaps, ExactForAFlatOffsetAndForARoughSlaveOverAFlatMaster) {
     const auto s = geometry::build_sample(spec);
     const auto& sp = s.bodies[0];
     const auto& mp = s.bodies[1];
-    const contact::SurfaceCurve master(mp, contact::Side::top,
+    const contact::SurfaceCurve master(mp, geometry::Face::top,
                                        std::vector<double>(mp.num_cp_x(), 0.0),
                                        std::vector<double>(mp.num_cp_x(), 0.0));
     const double delta = 0.02;  // lift the slave off the master
     for (double slide : {0.0, spec.length, 2.6}) {
-      const contact::SurfaceCurve slave(sp, contact::Side::bottom,
+      const contact::SurfaceCurve slave(sp, geometry::Face::bottom,
                                         std::vector<double>(sp.num_cp_x(), slide),
                                         std::vector<double>(sp.num_cp_x(), delta));
       const auto segs = contact::mortar_segments(slave, master);

@@ -10,9 +10,10 @@
 #include <cmath>
 #include <memory>
 
+#include "assembly/face_loads.hpp"
+#include "assembly/mechanics_problem.hpp"
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
-#include "problems/mechanics_problem.hpp"
 
 namespace {
 
@@ -38,11 +39,11 @@ TEST(Westergaard, ContactHalfWidthOfAWavySurface) {
   for (auto& m : mats) m.law.mu_v = 0.0;
   mats[0].law.mu_e = 5.0, mats[0].law.kappa_e = 60.0;
   mats[1].law.mu_e = 0.625, mats[1].law.kappa_e = 7.5;
-  problems::MechanicsProblem prob(sys, mats);
+  assembly::MechanicsProblem prob(sys, mats);
   auto zero = [](double, double) { return 0.0; };
-  prob.prescribe_face(0, problems::Face::top, 0, zero);
-  prob.prescribe_face(1, problems::Face::bottom, 0, zero);
-  prob.prescribe_face(1, problems::Face::bottom, 1, zero);
+  prob.prescribe_face(0, geometry::Face::top, 0, zero);
+  prob.prescribe_face(1, geometry::Face::bottom, 0, zero);
+  prob.prescribe_face(1, geometry::Face::bottom, 1, zero);
   contact::ContactOptions co;
   co.penalty = 50.0;  // ~25 E*/h: Newton robust at these small loads; Uzawa does the rest
   co.friction = 0.0;
@@ -57,7 +58,7 @@ TEST(Westergaard, ContactHalfWidthOfAWavySurface) {
     inv += (1 - nu * nu) / E;
   }
   const double p_star = M_PI * (1.0 / inv) * A / lambda;
-  auto unit = prob.face_traction(0, problems::Face::top, 0.0, -1.0);
+  auto unit = assembly::face_traction(sys, 0, geometry::Face::top, 0.0, -1.0);
   Vector u(sys.owned_map()), f(sys.owned_map());
   auto slave_y = Teuchos::rcp(new Vector(sys.owned_map()));
   {

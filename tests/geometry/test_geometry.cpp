@@ -58,7 +58,7 @@ TEST(Profiles, CosineDefaultsAndErrors) {
 TEST(Patch, BoundaryRowInterpolatesTheProfileAtGrevillePoints) {
   const auto z = FourierProfile::cosine(10.0, 10.0, 1.5, -1.0);
   for (int P = 1; P <= 4; ++P) {
-    Patch p(P, 15, 9, 10.0, Face{z, 2.0}, Face{FourierProfile::flat(10.0), 8.0});
+    Patch p(P, 15, 9, 10.0, FaceShape{z, 2.0}, FaceShape{FourierProfile::flat(10.0), 8.0});
     for (int i = 0; i < p.num_cp_x(); ++i) {
       const double g = p.kx().greville(i);
       EXPECT_NEAR(p.map(g, 0.0).y, 2.0 + z(g), 1e-12);

@@ -3,7 +3,8 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <memory>
 
-#include "problems/mechanics_problem.hpp"
+#include "assembly/face_loads.hpp"
+#include "assembly/mechanics_problem.hpp"
 
 namespace slipscale::test_support {
 
@@ -11,14 +12,14 @@ struct SingleBody {
   std::unique_ptr<geometry::Patch> patch;
   std::unique_ptr<assembly::Discretization> disc;
   std::unique_ptr<assembly::FESystem> sys;
-  std::unique_ptr<problems::MechanicsProblem> prob;
+  std::unique_ptr<assembly::MechanicsProblem> prob;
 
   SingleBody(const geometry::Patch& p, const assembly::BodyMaterial& m,
              Teuchos::RCP<const Comm> comm) {
     patch.reset(new geometry::Patch(p));
     disc.reset(new assembly::Discretization({patch.get()}, comm->getSize(), comm->getRank()));
     sys.reset(new assembly::FESystem(*disc, comm));
-    prob.reset(new problems::MechanicsProblem(*sys, {m}));
+    prob.reset(new assembly::MechanicsProblem(*sys, {m}));
   }
 
   /// Values of u at the quadrature points of q (same body), with the overlap import.

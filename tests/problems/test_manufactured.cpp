@@ -63,7 +63,7 @@ double l2_error(int P, int n, Teuchos::RCP<const Comm> comm) {
   bm.law.mu_v = 0.0;
   test_support::SingleBody sb(patch, bm, comm);
   auto& prob = *sb.prob;
-  for (auto face : {problems::Face::bottom, problems::Face::top})
+  for (auto face : {geometry::Face::bottom, geometry::Face::top})
     for (int c = 0; c < 2; ++c) prob.prescribe_face(0, face, c, [](double, double) { return 0.0; });
   assembly::set_body_force(sb.sys->quadrature()[0],
                            [&](double x, double y, double* b) { body_force(m, x, y, b); });

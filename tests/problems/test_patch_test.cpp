@@ -40,10 +40,10 @@ TEST(PatchTest, UniaxialStrainCompressionOfARoughBlockIsExact) {
       auto& prob = *sb.prob;
       prob.set_time_step(dt);
       // Rough face: u = (0, ε Y) (exact: y is in the spline space); outer face: u_x = 0.
-      prob.prescribe_face(0, problems::Face::bottom, 0, [](double, double) { return 0.0; });
-      prob.prescribe_face(0, problems::Face::bottom, 1, [&](double, double y) { return eps * y; });
-      prob.prescribe_face(0, problems::Face::top, 0, [](double, double) { return 0.0; });
-      prob.set_external_force(*prob.face_traction(0, problems::Face::top, 0.0, -p));
+      prob.prescribe_face(0, geometry::Face::bottom, 0, [](double, double) { return 0.0; });
+      prob.prescribe_face(0, geometry::Face::bottom, 1, [&](double, double y) { return eps * y; });
+      prob.prescribe_face(0, geometry::Face::top, 0, [](double, double) { return 0.0; });
+      prob.set_external_force(*assembly::face_traction(*sb.sys, 0, geometry::Face::top, 0.0, -p));
       Vector u(sb.sys->owned_map());
       prob.apply_dirichlet(u);
       Teuchos::ParameterList lp;

@@ -48,7 +48,7 @@ void series_conduction(const Teuchos::ParameterList& linear) {
   to.linear = linear;
   const double theta0 = 293.15, th1 = theta0 + 10.0, th2 = theta0 - 5.0;
   const double k1 = 1.0 + 0.02 * 10.0, k2 = 1.0 - 0.02 * 5.0;
-  thermal::ThermalPhase phase(*f.sys, prob, to, {th1, th2}, theta0);
+  thermal::ThermalPhase phase(*f.sys, to, {th1, th2}, theta0);
   const auto ts = phase.solve(u, contact);
   const double h = to.heat_flux, jump = h / (to.k_c * tN * tN);
 

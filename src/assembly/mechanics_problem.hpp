@@ -8,22 +8,20 @@
 #include <vector>
 
 #include "assembly/fe_system.hpp"
+#include "geometry/face.hpp"
 #include "solvers/newton.hpp"
 
-namespace slipscale::problems {
-
-/// \brief Faces of a patch: η = 0 (bottom) and η = 1 (top).
-enum class Face { bottom = 0, top = 1 };
+namespace slipscale::assembly {
 
 /// \brief R(u) = f_int(u) − f_ext with prescribed dofs eliminated (row and column of the tangent
 /// replaced by the identity; their residual entries are zero). Prescribed values are written
 /// into u by apply_dirichlet before a solve, so Newton increments vanish there.
 class MechanicsProblem : public solvers::NonlinearProblem {
  public:
-  MechanicsProblem(assembly::FESystem& system, std::vector<assembly::BodyMaterial> materials);
+  MechanicsProblem(FESystem& system, std::vector<BodyMaterial> materials);
 
-  assembly::FESystem& system() { return sys_; }
-  const std::vector<assembly::BodyMaterial>& materials() const { return materials_; }
+  FESystem& system() { return sys_; }
+  const std::vector<BodyMaterial>& materials() const { return materials_; }
   /// \brief Length of the time step that the next residual evaluations integrate over.
   void set_time_step(double dt) { dt_ = dt; }
   double time_step() const { return dt_; }
@@ -40,15 +38,13 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   /// \brief Prescribe component `comp` of every control point on a face of body b to `value`
   /// (a function of the control point's representative coordinates).
   template <class F>
-  void prescribe_face(int b, Face face, int comp, F value);
+  void prescribe_face(int b, geometry::Face face, int comp, F value);
   /// \brief Prescribe one global dof (only owned dofs are recorded).
   void prescribe(GO dof, double value);
   /// \brief Write the prescribed values into u.
   void apply_dirichlet(Vector& u) const;
   /// \brief Set the external force vector (owned).
   void set_external_force(const Vector& f) { f_ext_->assign(f); }
-  /// \brief Nodal forces of a dead-load traction (tx, ty) per unit projected length on a face.
-  Teuchos::RCP<Vector> face_traction(int b, Face face, double tx, double ty) const;
   /// \brief Three rigid-body modes (x, y translation, in-plane rotation), owned dof map.
   Teuchos::RCP<MultiVector> rigid_body_modes() const;
   /// \brief Representative nodal coordinates on the owned node map (for MueLu).
@@ -68,9 +64,6 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   /// exactly this u (Newton's converged iterate: no second assembly; the material trial states
   /// and integrals are then already those of u), else assembled.
   bool bulk_residual(const Vector& u, Vector& R);
-  /// \brief Sum of the reaction forces (unreduced residual R) over component comp of body b's
-  /// face, all ranks.
-  double face_sum(const Vector& R, int b, Face face, int comp) const;
 
  private:
   bool extra(const Vector& u, Vector& R, bool with_matrix);
@@ -78,8 +71,8 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   Teuchos::RCP<Vector> last_u_, last_bulk_;  // the last evaluation's u and R_bulk − f_ext
   void eliminate_rows(Vector& R) const;
   void eliminate_in_matrix();
-  assembly::FESystem& sys_;
-  std::vector<assembly::BodyMaterial> materials_;
+  FESystem& sys_;
+  std::vector<BodyMaterial> materials_;
   double dt_ = 1.0;
   std::function<void(const Vector&, Vector&, bool)> extra_terms_;
   std::string last_failure_;
@@ -91,15 +84,14 @@ class MechanicsProblem : public solvers::NonlinearProblem {
 };
 
 template <class F>
-void MechanicsProblem::prescribe_face(int b, Face face, int comp, F value) {
+void MechanicsProblem::prescribe_face(int b, geometry::Face face, int comp, F value) {
   const auto& d = sys_.discretization();
   const geometry::Patch& p = d.body(b);
-  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
   for (int i = 0; i < p.num_cp_x(); ++i) {
-    const int cp = p.cp(i, j);
+    const int cp = p.face_cp(face, i);
     const auto X = p.cp_coordinates(cp);
     prescribe(2 * GO(d.node(b, cp)) + comp, value(X[0], X[1]));
   }
 }
 
-}  // namespace slipscale::problems
+}  // namespace slipscale::assembly

@@ -1,18 +1,15 @@
-#include "problems/mechanics_problem.hpp"
+#include "assembly/mechanics_problem.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <cmath>
 #include <stdexcept>
 
-#include "basis/quadrature.hpp"
-
-namespace slipscale::problems {
+namespace slipscale::assembly {
 
 using Teuchos::RCP;
 using Teuchos::rcp;
 
-MechanicsProblem::MechanicsProblem(assembly::FESystem& system,
-                                   std::vector<assembly::BodyMaterial> materials)
+MechanicsProblem::MechanicsProblem(FESystem& system, std::vector<BodyMaterial> materials)
     : sys_(system), materials_(std::move(materials)) {
   mask_ = rcp(new Vector(sys_.owned_map()));
   values_ = rcp(new Vector(sys_.owned_map()));
@@ -137,34 +134,6 @@ bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<Crs
   return std::isfinite(R.norm2());
 }
 
-RCP<Vector> MechanicsProblem::face_traction(int b, Face face, double tx, double ty) const {
-  auto f = rcp(new Vector(sys_.owned_map()));
-  const auto& d = sys_.discretization();
-  const geometry::Patch& p = d.body(b);
-  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
-  const int P = p.degree(), nq = P + 1;
-  std::vector<double> integral(p.num_cp_x(), 0.0);
-  double N[5], dN[5];
-  for (int e = 0; e < p.nx(); ++e)
-    for (int iq = 0; iq < nq; ++iq) {
-      double s, w;
-      basis::gauss_legendre(nq, iq, s, w);
-      const double xi = p.kx().span_begin(e) + s * p.kx().span_width();
-      geometry::evaluate_basis(p.kx(), xi, N, dN);
-      for (int a = 0; a <= P; ++a)
-        integral[p.kx().wrap(p.kx().first_basis(e) + a)] += w * p.kx().span_width() * N[a];
-    }
-  for (int i = 0; i < p.num_cp_x(); ++i) {
-    const GO node = d.node(b, p.cp(i, j));
-    for (int c = 0; c < 2; ++c) {
-      const LO l = sys_.owned_map()->getLocalElement(2 * node + c);
-      if (l != Teuchos::OrdinalTraits<LO>::invalid())
-        f->sumIntoLocalValue(l, integral[i] * (c == 0 ? tx : ty));
-    }
-  }
-  return f;
-}
-
 RCP<MultiVector> MechanicsProblem::rigid_body_modes() const {
   auto modes = rcp(new MultiVector(sys_.owned_map(), 3));
   const auto& d = sys_.discretization();
@@ -201,10 +170,6 @@ RCP<MultiVector> MechanicsProblem::node_coordinates() const {
   return coords;
 }
 
-}  // namespace slipscale::problems
-
-namespace slipscale::problems {
-
 bool MechanicsProblem::unreduced_residual(const Vector& u, Vector& R, bool with_extra_terms) {
   sys_.assemble_mechanics(materials_, dt_, u, R, false);
   if (with_extra_terms && !extra(u, R, false)) return false;
@@ -212,19 +177,4 @@ bool MechanicsProblem::unreduced_residual(const Vector& u, Vector& R, bool with_
   return true;
 }
 
-double MechanicsProblem::face_sum(const Vector& R, int b, Face face, int comp) const {
-  const auto& d = sys_.discretization();
-  const geometry::Patch& p = d.body(b);
-  const int j = face == Face::bottom ? 0 : p.num_cp_y() - 1;
-  auto rh = R.getLocalViewHost(Tpetra::Access::ReadOnly);
-  double local = 0.0;
-  for (int i = 0; i < p.num_cp_x(); ++i) {
-    const LO l = R.getMap()->getLocalElement(2 * GO(d.node(b, p.cp(i, j))) + comp);
-    if (l != Teuchos::OrdinalTraits<LO>::invalid()) local += rh(l, 0);
-  }
-  double global = 0.0;
-  Teuchos::reduceAll(*sys_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
-  return global;
-}
-
-}  // namespace slipscale::problems
+}  // namespace slipscale::assembly
