@@ -7,8 +7,8 @@ if(SLIPSCALE_PLOT_PYTHON)
   execute_process(COMMAND ${SLIPSCALE_PLOT_PYTHON} -c "import matplotlib, numpy"
                   RESULT_VARIABLE _mpl OUTPUT_QUIET ERROR_QUIET)
   if(_mpl EQUAL 0)
-    target_compile_definitions(slipscale_exe PRIVATE
-      SLIPSCALE_PYTHON="${SLIPSCALE_PLOT_PYTHON}"
-      SLIPSCALE_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/io/run_files.cpp TARGET_DIRECTORY slipscale
+      APPEND PROPERTY COMPILE_DEFINITIONS
+      SLIPSCALE_PYTHON="${SLIPSCALE_PLOT_PYTHON}" SLIPSCALE_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endif()

@@ -18,14 +18,27 @@ add_library(slipscale
   solvers/linear_solver.cpp
   solvers/newton.cpp
   io/scene.cpp
+  io/scene_keys.cpp
+  io/scene_schema.cpp
+  io/scene_validator.cpp
+  io/step_writers.cpp
+  io/summary.cpp
+  io/results_table.cpp
+  io/run_files.cpp
   problems/compression.cpp
   problems/sliding.cpp
+  stepping/time_line.cpp
+  stepping/predictor.cpp
+  contact/enforcement.cpp
+  homogenization/averages.cpp
+  homogenization/measures.cpp
   contact/surface_curve.cpp
   contact/mortar_segments.cpp
   contact/weighted_gap.cpp
   contact/mortar_contact.cpp
   thermal/thermal_system.cpp
   thermal/thermal_phase.cpp
+  util/timers.cpp
 )
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)

@@ -6,11 +6,16 @@ namespace slipscale::contact {
 
 enum class Enforcement { augmented_lagrangian, penalty };
 
+/// \brief The scene's name of an enforcement method.
+inline const char* enforcement_name(Enforcement e) {
+  return e == Enforcement::penalty ? "penalty" : "augmented_lagrangian";
+}
+
 struct ContactOptions {
   Enforcement enforcement = Enforcement::augmented_lagrangian;
   double penalty = 1000.0;          ///< ε_N (MPa/µm)
   double tangential_penalty = 0.0;  ///< ε_T (MPa/µm); 0: the same as ε_N
-  double friction = 0.0;            ///< Coulomb coefficient k₀
+  double friction = 0.2;            ///< Coulomb coefficient k₀ (DESIGN.md §1.5 default)
   double tolerance = 1e-4;          ///< AL: largest constraint violation accepted (µm)
   int max_augmentations = 50;       ///< AL: Uzawa updates per step before it counts as failed
   /// AL: factor on ε_N and ε_T after an update that does not reduce the violation fourfold

@@ -1,7 +1,6 @@
 #include "contact/mortar_contact.hpp"
 
 #include <Kokkos_Core.hpp>
-#include <Teuchos_TimeMonitor.hpp>
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -9,7 +8,9 @@
 #include "basis/degree_dispatch.hpp"
 #include "contact/mortar_gap.hpp"
 #include "contact/mortar_segments.hpp"
+#include "contact/point_law_launch.hpp"
 #include "util/profiling_region.hpp"
+#include "util/timers.hpp"
 
 namespace slipscale::contact {
 
@@ -334,7 +335,7 @@ void MortarContact::add(const Vector& u, assembly::FESystem& sys, Vector& R, boo
 
 void MortarContact::face_block(const std::vector<double>& fu, std::vector<double>& Rc,
                                std::vector<double>& Kc, bool with_matrix) {
-  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: contact"));
+  util::ScopedTimer timer(util::Phase::contact);
   util::ProfilingRegion region("slipscale::contact::face_block");
   const int nsx = disc_.body(0).num_cp_x();
   const bool friction = opt_.friction > 0.0;
@@ -344,45 +345,63 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
   // Pass 1: weighted gaps and slips → pressures, tractions, contact states.
   evaluate(fu, 0, ev);
   if (weight0_.empty()) weight0_ = ev.w;  // reference mortar weights (first evaluation)
+  PointInputs in{lambda_, lambda_t_, std::vector<double>(nsx), std::vector<double>(nsx)};
+  for (int A = 0; A < nsx; ++A) {
+    gap_[A] = in.gap_over_w[A] = ev.g[A] / weight0_[A];
+    slip_[A] = in.slip_over_w[A] = ev.s[A] / weight0_[A];
+  }
+  const PointLaw law{eN, eT, k0, disc_.body(0).length()};
+  const std::vector<PointResponse> r = evaluate_point_law(law, in);
   ev.cg.assign(nsx, 0.0);
   ev.cs.assign(nsx, 0.0);
   std::vector<double> sgn(nsx, 0.0);
-  const double tip = disc_.body(0).length();
   for (int A = 0; A < nsx; ++A) {
-    gap_[A] = ev.g[A] / weight0_[A];
-    slip_[A] = ev.s[A] / weight0_[A];
-    const double p = lambda_[A] - eN * gap_[A];
-    pressure_[A] = std::max(p, 0.0);
-    const bool active = p >= 0.0;  // touching (p = 0) stays active
-    state_[A] = 0;
-    traction_[A] = 0.0;
-    trial_[A] = 0.0;
-    if (!active) continue;
-    ev.cg[A] = -p;
-    state_[A] = 1;
-    if (!friction) continue;
-    const double tau = lambda_t_[A] + eT * slip_[A];
-    trial_[A] = tau;
-    // Stick inside the Coulomb cone; also at the cone's tip (p = 0, τ at round-off), where the
-    // slip direction, and with it the slip branch's x–y coupling, would be round-off noise.
-    if (std::abs(tau) <= k0 * p || std::abs(tau) <= 1e-12 * eT * tip) {
-      traction_[A] = tau;
-    } else {
-      sgn[A] = tau > 0 ? 1.0 : -1.0;
-      traction_[A] = k0 * p * sgn[A];
-      state_[A] = 2;
+    {
+      volatile double prod = eN * gap_[A];
+      volatile double prod2 = eT * slip_[A];
+      const double p = lambda_[A] - prod;
+      const double tau = lambda_t_[A] + prod2;
+      static int bad_p = 0, bad_t = 0, n = 0;
+      ++n;
+      if (p != -r[A].cg && p >= 0) ++bad_p;
+      if (friction && p >= 0 && tau != r[A].trial) ++bad_t;
+      double tr = 0;
+      int st = 0;
+      if (p >= 0) {
+        st = 1;
+        if (friction) {
+          if (std::abs(tau) <= k0 * p || std::abs(tau) <= 1e-12 * eT * disc_.body(0).length())
+            tr = tau;
+          else {
+            tr = k0 * p * (tau > 0 ? 1.0 : -1.0);
+            st = 2;
+          }
+        }
+      }
+      if (tr != r[A].traction || st != r[A].state || std::max(p, 0.0) != r[A].pressure) {
+        ++bad_t;
+        fprintf(stderr, "DEBUGX %d %.17g %.17g %d %d p %.17g tau %.17g\n", A, tr, r[A].traction, st,
+                r[A].state, p, tau);
+      }
+      if (n % 2000 == 0) fprintf(stderr, "DEBUG n %d bad_p %d bad_t %d\n", n, bad_p, bad_t);
     }
-    ev.cs[A] = traction_[A];
+    pressure_[A] = r[A].pressure;
+    traction_[A] = r[A].traction;
+    trial_[A] = r[A].trial;
+    state_[A] = r[A].state;
+    sgn[A] = r[A].sign;
+    ev.cg[A] = r[A].cg;
+    ev.cs[A] = r[A].cs;
   }
   // Pass 2: gradients (and the Hessian terms into K), only where an active point needs them.
   ev.active.assign(nsx, 0);
-  for (int A = 0; A < nsx; ++A) ev.active[A] = state_[A] != 0;
+  for (int A = 0; A < nsx; ++A) ev.active[A] = state_[A] != open;
   evaluate(fu, with_matrix ? 2 : 1, ev);
   const int n = ev.n;
   Rc.assign(n, 0.0);
   Kc.swap(ev.K);
   for (int A = 0; A < nsx; ++A) {
-    if (state_[A] == 0) continue;
+    if (state_[A] == open) continue;
     const double* Ga = &ev.G[size_t(A) * n];
     const double* Sa = friction ? &ev.S[size_t(A) * n] : nullptr;
     for (int a = 0; a < n; ++a) Rc[a] += ev.cg[A] * Ga[a];
@@ -394,7 +413,7 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
       if (Ga[a] != 0.0)
         for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += kn * Ga[a] * Ga[b];
     if (!friction) continue;
-    if (state_[A] == 1) {  // stick: ∂t = (ε_T/w⁰) ∂s̃
+    if (state_[A] == stick) {  // stick: ∂t = (ε_T/w⁰) ∂s̃
       const double kt = eT / weight0_[A];
       for (int a = 0; a < n; ++a)
         if (Sa[a] != 0.0)
@@ -544,7 +563,7 @@ MortarContact::MortarMatrices MortarContact::mortar_matrices(const Vector& u) co
 }
 
 MortarContact::MortarMatrices MortarContact::mortar_matrices(const std::vector<double>& fu) const {
-  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal contact"));
+  util::ScopedTimer timer(util::Phase::thermal_contact);
   MortarMatrices mm;
   mm.ns = disc_.body(0).num_cp_x();
   mm.nm = disc_.body(1).num_cp_x();

@@ -1,10 +1,13 @@
 #pragma once
 /// \file scene.hpp
-/// \brief YAML scene files: validated against a schema (unknown keys, wrong types and
-/// out-of-range values are errors naming the key, the value and what is allowed), defaults
-/// filled in, converted to a Teuchos::ParameterList and to the typed Scene.
+/// \brief A validated scene (DESIGN.md §2 inputs): YAML read and checked against the schema of
+/// scene_schema.hpp (unknown keys, wrong types and out-of-range values are errors naming the
+/// key, the value and what is allowed), defaults filled in, converted to the typed option
+/// structs of the modules that use them.
 
 #include <Teuchos_ParameterList.hpp>
+#include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +15,7 @@
 #include "assembly/body_material.hpp"
 #include "contact/contact_options.hpp"
 #include "geometry/sample.hpp"
+#include "solvers/newton_options.hpp"
 #include "thermal/thermal_options.hpp"
 
 namespace slipscale::io {
@@ -22,35 +26,63 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// \brief A validated scene.
+/// \brief The macroscopic loading and time line (DESIGN.md §1.3); times in T₀ = L₀/v̄_T.
+struct LoadingOptions {
+  double pressure = 1.0;    ///< t̄_N (MPa)
+  double velocity = 10.0;   ///< v̄_T (m/s = µm/µs)
+  double ramp_time = 1.0;   ///< compression ramp without slip (T₀)
+  int ramp_steps = 20;      ///< its load steps
+  double drag_time = 10.0;  ///< dragging time (T₀)
+  double time_step = 0.01;  ///< dragging Δt (T₀)
+};
+
+/// \brief The time-average window (·)▽ over dragging time (T₀).
+struct AveragingOptions {
+  double start = 5.0;     ///< t₀
+  double duration = 5.0;  ///< T_avg
+};
+
+/// \brief What the run must deliver (DESIGN.md §1.9): the physics is built to match.
+struct OutputRequest {
+  bool friction = true;           ///< k̄_m, k̄_d
+  bool partitioning = true;       ///< γ̄⁽ˡ⁾ and their split
+  bool temperature_jump = false;  ///< ϑ̄_c: the thermal phase and the ABP
+};
+
+/// \brief The material keys of one body as the scene gives them (°C; empty: computed, see the
+/// schema's help), before they become its law (Scene::materials).
+struct MaterialInput {
+  std::optional<double> mu_oe, kappa_oe, mu_ov, kappa_ov, eta, temperature_C;
+  double alpha = 1.0e-5;
+  double f_a = 1.0, f_b = 0.0;
+  double theta_g_C = -50.0;
+  bool damage = false;
+  double damage_g_inf = 0.2;
+  double damage_alpha = 0.1;
+};
+
+/// \brief A validated scene. Every key has its default here (the option structs' initializers)
+/// and is declared once, with its range and help, in scene_schema.cpp.
 struct Scene {
   std::string name;
-  std::string problem;  ///< what `slipscale run` computes
+  std::string problem = "sliding";  ///< what `slipscale run` computes: sliding | compression
   geometry::SampleSpec sample;
-  std::vector<assembly::BodyMaterial> materials;  ///< [0] slave, [1] master
-  double pressure = 1.0;                          ///< t̄_N (MPa)
-  double velocity = 10.0;                         ///< v̄_T (m/s)
-  double T0 = 1.0;                                ///< T₀ = L₀/v̄_T (µs)
-  double ramp_time = 1.0;                         ///< duration of the compression ramp (µs)
-  int ramp_steps = 20;
-  double drag_time = 10.0;        ///< dragging time (µs)
-  double time_step = 0.01;        ///< dragging Δt (µs)
-  double average_start = 5.0;     ///< t₀ of the averages, dragging time (µs)
-  double average_duration = 5.0;  ///< T_avg (µs)
+  double theta0_C = 20.0;  ///< θ₀ (°C)
+  /// [0] slave (μ_oe = 5 MPa, Table 1), [1] master (moduli from the slave's, DESIGN.md §1.4)
+  std::array<MaterialInput, 2> material_input = {MaterialInput{5.0}, MaterialInput{}};
+  LoadingOptions loading;
+  AveragingOptions averaging;
   contact::ContactOptions contact;
-  thermal::ThermalOptions thermal;  ///< used when want_temperature_jump
-  bool want_friction = true, want_partitioning = true, want_temperature_jump = false;
+  OutputRequest outputs;
+  thermal::ThermalOptions thermal;  ///< used when outputs.temperature_jump
+  solvers::NewtonOptions newton;
+  solvers::FallbackOptions fallbacks;
   Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
-  int newton_max_iterations = 25;
-  double newton_relative_tolerance = 1e-10;
-  double newton_absolute_tolerance = 1e-12;
-  bool newton_line_search = true;
-  int newton_max_cutbacks = 4;
-  int newton_continuation_iterations = 300;  ///< pseudo-transient fallback at the smallest step
-  double newton_stabilization = 1e-3;        ///< first stabilization factor (last resort); 0 = off
-  double newton_max_stabilization = 1.0;
-  double newton_forcing = 0.0;        ///< inexact Newton: η_k = min(1e-6, forcing ‖R_k‖/scale)
-  Teuchos::ParameterList parameters;  ///< the whole validated scene with defaults
+
+  // Derived from the keys.
+  double T0 = 1.0;                                ///< T₀ = L₀/v̄_T (µs)
+  std::vector<assembly::BodyMaterial> materials;  ///< [0] slave, [1] master
+  Teuchos::ParameterList parameters;              ///< the whole validated scene with defaults
 };
 
 /// \brief Read, override (`key.path=value` strings, as `--set` gives them) and validate.

@@ -5,10 +5,10 @@
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <MueLu_CreateTpetraPreconditioner.hpp>
-#include <Teuchos_TimeMonitor.hpp>
 #include <algorithm>
 
 #include "util/profiling_region.hpp"
+#include "util/timers.hpp"
 
 namespace slipscale::solvers {
 
@@ -102,8 +102,7 @@ struct LinearSolver::Impl {
 };
 
 void LinearSolver::Impl::factor() {
-  Teuchos::TimeMonitor timer(
-      *Teuchos::TimeMonitor::getNewCounter("slipscale: KLU2 numeric factorization"));
+  util::ScopedTimer timer(util::Phase::klu2_factorization);
   if (!symbolic_done) {
     direct->symbolicFactorization();
     symbolic_done = true;
@@ -139,7 +138,7 @@ void LinearSolver::set_near_nullspace(RCP<MultiVector> ns, RCP<MultiVector> coor
 }
 
 void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
-  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: linear setup"));
+  util::ScopedTimer timer(util::Phase::linear_setup);
   util::ProfilingRegion region("slipscale::solvers::linear_setup");
   Impl& s = *impl_;
   if (s.type == "KLU2") {
@@ -190,7 +189,7 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
 }
 
 LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double tolerance) {
-  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: linear solve"));
+  util::ScopedTimer timer(util::Phase::linear_solve);
   util::ProfilingRegion region("slipscale::solvers::linear_solve");
   Impl& s = *impl_;
   LinearSolveResult res;

@@ -7,6 +7,7 @@
 
 #include "assembly/tpetra_types.hpp"
 #include "solvers/linear_solver.hpp"
+#include "solvers/newton_options.hpp"
 
 namespace slipscale::solvers {
 
@@ -18,26 +19,6 @@ class NonlinearProblem {
   virtual bool residual(const Vector& u, Vector& R) = 0;
   /// \brief R(u) and the tangent ∂R/∂u.
   virtual bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) = 0;
-};
-
-struct NewtonOptions {
-  int max_iterations = 25;
-  double relative_tolerance = 1e-10;  ///< on ‖R‖ relative to the reference scale
-  double absolute_tolerance = 1e-12;  ///< on ‖R‖
-  bool line_search = true;
-  int max_backtracks = 10;
-  /// Pseudo-transient continuation (see pseudo_transient_solve) when Newton fails: at most this
-  /// many iterations from Newton's initial guess; 0 = off.
-  int continuation_iterations = 0;
-  /// Inexact Newton (Dembo, Eisenstat & Steihaug 1982; Eisenstat & Walker 1996): iteration k
-  /// asks the linear solver for the relative residual η_k = min(1e-6, forcing · ‖R_k‖/scale)
-  /// (scale as in the convergence test), so η_k = O(‖R_k‖) keeps the quadratic rate while early
-  /// iterations do not solve to 1e-12 a linearization about to be discarded. The cap 1e-6: the
-  /// penalty-stiff contact rows make a looser relative residual a poor step for the soft bulk
-  /// (with 1e-2 the default scene needed 480 cutbacks in 1 T₀). Only an iterative
-  /// solve uses it (LinearSolver::solve); convergence is always judged on the true ‖R‖.
-  /// 0 = every linear solve to the solver's own tolerance.
-  double forcing = 0.0;
 };
 
 struct NewtonResult {

@@ -21,4 +21,9 @@ struct ThermalOptions {
   double c0 = 1.74;  ///< heat capacity per reference volume (MPa/K = pJ/(µm³K))
 };
 
+/// \brief The scene's name of the thermal mode (`thermal.mode`).
+inline const char* mode_name(const ThermalOptions& o) {
+  return o.coupled ? "coupled" : o.transient ? "two_phase_transient" : "two_phase";
+}
+
 }  // namespace slipscale::thermal

@@ -1,7 +1,6 @@
 #include "thermal/thermal_phase.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_TimeMonitor.hpp>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +9,7 @@
 #include "contact/mortar_contact.hpp"
 #include "solvers/linear_solver.hpp"
 #include "thermal/thermal_system.hpp"
+#include "util/timers.hpp"
 
 namespace slipscale::thermal {
 
@@ -262,7 +262,7 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
     K->endModify();
   }
   {
-    Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal solve"));
+    util::ScopedTimer timer(util::Phase::thermal_solve);
     m.linear->set_matrix(K);
     m.theta->assign(*m.prescribed);
     const auto ls = m.linear->solve(*m.rhs, *m.theta);

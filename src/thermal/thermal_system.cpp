@@ -1,11 +1,11 @@
 #include "thermal/thermal_system.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_TimeMonitor.hpp>
 
 #include "assembly/fe_graph.hpp"
 #include "basis/degree_dispatch.hpp"
 #include "element/conduction.hpp"
+#include "util/timers.hpp"
 
 namespace slipscale::thermal {
 
@@ -86,7 +86,7 @@ double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_
 
 std::vector<double> ThermalSystem::assemble(const Vector& u, const std::vector<double>& k,
                                             const std::vector<double>& c0_dt) {
-  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal assembly"));
+  util::ScopedTimer timer(util::Phase::thermal_assembly);
   const auto& quad = mech_.quadrature();
   TEUCHOS_TEST_FOR_EXCEPTION(k.size() != quad.size() || c0_dt.size() != quad.size(),
                              std::invalid_argument,
@@ -131,7 +131,7 @@ void ThermalSystem::add_block(const std::vector<GO>& nodes, const std::vector<do
 
 void ThermalSystem::load(const Vector& theta_old, const std::vector<double>& c0_dt,
                          const std::vector<Kokkos::View<double**>>& source, Vector& r) {
-  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewCounter("slipscale: thermal assembly"));
+  util::ScopedTimer timer(util::Phase::thermal_assembly);
   t_overlap_->doImport(theta_old, *importer_, Tpetra::INSERT);
   r_overlap_->putScalar(0.0);
   {

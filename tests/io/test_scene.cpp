@@ -50,6 +50,15 @@ TEST(Scene, DefaultsAndDerivedValues) {
   EXPECT_DOUBLE_EQ(m0.theta_g, 223.15);
   EXPECT_FALSE(m0.damage);
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "KLU2");
+  // DESIGN.md §1.5: k₀ = 0.2, augmented Lagrangian, ε_N = 1000 MPa/µm; §1.3: the time line.
+  EXPECT_DOUBLE_EQ(s.contact.friction, 0.2);
+  EXPECT_EQ(s.contact.enforcement, slipscale::contact::Enforcement::augmented_lagrangian);
+  EXPECT_DOUBLE_EQ(s.contact.penalty, 1000.0);
+  EXPECT_DOUBLE_EQ(s.loading.drag_time, 10.0);
+  EXPECT_DOUBLE_EQ(s.loading.time_step, 0.01);
+  EXPECT_DOUBLE_EQ(s.averaging.start, 5.0);
+  EXPECT_EQ(s.fallbacks.max_cutbacks, 4);
+  EXPECT_EQ(s.newton.max_iterations, 25);
 }
 
 TEST(Scene, TypoInAKey) {
@@ -130,7 +139,7 @@ TEST(Scene, MissingFileAndSyntaxError) {
 
 TEST(Scene, OverridesApplyAndAreValidated) {
   const auto s = parse_scene("{}", "x.yaml", {"loading.pressure=2.5", "sample.slave.degree=2"});
-  EXPECT_DOUBLE_EQ(s.pressure, 2.5);
+  EXPECT_DOUBLE_EQ(s.loading.pressure, 2.5);
   EXPECT_EQ(s.sample.slave.degree, 2);
   EXPECT_THROW(parse_scene("{}", "x.yaml", {"loading.presure=2.5"}), SceneError);
   EXPECT_THROW(parse_scene("{}", "x.yaml", {"loading.pressure"}), SceneError);
@@ -168,7 +177,7 @@ TEST(Scene, AveragingWindowMustLieInTheDraggingTime) {
 TEST(Scene, ThermalKeys) {
   const auto s = parse_scene(
       "outputs: {temperature_jump: true}\nthermal: {k_c: 25.0, heat_flux: 2.0}", "x.yaml");
-  EXPECT_TRUE(s.want_temperature_jump);
+  EXPECT_TRUE(s.outputs.temperature_jump);
   EXPECT_EQ(s.thermal.k_c, 25.0);
   EXPECT_EQ(s.thermal.heat_flux, 2.0);
   EXPECT_EQ(s.thermal.k_theta0, 1.0);

@@ -45,8 +45,8 @@ double rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST(Compression, DirectAndAlgebraicMultigridAgree) {
   auto comm = Tpetra::getDefaultComm();
-  const auto a = problems::run_compression(small_scene("KLU2"), comm, nullptr, true);
-  const auto b = problems::run_compression(small_scene("Belos"), comm, nullptr, true);
+  const auto a = problems::run_compression(small_scene("KLU2"), comm, true);
+  const auto b = problems::run_compression(small_scene("Belos"), comm, true);
   ASSERT_TRUE(a.converged) << a.message;
   ASSERT_TRUE(b.converged) << b.message;
   EXPECT_LT(rel_diff(b.displacement, a.displacement), 1e-8);
@@ -58,8 +58,8 @@ TEST(Compression, DirectAndAlgebraicMultigridAgree) {
 TEST(Compression, SameSolutionOnOneAndTwoRanks) {
   auto world = Tpetra::getDefaultComm();
   Teuchos::RCP<const Comm> self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-  const auto dist = problems::run_compression(small_scene("KLU2"), world, nullptr, true);
-  const auto serial = problems::run_compression(small_scene("KLU2"), self, nullptr, true);
+  const auto dist = problems::run_compression(small_scene("KLU2"), world, true);
+  const auto serial = problems::run_compression(small_scene("KLU2"), self, true);
   ASSERT_TRUE(dist.converged && serial.converged);
   EXPECT_LT(rel_diff(dist.displacement, serial.displacement), 1e-10)
       << world->getSize() << " ranks";
@@ -67,12 +67,12 @@ TEST(Compression, SameSolutionOnOneAndTwoRanks) {
 
 TEST(Compression, FlatMasterIsExactAndNewtonIsQuadratic) {
   auto comm = Tpetra::getDefaultComm();
-  const auto r = problems::run_compression(small_scene("KLU2"), comm, nullptr, false);
+  const auto r = problems::run_compression(small_scene("KLU2"), comm, false);
   ASSERT_TRUE(r.converged);
   // The bilateral master is rough; a unilateral one is flat: check that case too.
   io::Scene s = small_scene("KLU2");
   s.sample.roughness.type = "unilateral";
-  const auto f = problems::run_compression(s, comm, nullptr, false);
+  const auto f = problems::run_compression(s, comm, false);
   ASSERT_TRUE(f.converged);
   EXPECT_NEAR(f.steps.back().master_mean_uy, f.master_uy_uniaxial,
               1e-10 * std::abs(f.master_uy_uniaxial));
@@ -112,7 +112,7 @@ loading: {pressure: 3.0, ramp_steps: 1}
   const auto ok = problems::run_compression(
       io::parse_scene(text, "cut.yaml",
                       {"solver.newton.max_iterations=3", "solver.newton.relative_tolerance=1e-8"}),
-      comm, nullptr);
+      comm);
   ASSERT_TRUE(ok.converged) << ok.message;
   EXPECT_GT(ok.steps.back().cutbacks, 0);
   EXPECT_NEAR(ok.steps.back().pressure, 3.0, 1e-14);
@@ -122,7 +122,7 @@ loading: {pressure: 3.0, ramp_steps: 1}
   const auto bad = problems::run_compression(
       io::parse_scene(text, "cut.yaml",
                       {"solver.newton.max_iterations=2", "solver.newton.relative_tolerance=1e-8"}),
-      comm, nullptr);
+      comm);
   EXPECT_FALSE(bad.converged);
   EXPECT_NE(bad.message.find("Newton failed after 4 step cutbacks"), std::string::npos)
       << bad.message;

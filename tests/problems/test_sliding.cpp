@@ -35,14 +35,14 @@ contact: {friction: 0.0}
 solver: {newton: {relative_tolerance: 1.0e-10}}
 )");
   ASSERT_FALSE(r.steps.empty());
-  EXPECT_GT(r.steps.back().slip, 3.0 * 10.0);  // more than 3 L over the master's images
+  EXPECT_GT(r.steps.back().point.slip, 3.0 * 10.0);  // more than 3 L over the master's images
   // Compare k_m over the third and fourth periods, step by step (the same phase).
   std::vector<double> p3, p4;
   for (const auto& s : r.steps) {
-    if (!s.dragging) continue;
-    const double tau = s.t_drag;  // T₀ = 1
-    if (tau > 2.0 + 1e-9 && tau <= 3.0 + 1e-9) p3.push_back(s.k_m);
-    if (tau > 3.0 + 1e-9 && tau <= 4.0 + 1e-9) p4.push_back(s.k_m);
+    if (!s.point.dragging) continue;
+    const double tau = s.point.t_drag;  // T₀ = 1
+    if (tau > 2.0 + 1e-9 && tau <= 3.0 + 1e-9) p3.push_back(s.measures.k_m);
+    if (tau > 3.0 + 1e-9 && tau <= 4.0 + 1e-9) p4.push_back(s.measures.k_m);
   }
   ASSERT_EQ(p3.size(), p4.size());
   ASSERT_FALSE(p3.empty());
@@ -54,8 +54,9 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
       *std::max_element(p4.begin(), p4.end()) - *std::min_element(p4.begin(), p4.end());
   std::printf("k_m: mean %.6f, peak-to-peak %.6e / %.6e, max step difference %.3e\n",
               r.averages.at("k_m"), p2p3, p2p4, diff);
-  EXPECT_LT(std::abs(p2p3 - p2p4), 1e-4);
-  EXPECT_LT(diff, 1e-4);
+  // Periodic to round-off (measured: max step difference 1.5e-14, README).
+  EXPECT_LT(std::abs(p2p3 - p2p4), 1e-12);
+  EXPECT_LT(diff, 1e-12);
   EXPECT_GT(p2p3, 100 * diff);  // the roughness does modulate k_m within a period
   // Frictionless and elastic: nothing dissipates, the mean tangential force over a period
   // vanishes (the rough slave climbs and descends the same), k̄_m ≈ 0.
@@ -90,12 +91,16 @@ TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
   const auto& a = r.averages;
   std::printf("k_m %.6f k_d %.6f (k_d - k_m)/k_m %.3e gamma1 %.6f gamma2 %.6f\n", a.at("k_m"),
               a.at("k_d"), r.identities.at("k_d_vs_k_m"), a.at("gamma1"), a.at("gamma2"));
-  EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);  // (3.15)
-  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 1e-12);     // (3.27)
-  EXPECT_NEAR(a.at("gamma1_F") + a.at("gamma1_V"), a.at("gamma1"), 1e-14);
+  // (3.15): friction from the reactions and from the dissipations agree to 2 % (README).
+  EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);
+  // (3.27) in its two forms, F̄ = t̄_T v̄_T from the reactions and F̄ from the dissipations,
+  // agree as far as (3.15) holds; the reactions form sums to 1 only then.
+  EXPECT_NEAR(a.at("gamma1_reactions"), a.at("gamma1"), 0.02 * a.at("gamma1"));
+  EXPECT_NEAR(a.at("gamma2_reactions"), a.at("gamma2"), 0.02 * a.at("gamma2"));
+  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 0.02);
   EXPECT_GT(a.at("k_m"), 0.2);  // roughness and hysteresis add to k₀
   int worst = 0;
-  for (const auto& s : r.steps) worst = std::max(worst, s.newton_its);
+  for (const auto& s : r.steps) worst = std::max(worst, s.solver.newton_its);
   std::printf("most Newton iterations in a step: %d\n", worst);
 }
 
@@ -134,8 +139,8 @@ TEST(Sliding, PenaltyGrowthLetsASoftAugmentedLagrangianReachTheConstrainedSoluti
   ASSERT_FALSE(stiff.averages.empty());
   double grown = 1.0;
   for (const auto& s : soft.steps) {
-    EXPECT_LE(s.violation, 1e-4) << "step " << s.step;
-    grown = std::max(grown, s.penalty_factor);
+    EXPECT_LE(s.solver.violation, 1e-4) << "step " << s.point.step;
+    grown = std::max(grown, s.solver.penalty_factor);
   }
   EXPECT_GE(grown, 10.0);
   const double km_soft = soft.averages.at("k_m"), km_stiff = stiff.averages.at("k_m");

@@ -28,14 +28,16 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
   EXPECT_NEAR(r.averages.at("k_m"), 0.3, 1e-6);
   EXPECT_NEAR(r.averages.at("k_d"), 0.3, 1e-6);
   EXPECT_NEAR(r.averages.at("V1") + r.averages.at("V2"), 0.0, 1e-12);  // elastic: all friction
-  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 1e-12);
-  EXPECT_NEAR(r.averages.at("gamma1"), 0.5, 1e-9);  // γ⁽¹⁾ = 0.5 of 𝓕, nothing else
+  // (3.27)₁: γ̄⁽¹⁾ with F̄ = t̄_T v̄_T from the reactions is γ⁽¹⁾ = 0.5 of the frictional power
+  // measured at the contact: the reactions and the contact's dissipation agree.
+  EXPECT_NEAR(r.averages.at("gamma1_reactions"), 0.5, 1e-6);
+  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 2e-6);
   // Once the whole interface slips, every step: the reaction on the outer face is k₀ t̄_N.
   int checked = 0;
   for (const auto& s : r.steps)
-    if (s.dragging && s.t_drag > 0.45) {
-      EXPECT_NEAR(s.k_m, 0.3, 1e-8) << "t_drag " << s.t_drag;
-      EXPECT_NEAR(s.normal_force, 1.0, 1e-8);
+    if (s.point.dragging && s.point.t_drag > 0.45) {
+      EXPECT_NEAR(s.measures.k_m, 0.3, 1e-8) << "t_drag " << s.point.t_drag;
+      EXPECT_NEAR(s.measures.normal_force, 1.0, 1e-8);
       ++checked;
     }
   EXPECT_GE(checked, 5);

@@ -30,23 +30,27 @@ solver: {newton: {relative_tolerance: 1.0e-10, max_cutbacks: 8}}
                                      "periodic.yaml");
   const auto r = problems::run_sliding(scene, comm, nullptr);
   ASSERT_TRUE(r.converged) << r.message;
-  EXPECT_GT(r.steps.back().slip, 3.0 * scene.sample.length);
+  EXPECT_GT(r.steps.back().point.slip, 3.0 * scene.sample.length);
   auto period = [&](double a, double b) {
     double lo = 1e300, hi = -1e300, sum = 0.0, T = 0.0;
     for (const auto& s : r.steps)
-      if (s.dragging && s.t_drag > a + 1e-9 && s.t_drag <= b + 1e-9) {
-        lo = std::min(lo, s.k_m), hi = std::max(hi, s.k_m);
-        sum += s.k_m * s.dt, T += s.dt;
+      if (s.point.dragging && s.point.t_drag > a + 1e-9 && s.point.t_drag <= b + 1e-9) {
+        lo = std::min(lo, s.measures.k_m), hi = std::max(hi, s.measures.k_m);
+        sum += s.measures.k_m * s.point.dt, T += s.point.dt;
       }
     return std::array<double, 3>{lo, hi, sum / T};
   };
   const auto p2 = period(1.0, 2.0), p3 = period(2.0, 3.0);
   std::printf("k_m period 2: [%.10f, %.10f] mean %.10f; period 3: [%.10f, %.10f] mean %.10f\n",
               p2[0], p2[1], p2[2], p3[0], p3[1], p3[2]);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(p2[i], p3[i], 1e-4);
+  // The periods agree to round-off (README: 1e-10; measured a few 1e-15).
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(p2[i], p3[i], 1e-10);
   EXPECT_GT(p2[1] - p2[0], 1e-3);  // the roughness modulates k_m within a period
   EXPECT_GT(p2[2], 0.2);           // and raises it above k₀ (elastic: all frictional)
-  EXPECT_NEAR(r.averages.at("gamma1"), 0.5, 1e-12);
+  // Elastic bodies: all dissipation is frictional, γ⁽¹⁾ = 0.5 of it is the slave's. With F̄ from
+  // the reactions ((3.27)₁) that holds as far as the reactions and the contact's frictional
+  // power agree (3.15): 2 %.
+  EXPECT_NEAR(r.averages.at("gamma1_reactions"), 0.5, 0.01);
   EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);
 }
 

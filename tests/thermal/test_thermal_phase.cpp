@@ -37,12 +37,15 @@ TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
   ASSERT_FALSE(r.steps.empty());
   for (const auto& s : r.steps) {
     ASSERT_TRUE(s.thermal);
-    EXPECT_LT(std::abs(s.heat.balance), 1e-11) << "t " << s.t;      // heat out = h̄ᶜ
-    EXPECT_NEAR(s.heat.contact_heat, h, 1e-11 * h) << "t " << s.t;  // all of it crosses the contact
+    EXPECT_LT(std::abs(s.heat.balance), 1e-11) << "t " << s.point.t;      // heat out = h̄ᶜ
+    EXPECT_NEAR(s.heat.contact_heat, h, 1e-11 * h) << "t " << s.point.t;  // all of it crosses the contact
     EXPECT_GT(s.heat.jump, 0.0);
     EXPECT_GT(s.heat.contact_jump, 0.0);
   }
-  EXPECT_LT(std::abs(r.identities.at("heat_flux_sum")), 1e-11);  // (3.25)
+  // (3.25) as it reads in the stationary two-phase test: the heat conducted across the contact
+  // (mortar conductance × jump) equals the heat leaving the master's outer face (reactions),
+  // averaged; the dissipative parts of h̄⁽ˡ⁾ cancel by construction.
+  EXPECT_LT(std::abs(r.identities.at("h_sum_vs_F")), 1e-11);
 }
 
 TEST(ThermalPhase, LargeConductanceLimit) {
@@ -50,8 +53,8 @@ TEST(ThermalPhase, LargeConductanceLimit) {
   // is checked above at the default k_c.)
   const auto r4 = run_sliding_yaml(coarse(1e4));
   const auto r5 = run_sliding_yaml(coarse(1e5));
-  const double c4 = r4.averages.at("contact_jump"), c5 = r5.averages.at("contact_jump");
-  const double j4 = r4.averages.at("theta_c"), j5 = r5.averages.at("theta_c");
+  const double c4 = r4.averages.at("theta_c_micro"), c5 = r5.averages.at("theta_c_micro");
+  const double j4 = r4.averages.at("theta_c_macro"), j5 = r5.averages.at("theta_c_macro");
   std::printf("k_c 1e4: theta_c %.6f, <theta_c> %.3e;  k_c 1e5: theta_c %.6f, <theta_c> %.3e\n", j4,
               c4, j5, c5);
   // The mechanics does not see k_c: the same contact in both runs (to round-off: threaded
@@ -81,8 +84,8 @@ TEST(ThermalPhase, CoupledVariantHeatsUpAndBalancesSourcesAndStorage) {
   int heated = 0;
   for (const auto& s : coupled.steps) {
     // Energy: h̄ᶜ + sources = outflow + storage, to solver precision, every step.
-    EXPECT_LT(std::abs(s.heat.balance), 1e-10) << "t " << s.t;
-    if (!s.dragging) continue;
+    EXPECT_LT(std::abs(s.heat.balance), 1e-10) << "t " << s.point.t;
+    if (!s.point.dragging) continue;
     EXPECT_GT(s.heat.sources, 0.0);  // viscous + frictional dissipation
     if (previous > 0.0 && s.heat.mean_master > previous) ++heated;
     previous = s.heat.mean_master;

@@ -1,0 +1,86 @@
+#include "io/step_writers.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace slipscale::io {
+
+SeriesCsv::SeriesCsv(const std::string& path, const homogenization::AveragingSetup& setup)
+    : out_(path), setup_(setup) {
+  out_.precision(12);
+}
+
+void SeriesCsv::accepted(const homogenization::SlidingStep& s) {
+  const auto row = homogenization::step_quantities(s, setup_);
+  if (!header_) {
+    for (size_t i = 0; i < row.size(); ++i) out_ << (i ? "," : "") << row[i].first;
+    out_ << "\n";
+    header_ = true;
+  }
+  for (size_t i = 0; i < row.size(); ++i) {
+    if (i) out_ << ",";
+    if (std::isfinite(row[i].second)) out_ << row[i].second;
+  }
+  out_ << std::endl;
+}
+
+NewtonLog::NewtonLog(const std::string& path, double T0) : out_(path), T0_(T0) {
+  out_ << "# step t/T0: residual norms of each Newton solve (one solve per augmentation)\n";
+  out_.precision(3);
+}
+
+void NewtonLog::accepted(const homogenization::SlidingStep& s) {
+  out_ << s.point.step << " " << s.point.t / T0_ << ":";
+  for (const auto& solve : s.solver.residual_norms) {
+    out_ << " [";
+    for (double r : solve) out_ << " " << std::scientific << r;
+    out_ << " ]" << std::defaultfloat;
+  }
+  out_ << std::endl;
+}
+
+ProgressLine::ProgressLine() : tty_(isatty(STDERR_FILENO)) {}
+
+void ProgressLine::started(const RunHeader& h) {
+  header_ = h;
+  start_ = std::chrono::steady_clock::now();
+  std::cout << "sliding test: " << h.dofs << " dofs, ramp " << h.ramp_steps << " steps, dragging "
+            << h.drag_steps << " steps of " << h.drag_step_over_T0 << " T0, contact "
+            << (h.enforcement == "penalty" ? "penalty" : "augmented Lagrangian") << " (eps_N "
+            << h.penalty << ", k0 " << h.friction << ")\n";
+}
+
+void ProgressLine::accepted(const homogenization::SlidingStep& s) {
+  const double el =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double done = header_.end_time > 0 ? std::min(1.0, s.point.t / header_.end_time) : 1.0;
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(3) << "step " << s.point.step << "  t/T0 "
+       << s.point.t / header_.T0 << " of " << header_.end_time / header_.T0 << "  k_m "
+       << std::setprecision(4) << s.measures.k_m << "  newton " << s.solver.newton_its << " ("
+       << s.solver.augmentations << " aug)  ETA " << std::setprecision(0)
+       << (done > 0 ? el * (1 - done) / done : 0.0) << " s";
+  if (tty_) {
+    std::cerr << "\r" << line.str() << "   " << std::flush;
+    open_line_ = true;
+  } else if (s.point.step % 100 == 0 || done >= 1.0) {
+    std::cout << line.str() << "\n";
+  }
+}
+
+void ProgressLine::note(const std::string& line) {
+  if (open_line_) std::cerr << "\n";
+  open_line_ = false;
+  std::cout << line << "\n";
+}
+
+void ProgressLine::finished(const homogenization::SlidingResult&) {
+  if (open_line_) std::cerr << "\n";
+  open_line_ = false;
+}
+
+}  // namespace slipscale::io

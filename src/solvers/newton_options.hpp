@@ -1,0 +1,42 @@
+#pragma once
+/// \file newton_options.hpp
+/// \brief Settings of Newton's method and of the fallbacks a time-stepping loop tries when it
+/// fails (step cutbacks, pseudo-transient continuation, stabilization). No Tpetra here, so a
+/// scene can hold them.
+
+namespace slipscale::solvers {
+
+/// \brief Newton's method (newton_solve): iteration limit, convergence test, line search.
+struct NewtonOptions {
+  int max_iterations = 25;
+  double relative_tolerance = 1e-10;  ///< on ‖R‖ relative to the reference scale
+  double absolute_tolerance = 1e-12;  ///< on ‖R‖
+  bool line_search = true;
+  int max_backtracks = 10;
+  /// Pseudo-transient continuation (see pseudo_transient_solve) when Newton fails: at most this
+  /// many iterations from Newton's initial guess; 0 = off.
+  int continuation_iterations = 0;
+  /// Inexact Newton (Dembo, Eisenstat & Steihaug 1982; Eisenstat & Walker 1996): iteration k
+  /// asks the linear solver for the relative residual η_k = min(1e-6, forcing · ‖R_k‖/scale)
+  /// (scale as in the convergence test), so η_k = O(‖R_k‖) keeps the quadratic rate while early
+  /// iterations do not solve to 1e-12 a linearization about to be discarded. The cap 1e-6: the
+  /// penalty-stiff contact rows make a looser relative residual a poor step for the soft bulk
+  /// (with 1e-2 the default scene needed 480 cutbacks in 1 T₀). Only an iterative
+  /// solve uses it (LinearSolver::solve); convergence is always judged on the true ‖R‖.
+  /// 0 = every linear solve to the solver's own tolerance.
+  double forcing = 0.0;
+};
+
+/// \brief What a time-stepping loop does when Newton fails in a step (DESIGN.md §7): halve the
+/// step up to `max_cutbacks` times in a row; at the smallest step try pseudo-transient
+/// continuation (`continuation_iterations`, 0 = off) and, as the last resort, the stabilized
+/// step R(u) + c (u − u_pred) = 0 with c/k from `stabilization` grown tenfold up to
+/// `max_stabilization` (0 = off); see newton.hpp.
+struct FallbackOptions {
+  int max_cutbacks = 4;
+  int continuation_iterations = 300;
+  double stabilization = 1e-3;
+  double max_stabilization = 1.0;
+};
+
+}  // namespace slipscale::solvers

@@ -1,0 +1,59 @@
+#include "stepping/predictor.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace slipscale::stepping {
+
+namespace {
+
+/// Lagrange extrapolation on equal steps of order q (1–3): out = (1 + q) newest + Σ_j c_qj
+/// older[j] with c = (−1); (−3, 1); (−6, 4, −1).
+template <class State>
+void extrapolate(int q, const Vector& newest, const State* older, Vector& out) {
+  static const double c[3][3] = {{-1.0, 0.0, 0.0}, {-3.0, 1.0, 0.0}, {-6.0, 4.0, -1.0}};
+  out.update(1.0 + q, newest, 0.0);
+  for (int j = 0; j < q; ++j) out.update(c[q - 1][j], older[j].u, 1.0);
+}
+
+}  // namespace
+
+void Predictor::predict(const Vector& u_committed, double dt, bool dragging, Vector& u) const {
+  u.assign(u_committed);
+  if (history_.empty() || dragging != previous_dragging_) return;
+  auto equal = [&](int j, double h) { return std::abs(history_[j].dt - h) <= 1e-9 * h; };
+  const int n = static_cast<int>(history_.size());
+  int q = 0;                           // orders usable for this step
+  const int q_max = dragging ? 3 : 1;  // the ramp's contact zone grows in jumps
+  while (q < n && q < q_max && equal(q, dt)) ++q;
+  if (q == 0) {
+    const double r = std::min(1.0, dt / history_[0].dt);  // never amplify after a cutback
+    u.update(-r, history_[0].u, 1.0 + r);
+    return;
+  }
+  // Order test on the last state: predict u_n from history[0..k] (equal steps).
+  int best = 1;
+  double best_error = std::numeric_limits<double>::infinity();
+  Vector trial(u.getMap());
+  for (int k = 1; k <= q && k < n; ++k) {
+    bool ok_steps = true;
+    for (int j = 0; j <= k; ++j) ok_steps = ok_steps && equal(j, history_[0].dt);
+    if (!ok_steps) break;
+    extrapolate(k, history_[0].u, &history_[1], trial);
+    trial.update(-1.0, u_committed, 1.0);
+    const double e = trial.norm2();
+    if (e < best_error) best_error = e, best = k;
+  }
+  extrapolate(best, u_committed, &history_[0], u);
+}
+
+void Predictor::accept(const Vector& u_before, double dt, bool dragging, bool first) {
+  if (first || dragging != previous_dragging_) history_.clear();
+  if (!first) {
+    if (history_.size() == 4) history_.pop_back();
+    history_.insert(history_.begin(), {Vector(u_before, Teuchos::Copy), dt});
+  }
+  previous_dragging_ = dragging;
+}
+
+}  // namespace slipscale::stepping

@@ -1,0 +1,66 @@
+#include "util/timers.hpp"
+
+#include <Teuchos_TimeMonitor.hpp>
+
+namespace slipscale::util {
+
+namespace {
+
+struct PhaseName {
+  const char* timer;
+  const char* label;
+};
+
+PhaseName name_of(Phase p) {
+  switch (p) {
+    case Phase::element_assembly:
+      return {"slipscale: element assembly", "element assembly and material update"};
+    case Phase::contact:
+      return {"slipscale: contact", "contact search and mortar integration"};
+    case Phase::linear_setup:
+      return {"slipscale: linear setup", "linear solver setup"};
+    case Phase::linear_solve:
+      return {"slipscale: linear solve", "linear solve"};
+    case Phase::klu2_factorization:
+      return {"slipscale: KLU2 numeric factorization", "KLU2 numeric factorization"};
+    case Phase::thermal_assembly:
+      return {"slipscale: thermal assembly", "thermal assembly"};
+    case Phase::thermal_contact:
+      return {"slipscale: thermal contact", "thermal contact"};
+    case Phase::thermal_solve:
+      return {"slipscale: thermal solve", "thermal solve"};
+  }
+  return {"slipscale: unknown", "unknown"};
+}
+
+}  // namespace
+
+const char* timer_name(Phase p) {
+  return name_of(p).timer;
+}
+const char* phase_label(Phase p) {
+  return name_of(p).label;
+}
+
+double phase_seconds(Phase p) {
+  auto t = Teuchos::TimeMonitor::lookupCounter(timer_name(p));
+  return t.is_null() ? 0.0 : t->totalElapsedTime();
+}
+
+std::map<std::string, double> phase_timings(const std::vector<Phase>& phases) {
+  std::map<std::string, double> out;
+  for (Phase p : phases) out[phase_label(p)] = phase_seconds(p);
+  return out;
+}
+
+struct ScopedTimer::Impl {
+  Teuchos::TimeMonitor monitor;
+  explicit Impl(Phase p) : monitor(*Teuchos::TimeMonitor::getNewCounter(timer_name(p))) {}
+};
+
+ScopedTimer::ScopedTimer(Phase p) : impl_(new Impl(p)) {}
+ScopedTimer::~ScopedTimer() {
+  delete impl_;
+}
+
+}  // namespace slipscale::util

@@ -1,0 +1,45 @@
+#pragma once
+/// \file timers.hpp
+/// \brief The phases whose wall time every run reports (DESIGN.md §6), each named once: its
+/// Teuchos timer (timings.txt, --profile) and its label in summary.json.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace slipscale::util {
+
+enum class Phase {
+  element_assembly,    ///< material update and element residual/tangent
+  contact,             ///< contact search, segmentation and mortar integration
+  linear_setup,        ///< factorization or preconditioner setup (both systems)
+  linear_solve,        ///< linear solves (both systems)
+  klu2_factorization,  ///< the KLU2 numeric factorizations inside linear_setup
+  thermal_assembly,    ///< conduction matrix and loads
+  thermal_contact,     ///< mortar matrices of the thermal contact
+  thermal_solve,       ///< the thermal linear solve
+};
+
+/// \brief The Teuchos timer name of a phase ("slipscale: ...").
+const char* timer_name(Phase p);
+/// \brief Its label in summary.json's `timings`.
+const char* phase_label(Phase p);
+/// \brief Seconds accumulated so far by the phase's timer (0 if it never ran).
+double phase_seconds(Phase p);
+/// \brief label → seconds for the given phases.
+std::map<std::string, double> phase_timings(const std::vector<Phase>& phases);
+
+/// \brief Times a scope into the phase's Teuchos timer.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(Phase p);
+  ~ScopedTimer();
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace slipscale::util
