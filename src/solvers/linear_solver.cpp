@@ -99,6 +99,10 @@ struct LinearSolver::Impl {
   bool stale = false;     // the factors are of an earlier matrix
   bool refactor = false;  // the last lagged solve was slow: factor the next matrix
   void factor();
+  bool solve_on_lagged_factors(const Vector& b, Vector& x, double tolerance,
+                               LinearSolveResult& res);
+  void solve_direct(const Vector& b, Vector& x);
+  void solve_iterative(const Vector& b, Vector& x, LinearSolveResult& res);
 };
 
 void LinearSolver::Impl::factor() {
@@ -188,6 +192,100 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   s.prec = MueLu::CreateTpetraPreconditioner(op, mp);
 }
 
+/// GMRES on the current matrix, right-preconditioned by the factors of an earlier one; if it
+/// does not reach the tolerance (1e-12 or the caller's) within `reuse` iterations, or its true
+/// residual exceeds ten times that, the matrix is factored (and false returned: solve directly).
+bool LinearSolver::Impl::solve_on_lagged_factors(const Vector& b, Vector& x, double tolerance,
+                                                 LinearSolveResult& res) {
+  const double tol = std::max(1e-12, tolerance);
+  Teuchos::ParameterList bp;
+  bp.set("Convergence Tolerance", tol);
+  bp.set("Maximum Iterations", reuse);
+  bp.set("Num Blocks", reuse);
+  Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
+  auto solver = factory.create("GMRES", rcpFromRef(bp));
+  RCP<Operator> Aop = A;
+  auto problem = rcp(new Belos::LinearProblem<Scalar, MultiVector, Operator>(
+      Aop, rcpFromRef(static_cast<MultiVector&>(x)),
+      rcpFromRef(static_cast<const MultiVector&>(b))));
+  problem->setRightPrec(rcp(new FactorsOperator(direct, A->getRowMap())));
+  problem->setProblem();
+  solver->setProblem(problem);
+  bool lagged = solver->solve() == Belos::Converged;
+  if (lagged) {
+    Vector r(b, Teuchos::Copy);
+    A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
+    const double nb = b.norm2();
+    lagged = r.norm2() <= 10.0 * tol * (nb > 0 ? nb : 1.0);
+  }
+  res.iterations = solver->getNumIters();
+  res.converged = lagged;
+  if (!lagged) {
+    direct->setA(A, Amesos2::SYMBFACT);
+    factor();
+    x.putScalar(0.0);
+  } else if (2 * res.iterations > reuse) {
+    refactor = true;  // the factors have aged: the next matrix is factored
+  }
+  return lagged;
+}
+
+/// KLU2 on every rank's matrix gathered to rank 0 (see RootGather), or directly on one rank.
+void LinearSolver::Impl::solve_direct(const Vector& b, Vector& x) {
+  RCP<MultiVector> X = rcpFromRef(static_cast<MultiVector&>(x));
+  RCP<const MultiVector> B = rcpFromRef(static_cast<const MultiVector&>(b));
+  if (gather == nullptr) {
+    direct->setX(X);
+    direct->setB(B);
+    direct->solve();
+    return;
+  }
+  RootGather& g = *gather;
+  Vector broot(g.root_map), xroot(g.root_map);
+  broot.doImport(b, *g.to_root, Tpetra::INSERT);
+  if (g.is_root) {
+    // Same layout on the serial map (rank 0 holds every row in order).
+    auto bs = rcp(new Vector(g.serial_map)), xs = rcp(new Vector(g.serial_map));
+    Kokkos::deep_copy(bs->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                      broot.getLocalViewDevice(Tpetra::Access::ReadOnly));
+    direct->setX(xs);
+    direct->setB(bs);
+    direct->solve();
+    Kokkos::deep_copy(xroot.getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                      xs->getLocalViewDevice(Tpetra::Access::ReadOnly));
+  }
+  x.doExport(xroot, *g.to_root, Tpetra::INSERT);
+}
+
+/// Belos (CG or GMRES, from the "Belos" sublist) preconditioned by MueLu.
+void LinearSolver::Impl::solve_iterative(const Vector& b, Vector& x, LinearSolveResult& res) {
+  Teuchos::ParameterList bp = params.sublist("Belos");
+  const std::string method = bp.get<std::string>("method", "CG");
+  bp.remove("method");
+  if (!bp.isParameter("Convergence Tolerance")) bp.set("Convergence Tolerance", 1e-10);
+  if (!bp.isParameter("Maximum Iterations")) bp.set("Maximum Iterations", 1000);
+  Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
+  RCP<Belos::SolverManager<Scalar, MultiVector, Operator>> solver =
+      factory.create(method, rcpFromRef(bp));
+  RCP<Operator> Aop = A;
+  auto problem = rcp(new Belos::LinearProblem<Scalar, MultiVector, Operator>(
+      Aop, rcpFromRef(static_cast<MultiVector&>(x)),
+      rcpFromRef(static_cast<const MultiVector&>(b))));
+  if (method.find("CG") != std::string::npos)
+    problem->setLeftPrec(prec);  // Belos CG takes a left (SPD) preconditioner
+  else
+    problem->setRightPrec(prec);
+  TEUCHOS_TEST_FOR_EXCEPTION(!problem->setProblem(), std::runtime_error,
+                             "LinearSolver::solve: Belos::LinearProblem::setProblem failed");
+  solver->setProblem(problem);
+  const Belos::ReturnType ret = solver->solve();
+  res.iterations = solver->getNumIters();
+  res.converged = ret == Belos::Converged;
+  if (!res.converged)
+    res.message = "Belos " + method + " did not converge in " + std::to_string(res.iterations) +
+                  " iterations";
+}
+
 LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double tolerance) {
   util::ScopedTimer timer(util::Phase::linear_solve);
   util::ProfilingRegion region("slipscale::solvers::linear_solve");
@@ -195,97 +293,21 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double toleran
   LinearSolveResult res;
   TEUCHOS_TEST_FOR_EXCEPTION(s.A.is_null(), std::logic_error,
                              "LinearSolver::solve: set_matrix was not called");
-  RCP<MultiVector> X = rcpFromRef(static_cast<MultiVector&>(x));
-  RCP<const MultiVector> B = rcpFromRef(static_cast<const MultiVector&>(b));
-  bool lagged = false;  // solved by GMRES on lagged factors
-  if (s.type == "KLU2" && s.gather == nullptr && s.stale) {
-    // GMRES on the current matrix, right-preconditioned by the factors of an earlier one; if it
-    // does not reach the tolerance (1e-12 or the caller's) within `reuse` iterations, or its true
-    // residual exceeds ten times that, the matrix is factored and solved directly.
-    const double tol = std::max(1e-12, tolerance);
-    Teuchos::ParameterList bp;
-    bp.set("Convergence Tolerance", tol);
-    bp.set("Maximum Iterations", s.reuse);
-    bp.set("Num Blocks", s.reuse);
-    Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
-    auto solver = factory.create("GMRES", rcpFromRef(bp));
-    RCP<Operator> Aop = s.A;
-    auto problem = rcp(new Belos::LinearProblem<Scalar, MultiVector, Operator>(Aop, X, B));
-    problem->setRightPrec(rcp(new FactorsOperator(s.direct, s.A->getRowMap())));
-    problem->setProblem();
-    solver->setProblem(problem);
-    lagged = solver->solve() == Belos::Converged;
-    if (lagged) {
-      Vector r(b, Teuchos::Copy);
-      s.A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
-      const double nb = b.norm2();
-      lagged = r.norm2() <= 10.0 * tol * (nb > 0 ? nb : 1.0);
-    }
-    res.iterations = solver->getNumIters();
-    res.converged = lagged;
-    if (!lagged) {
-      s.direct->setA(s.A, Amesos2::SYMBFACT);
-      s.factor();
-      x.putScalar(0.0);
-    } else if (2 * res.iterations > s.reuse) {
-      s.refactor = true;  // the factors have aged: the next matrix is factored
-    }
-  }
-  if (lagged) {
-    // solved above
-  } else if (s.type == "KLU2" && s.gather == nullptr) {
-    s.direct->setX(X);
-    s.direct->setB(B);
-    s.direct->solve();
+  const bool klu2 = s.type == "KLU2";
+  const bool lagged =
+      klu2 && s.gather == nullptr && s.stale && s.solve_on_lagged_factors(b, x, tolerance, res);
+  if (klu2 && !lagged) {
+    s.solve_direct(b, x);
     res.converged = true;
-  } else if (s.type == "KLU2") {
-    RootGather& g = *s.gather;
-    Vector broot(g.root_map), xroot(g.root_map);
-    broot.doImport(b, *g.to_root, Tpetra::INSERT);
-    if (g.is_root) {
-      // Same layout on the serial map (rank 0 holds every row in order).
-      auto bs = rcp(new Vector(g.serial_map)), xs = rcp(new Vector(g.serial_map));
-      Kokkos::deep_copy(bs->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                        broot.getLocalViewDevice(Tpetra::Access::ReadOnly));
-      s.direct->setX(xs);
-      s.direct->setB(bs);
-      s.direct->solve();
-      Kokkos::deep_copy(xroot.getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                        xs->getLocalViewDevice(Tpetra::Access::ReadOnly));
-    }
-    x.doExport(xroot, *g.to_root, Tpetra::INSERT);
-    res.converged = true;
-  } else {
-    Teuchos::ParameterList bp = s.params.sublist("Belos");
-    const std::string method = bp.get<std::string>("method", "CG");
-    bp.remove("method");
-    if (!bp.isParameter("Convergence Tolerance")) bp.set("Convergence Tolerance", 1e-10);
-    if (!bp.isParameter("Maximum Iterations")) bp.set("Maximum Iterations", 1000);
-    Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
-    RCP<Belos::SolverManager<Scalar, MultiVector, Operator>> solver =
-        factory.create(method, rcpFromRef(bp));
-    RCP<Operator> Aop = s.A;
-    auto problem = rcp(new Belos::LinearProblem<Scalar, MultiVector, Operator>(Aop, X, B));
-    if (method.find("CG") != std::string::npos)
-      problem->setLeftPrec(s.prec);  // Belos CG takes a left (SPD) preconditioner
-    else
-      problem->setRightPrec(s.prec);
-    TEUCHOS_TEST_FOR_EXCEPTION(!problem->setProblem(), std::runtime_error,
-                               "LinearSolver::solve: Belos::LinearProblem::setProblem failed");
-    solver->setProblem(problem);
-    const Belos::ReturnType ret = solver->solve();
-    res.iterations = solver->getNumIters();
-    res.converged = ret == Belos::Converged;
-    if (!res.converged)
-      res.message = "Belos " + method + " did not converge in " + std::to_string(res.iterations) +
-                    " iterations";
+  } else if (!klu2) {
+    s.solve_iterative(b, x, res);
   }
   // Achieved residual, computed independently of the solver.
   Vector r(b, Teuchos::Copy);
   s.A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
   const double nb = b.norm2();
   res.relative_residual = nb > 0 ? r.norm2() / nb : r.norm2();
-  if (s.type == "KLU2" && !lagged && !(res.relative_residual < 1e-6)) {
+  if (klu2 && !lagged && !(res.relative_residual < 1e-6)) {
     res.converged = false;
     res.message = "KLU2 residual " + std::to_string(res.relative_residual) +
                   " (singular or ill-conditioned matrix)";

@@ -30,6 +30,16 @@ Teuchos::ParameterList with_default_solver(const Teuchos::ParameterList& p) {
   return q;
 }
 
+/// A prescribed row of the system before its elimination: the heat leaving there is
+/// −(Kθ − load) summed over these rows.
+struct FixedRow {
+  std::vector<LO> cols;
+  std::vector<double> vals;
+  double load;
+};
+
+using MortarMatrices = contact::MortarContact::MortarMatrices;
+
 }  // namespace
 
 struct ThermalPhase::Impl {
@@ -48,6 +58,17 @@ struct ThermalPhase::Impl {
   std::vector<double> top_weight;  // ∫ N_a dx over the slave's outer face (Σ = L)
   std::vector<double> conductivity;
   double L = 1.0;
+
+  double loads(const contact::MortarContact& contact, const MortarMatrices& mm,
+               const std::vector<double>& w, double c_dt, double gamma1, bool transient,
+               bool with_sources, Vector& load);
+  std::vector<FixedRow> eliminate_prescribed(const Vector& load);
+  void solve_linear(ThermalStep& out);
+  void results(const std::vector<FixedRow>& fixed, const MortarMatrices& mm,
+               const std::vector<double>& H, const std::vector<double>& w, double c_dt,
+               bool transient, ThermalStep& out);
+  void interface_results(const MortarMatrices& mm, const std::vector<double>& H,
+                         const std::vector<double>& w, ThermalStep& out);
 
   Impl(assembly::FESystem& m, const ThermalOptions& o, std::vector<double> tb, double t0)
       : mech(m), opt(o), theta_bar(std::move(tb)), theta0(t0) {
@@ -139,11 +160,47 @@ Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
   return impl_->system->point_values(*impl_->theta, b);
 }
 
+namespace {
+
+/// The thermal contact of a step (DESIGN.md §1.5) through the frozen pressure and active set:
+/// per active slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
+/// ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
+/// carries the flux k_c p^a ϑ per unit area. Kc over the contact nodes (slave face, master face).
+struct ContactConductance {
+  contact::MortarContact::MortarMatrices mm;
+  std::vector<double> H, w, Kc;
+};
+
+ContactConductance contact_conductance(const contact::MortarContact& contact, const Vector& u,
+                                       const ThermalOptions& opt) {
+  ContactConductance c{contact.mortar_matrices(u), {}, {}, {}};
+  const auto& mm = c.mm;
+  const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
+  const auto& p = contact.pressure();
+  c.H.assign(ns, 0.0);
+  c.w.assign(ns, 0.0);
+  c.Kc.assign(size_t(nc) * nc, 0.0);
+  std::vector<double> v(nc);
+  for (int A = 0; A < ns; ++A) {
+    for (int B = 0; B < ns; ++B) c.w[A] += mm.D[size_t(A) * ns + B];
+    if (!(p[A] > 0.0) || !(c.w[A] > 0.0)) continue;
+    c.H[A] = opt.k_c * std::pow(p[A], opt.exponent);
+    for (int B = 0; B < ns; ++B) v[B] = mm.D[size_t(A) * ns + B];
+    for (int C = 0; C < nm; ++C) v[ns + C] = -mm.M[size_t(A) * nm + C];
+    const double k = c.H[A] / c.w[A];
+    for (int i = 0; i < nc; ++i)
+      if (v[i] != 0.0)
+        for (int j = 0; j < nc; ++j) c.Kc[size_t(i) * nc + j] += k * v[i] * v[j];
+  }
+  return c;
+}
+
+}  // namespace
+
 ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarContact& contact,
                                      double dt, double gamma1, bool with_sources) {
   Impl& m = *impl_;
   ThermalStep out;
-  auto& sys = *m.system;
   const bool transient = dt > 0.0;
   const double c_dt = transient ? m.opt.c0 / dt : 0.0;
   if (transient && !m.started) {
@@ -156,39 +213,34 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
   }
   m.solved = true;
   // 1. Conduction on the frozen configuration (paper §4.2: k at θ̄⁽ˡ⁾), capacity if transient.
-  const std::vector<double> area = sys.assemble(u, m.conductivity, {c_dt, c_dt});
-  // 2. Thermal contact through the frozen pressure and active set (DESIGN.md §1.5): per active
-  // slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
-  // ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
-  // carries the flux k_c p^a ϑ per unit area.
-  const auto mm = contact.mortar_matrices(u);
-  const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
-  const auto& p = contact.pressure();
-  std::vector<double> H(ns, 0.0), w(ns, 0.0), Kc(size_t(nc) * nc, 0.0), v(nc);
-  for (int A = 0; A < ns; ++A) {
-    for (int B = 0; B < ns; ++B) w[A] += mm.D[size_t(A) * ns + B];
-    if (!(p[A] > 0.0) || !(w[A] > 0.0)) continue;
-    H[A] = m.opt.k_c * std::pow(p[A], m.opt.exponent);
-    for (int B = 0; B < ns; ++B) v[B] = mm.D[size_t(A) * ns + B];
-    for (int C = 0; C < nm; ++C) v[ns + C] = -mm.M[size_t(A) * nm + C];
-    const double c = H[A] / w[A];
-    for (int i = 0; i < nc; ++i)
-      if (v[i] != 0.0)
-        for (int j = 0; j < nc; ++j) Kc[size_t(i) * nc + j] += c * v[i] * v[j];
-  }
-  sys.add_block(m.contact_nodes, Kc);
+  const std::vector<double> area = m.system->assemble(u, m.conductivity, {c_dt, c_dt});
+  // 2. Thermal contact through the frozen pressure and active set.
+  const ContactConductance cc = contact_conductance(contact, u, m.opt);
+  m.system->add_block(m.contact_nodes, cc.Kc);
   // 3. ABP: flat bars of the current mean heights in perfect contact at θ̄⁽²⁾.
   const double H1 = area[0] / m.L, H2 = area[1] / m.L, h = m.opt.heat_flux;
   out.theta_abp_master = m.theta_bar[1] - h * H2 / m.conductivity[1];
   out.theta_abp_slave = m.theta_bar[1] + h * H1 / m.conductivity[0];
-  // 4. OHP: θ = θ_ABP⁽²⁾ on the master's outer face (eliminated symmetrically), h̄ᶜ into the
-  // slave's. The prescribed rows are kept for the reactions (the heat leaving there).
-  RCP<FECrsMatrix> K = sys.matrix();
+  // 4. OHP: θ = θ_ABP⁽²⁾ on the master's outer face, h̄ᶜ into the slave's (and, transient, the
+  // capacity and sources).
   m.prescribed->update(out.theta_abp_master, *m.rmask, 0.0);
-  // The full load: h̄ᶜ on the slave's outer face and, transient, (C/Δt) θₙ, the bulk dissipation
-  // as a volume source and the frictional power: γ⁽¹⁾P_A at slave control point A, the rest
-  // spread over the master by the mortar matrix (Σ_C M_AC/w_A = 1).
-  Vector load(sys.owned_map());
+  Vector load(m.system->owned_map());
+  out.sources = m.loads(contact, cc.mm, cc.w, c_dt, gamma1, transient, with_sources, load) / m.L;
+  const std::vector<FixedRow> fixed = m.eliminate_prescribed(load);
+  m.solve_linear(out);
+  // 5. Results.
+  m.results(fixed, cc.mm, cc.H, cc.w, c_dt, transient, out);
+  return out;
+}
+
+/// The full load: h̄ᶜ on the slave's outer face and, transient, (C/Δt) θₙ, the bulk dissipation
+/// as a volume source and the frictional power: γ⁽¹⁾P_A at slave control point A, the rest
+/// spread over the master by the mortar matrix (Σ_C M_AC/w_A = 1). Returns the total source.
+double ThermalPhase::Impl::loads(const contact::MortarContact& contact, const MortarMatrices& mm,
+                                 const std::vector<double>& w, double c_dt, double gamma1,
+                                 bool transient, bool with_sources, Vector& load) {
+  Impl& m = *this;
+  auto& sys = *m.system;
   load.assign(*m.flux);
   double sources = 0.0;
   if (transient) {
@@ -198,87 +250,95 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
     sys.load(*m.theta_old, {c_dt, c_dt}, bulk, capacity_and_bulk);
     load.update(1.0, capacity_and_bulk, 1.0);
   }
-  if (transient && with_sources) {
-    const auto& P = contact.friction_power_nodes();
-    std::vector<double> surface(nc, 0.0);
-    for (int A = 0; A < ns && A < static_cast<int>(P.size()); ++A) {
-      surface[A] += gamma1 * P[A];
-      if (w[A] > 0.0)
-        for (int C = 0; C < nm; ++C)
-          surface[ns + C] += (1.0 - gamma1) * P[A] * mm.M[size_t(A) * nm + C] / w[A];
-    }
-    auto lv = load.getLocalViewHost(Tpetra::Access::ReadWrite);
-    for (int i = 0; i < nc; ++i) {
-      sources += surface[i];
-      const LO l = sys.owned_map()->getLocalElement(m.contact_nodes[i]);
-      if (l != Teuchos::OrdinalTraits<LO>::invalid()) lv(l, 0) += surface[i];
-    }
-    for (const auto& I : m.mech.integrals()) sources += I.viscous + I.damage;
+  if (!(transient && with_sources)) return sources;
+  const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
+  const auto& P = contact.friction_power_nodes();
+  std::vector<double> surface(nc, 0.0);
+  for (int A = 0; A < ns && A < static_cast<int>(P.size()); ++A) {
+    surface[A] += gamma1 * P[A];
+    if (w[A] > 0.0)
+      for (int C = 0; C < nm; ++C)
+        surface[ns + C] += (1.0 - gamma1) * P[A] * mm.M[size_t(A) * nm + C] / w[A];
   }
-  out.sources = sources / m.L;
-  // Symmetric elimination of θ = θ_ABP⁽²⁾: rhs = load − K θ_D, then identity rows/columns. The
-  // prescribed rows and their loads are kept for the reactions (the heat leaving there).
+  auto lv = load.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (int i = 0; i < nc; ++i) {
+    sources += surface[i];
+    const LO l = sys.owned_map()->getLocalElement(m.contact_nodes[i]);
+    if (l != Teuchos::OrdinalTraits<LO>::invalid()) lv(l, 0) += surface[i];
+  }
+  for (const auto& I : m.mech.integrals()) sources += I.viscous + I.damage;
+  return sources;
+}
+
+/// Symmetric elimination of θ = θ_ABP⁽²⁾: rhs = load − K θ_D, then identity rows/columns. The
+/// prescribed rows and their loads are kept for the reactions (the heat leaving there).
+std::vector<FixedRow> ThermalPhase::Impl::eliminate_prescribed(const Vector& load) {
+  Impl& m = *this;
+  RCP<FECrsMatrix> K = m.system->matrix();
   K->apply(*m.prescribed, *m.rhs);
   m.rhs->update(1.0, load, -1.0);
   if (m.col_import.is_null()) {
-    m.col_import = rcp(new Import(sys.owned_map(), K->getColMap()));
+    m.col_import = rcp(new Import(m.system->owned_map(), K->getColMap()));
     m.cmask = rcp(new Vector(K->getColMap()));
   }
   m.cmask->doImport(*m.rmask, *m.col_import, Tpetra::INSERT);
-  struct Row {
-    std::vector<LO> cols;
-    std::vector<double> vals;
-    double load;
-  };
-  std::vector<Row> fixed_rows;
-  {
-    auto local = K->getLocalMatrixHost();
-    auto rmask = m.rmask->getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto cmask = m.cmask->getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto rv = m.rhs->getLocalViewHost(Tpetra::Access::ReadWrite);
-    auto pv = m.prescribed->getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto lv = load.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto rowmap = K->getRowMap();
-    auto colmap = K->getColMap();
-    K->beginModify();
-    for (LO r = 0; r < static_cast<LO>(local.numRows()); ++r) {
-      auto row = local.row(r);
-      const bool fix = rmask(r, 0) != 0.0;
-      const LO diag = colmap->getLocalElement(rowmap->getGlobalElement(r));
-      if (fix) {
-        Row saved{{}, {}, lv(r, 0)};
-        for (LO k = 0; k < row.length; ++k) {
-          saved.cols.push_back(row.colidx(k));
-          saved.vals.push_back(row.value(k));
-          row.value(k) = row.colidx(k) == diag ? 1.0 : 0.0;
-        }
-        fixed_rows.push_back(std::move(saved));
-        rv(r, 0) = pv(r, 0);
-      } else {
-        for (LO k = 0; k < row.length; ++k)
-          if (cmask(row.colidx(k), 0) != 0.0) row.value(k) = 0.0;
+  std::vector<FixedRow> fixed_rows;
+  auto local = K->getLocalMatrixHost();
+  auto rmask = m.rmask->getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto cmask = m.cmask->getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto rv = m.rhs->getLocalViewHost(Tpetra::Access::ReadWrite);
+  auto pv = m.prescribed->getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto lv = load.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto rowmap = K->getRowMap();
+  auto colmap = K->getColMap();
+  K->beginModify();
+  for (LO r = 0; r < static_cast<LO>(local.numRows()); ++r) {
+    auto row = local.row(r);
+    const LO diag = colmap->getLocalElement(rowmap->getGlobalElement(r));
+    if (rmask(r, 0) != 0.0) {
+      FixedRow saved{{}, {}, lv(r, 0)};
+      for (LO k = 0; k < row.length; ++k) {
+        saved.cols.push_back(row.colidx(k));
+        saved.vals.push_back(row.value(k));
+        row.value(k) = row.colidx(k) == diag ? 1.0 : 0.0;
       }
+      fixed_rows.push_back(std::move(saved));
+      rv(r, 0) = pv(r, 0);
+    } else {
+      for (LO k = 0; k < row.length; ++k)
+        if (cmask(row.colidx(k), 0) != 0.0) row.value(k) = 0.0;
     }
-    K->endModify();
   }
-  {
-    util::ScopedTimer timer(util::Phase::thermal_solve);
-    m.linear->set_matrix(K);
-    m.theta->assign(*m.prescribed);
-    const auto ls = m.linear->solve(*m.rhs, *m.theta);
-    out.linear_iterations = ls.iterations;
-    if (!ls.converged)
-      throw std::runtime_error("thermal phase: linear solve failed: " + ls.message);
-  }
-  // 5. Results. The heat leaving through the prescribed rows: −(Kθ − load)_D summed; summing all
-  // rows, it equals inflow + sources − storage, the balance checked below with the storage
-  // ∫ c₀(θ − θₙ)/Δt dV computed on its own.
+  K->endModify();
+  return fixed_rows;
+}
+
+void ThermalPhase::Impl::solve_linear(ThermalStep& out) {
+  Impl& m = *this;
+  util::ScopedTimer timer(util::Phase::thermal_solve);
+  m.linear->set_matrix(m.system->matrix());
+  m.theta->assign(*m.prescribed);
+  const auto ls = m.linear->solve(*m.rhs, *m.theta);
+  out.linear_iterations = ls.iterations;
+  if (!ls.converged) throw std::runtime_error("thermal phase: linear solve failed: " + ls.message);
+}
+
+/// The heat leaving through the prescribed rows: −(Kθ − load)_D summed; summing all rows, it
+/// equals inflow + sources − storage, the balance checked with the storage ∫ c₀(θ − θₙ)/Δt dV
+/// computed on its own. The macroscopic jump (4.1), the mean temperatures, and over the
+/// contact the conducted heat, the mean microscopic jump and the conducting fraction.
+void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const MortarMatrices& mm,
+                                 const std::vector<double>& H, const std::vector<double>& w,
+                                 double c_dt, bool transient, ThermalStep& out) {
+  Impl& m = *this;
+  auto& sys = *m.system;
+  RCP<FECrsMatrix> K = sys.matrix();
   Vector theta_col(K->getColMap());
   theta_col.doImport(*m.theta, *m.col_import, Tpetra::INSERT);
   double local_out = 0.0;
   {
     auto tc = theta_col.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (const Row& r : fixed_rows) {
+    for (const FixedRow& r : fixed) {
       double s = -r.load;
       for (size_t k = 0; k < r.cols.size(); ++k) s += r.vals[k] * tc(r.cols[k], 0);
       local_out -= s;
@@ -295,40 +355,44 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
     out.storage = stored.dot(ones) / m.L;
     m.theta_old->assign(*m.theta);
   }
-  const double supplied = h + out.sources;
+  const double supplied = m.opt.heat_flux + out.sources;
   out.balance = (out.outflow + out.storage - supplied) / (supplied != 0.0 ? supplied : 1.0);
   const auto means = sys.body_means(*m.theta);
   out.mean_slave = means[0];
   out.mean_master = means[1];
+  m.interface_results(mm, H, w, out);
+}
+
+void ThermalPhase::Impl::interface_results(const MortarMatrices& mm, const std::vector<double>& H,
+                                           const std::vector<double>& w, ThermalStep& out) {
+  Impl& m = *this;
+  const int ns = mm.ns, nm = mm.nm;
   Vector top(m.face_map), face(m.contact_map);
   top.doImport(*m.theta, *m.face_import, Tpetra::INSERT);
   face.doImport(*m.theta, *m.contact_import, Tpetra::INSERT);
-  {
-    auto tv = top.getLocalViewHost(Tpetra::Access::ReadOnly);
-    double mean = 0.0;
-    for (size_t a = 0; a < m.slave_top.size(); ++a)
-      mean += m.top_weight[a] * tv(m.face_map->getLocalElement(m.slave_top[a]), 0);
-    out.jump = mean / m.L - out.theta_abp_slave;
-    auto fv = face.getLocalViewHost(Tpetra::Access::ReadOnly);
-    auto node_theta = [&](int i) {
-      return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0);
-    };
-    double heat = 0.0, jump_w = 0.0, active_w = 0.0, total_w = 0.0;
-    for (int A = 0; A < ns; ++A) {
-      total_w += w[A];
-      if (H[A] == 0.0) continue;
-      double jump = 0.0;
-      for (int B = 0; B < ns; ++B) jump += mm.D[size_t(A) * ns + B] * node_theta(B);
-      for (int C = 0; C < nm; ++C) jump -= mm.M[size_t(A) * nm + C] * node_theta(ns + C);
-      heat += H[A] * jump;
-      jump_w += jump;
-      active_w += w[A];
-    }
-    out.contact_heat = heat / m.L;
-    out.contact_jump = active_w > 0.0 ? jump_w / active_w : 0.0;
-    out.contact_fraction = total_w > 0.0 ? active_w / total_w : 0.0;
+  auto tv = top.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double mean = 0.0;
+  for (size_t a = 0; a < m.slave_top.size(); ++a)
+    mean += m.top_weight[a] * tv(m.face_map->getLocalElement(m.slave_top[a]), 0);
+  out.jump = mean / m.L - out.theta_abp_slave;  // (4.1)
+  auto fv = face.getLocalViewHost(Tpetra::Access::ReadOnly);
+  auto node_theta = [&](int i) {
+    return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0);
+  };
+  double heat = 0.0, jump_w = 0.0, active_w = 0.0, total_w = 0.0;
+  for (int A = 0; A < ns; ++A) {
+    total_w += w[A];
+    if (H[A] == 0.0) continue;
+    double jump = 0.0;
+    for (int B = 0; B < ns; ++B) jump += mm.D[size_t(A) * ns + B] * node_theta(B);
+    for (int C = 0; C < nm; ++C) jump -= mm.M[size_t(A) * nm + C] * node_theta(ns + C);
+    heat += H[A] * jump;
+    jump_w += jump;
+    active_w += w[A];
   }
-  return out;
+  out.contact_heat = heat / m.L;
+  out.contact_jump = active_w > 0.0 ? jump_w / active_w : 0.0;
+  out.contact_fraction = total_w > 0.0 ? active_w / total_w : 0.0;
 }
 
 }  // namespace slipscale::thermal
