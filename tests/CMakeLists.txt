@@ -10,22 +10,29 @@ slipscale_add_test(NAME test_manufactured SOURCES problems/test_manufactured.cpp
 slipscale_add_test(NAME test_compression SOURCES problems/test_compression.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_scene SOURCES io/test_scene.cpp LABELS unit)
 
-# Regression: the driver's SUMMARY line against stored values
-# (regenerate deliberately: python3 tests/regression/check_summary.py --regenerate REF -- CMD).
-if(Python3_Interpreter_FOUND)
-  foreach(np 1 2)
-    add_test(NAME regression_compression_np${np}
+# Regression: the driver's SUMMARY line against stored values (rtol 1e-8, atol 1e-12 per value;
+# regenerate deliberately: python3 tests/regression/check_summary.py --regenerate REF -- CMD).
+#   slipscale_add_regression(NAME SCENE NP ranks...)
+function(slipscale_add_regression name scene)
+  foreach(np ${ARGN})
+    add_test(NAME regression_${name}_np${np}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_summary.py
-                     ${CMAKE_CURRENT_SOURCE_DIR}/regression/compression.json --
+                     ${CMAKE_CURRENT_SOURCE_DIR}/regression/${name}.json --
                      ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${SLIPSCALE_MPIEXEC_EXTRA}
-                     $<TARGET_FILE:slipscale_exe> run ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml
-                     --out ${CMAKE_CURRENT_BINARY_DIR}/regression_compression_np${np})
+                     $<TARGET_FILE:slipscale_exe> run ${scene}
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/regression_${name}_np${np})
     set(labels regression)
     if(np GREATER 1)
       list(APPEND labels mpi)
     endif()
-    set_tests_properties(regression_compression_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np})
+    set_tests_properties(regression_${name}_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
+                         ENVIRONMENT "OMP_PROC_BIND=false")
   endforeach()
+endfunction()
+if(Python3_Interpreter_FOUND)
+  slipscale_add_regression(compression ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml 1 2)
+  slipscale_add_regression(coarse-default ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-default.yaml 1 2)
+  slipscale_add_regression(coarse-bilateral ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-bilateral.yaml 1)
 endif()
 slipscale_add_test(NAME test_thermo_viscoelastic SOURCES material/test_thermo_viscoelastic.cpp LABELS unit)
 slipscale_add_test(NAME test_state SOURCES assembly/test_state.cpp NP 1 2 LABELS unit)

@@ -356,35 +356,6 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
   ev.cs.assign(nsx, 0.0);
   std::vector<double> sgn(nsx, 0.0);
   for (int A = 0; A < nsx; ++A) {
-    {
-      volatile double prod = eN * gap_[A];
-      volatile double prod2 = eT * slip_[A];
-      const double p = lambda_[A] - prod;
-      const double tau = lambda_t_[A] + prod2;
-      static int bad_p = 0, bad_t = 0, n = 0;
-      ++n;
-      if (p != -r[A].cg && p >= 0) ++bad_p;
-      if (friction && p >= 0 && tau != r[A].trial) ++bad_t;
-      double tr = 0;
-      int st = 0;
-      if (p >= 0) {
-        st = 1;
-        if (friction) {
-          if (std::abs(tau) <= k0 * p || std::abs(tau) <= 1e-12 * eT * disc_.body(0).length())
-            tr = tau;
-          else {
-            tr = k0 * p * (tau > 0 ? 1.0 : -1.0);
-            st = 2;
-          }
-        }
-      }
-      if (tr != r[A].traction || st != r[A].state || std::max(p, 0.0) != r[A].pressure) {
-        ++bad_t;
-        fprintf(stderr, "DEBUGX %d %.17g %.17g %d %d p %.17g tau %.17g\n", A, tr, r[A].traction, st,
-                r[A].state, p, tau);
-      }
-      if (n % 2000 == 0) fprintf(stderr, "DEBUG n %d bad_p %d bad_t %d\n", n, bad_p, bad_t);
-    }
     pressure_[A] = r[A].pressure;
     traction_[A] = r[A].traction;
     trial_[A] = r[A].trial;
