@@ -21,11 +21,12 @@ avg = summary.get("averages", {})
 
 
 def col(name):
-    return [float(r[name]) for r in rows]
+    """A column as floats; an empty cell (undefined: k_d before dragging) is NaN."""
+    return [float(r[name]) if r[name] != "" else math.nan for r in rows]
 
 
 t = col("t_over_T0")
-thermal = "jump" in rows[0]
+thermal = "theta_c_macro" in rows[0]
 fig, axes = plt.subplots(1, 4 if thermal else 3, figsize=(18 if thermal else 14, 4))
 ax = axes[0]
 ax.plot(t, col("k_m"), label=r"$\bar k_m$ (reactions)")
@@ -61,10 +62,10 @@ if "gamma1" in avg:
 ax.legend(fontsize=8)
 if thermal:
     ax = axes[3]
-    ax.plot(t, col("jump"), label=r"$\langle\vartheta^{(1)}\rangle_e$ (OHP $-$ ABP)")
-    ax.plot(t, col("contact_jump"), label=r"$\langle\vartheta_c\rangle$ over the contact")
-    if "theta_c" in avg:
-        ax.set_title(f"$\\bar\\vartheta_c$ = {avg['theta_c']:.4f} K")
+    ax.plot(t, col("theta_c_macro"), label=r"$\langle\vartheta^{(1)}\rangle_e$ (OHP $-$ ABP)")
+    ax.plot(t, col("theta_c_micro"), label=r"$\langle\vartheta_c\rangle$ over the contact")
+    if "theta_c_macro" in avg:
+        ax.set_title(f"$\\bar\\vartheta_c$ = {avg['theta_c_macro']:.4f} K")
     ax.set_xlabel(r"$t/T_0$")
     ax.set_ylabel("temperature jump (K)")
     ax.legend(fontsize=8)
