@@ -9,6 +9,7 @@ slipscale_add_test(NAME test_patch_test SOURCES problems/test_patch_test.cpp NP 
 slipscale_add_test(NAME test_manufactured SOURCES problems/test_manufactured.cpp LABELS unit)
 slipscale_add_test(NAME test_compression SOURCES problems/test_compression.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_scene SOURCES io/test_scene.cpp LABELS unit)
+slipscale_add_test(NAME test_stepping SOURCES stepping/test_stepping.cpp NP 1 2 LABELS unit)
 
 # Regression: the driver's SUMMARY line against stored values (rtol 1e-8, atol 1e-12 per value;
 # regenerate deliberately: python3 tests/regression/check_summary.py --regenerate REF -- CMD).

@@ -3,7 +3,9 @@
 /// \brief The contact law at one slave control point A (DESIGN.md §1.5; paper §2.2, §5.2):
 /// normal pressure by the augmented Lagrangian (or pure penalty, λ = 0) and the Coulomb return
 /// map of the tangential traction, on the mortar-weighted gap and slip normalized by the
-/// reference mortar weight w_A⁰ (Alart & Curnier 1991; Laursen 2003, §5). Device-callable.
+/// reference mortar weight w_A⁰ (Alart & Curnier 1991; Laursen 2003, §5), the traction split
+/// (2.8)–(2.9) with an Amontons–Coulomb slip criterion of constant k₀ (paper §5.2).
+/// Device-callable.
 ///
 ///   normal:     p = ⟨λ_N − ε_N g̃/w⁰⟩, active where λ_N − ε_N g̃/w⁰ ≥ 0 (touching stays active);
 ///   tangential: trial τ = λ_T + ε_T s̃/w⁰; stick t = τ if |τ| ≤ k₀ p, else slip t = k₀ p sign τ.

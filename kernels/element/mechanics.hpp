@@ -18,6 +18,19 @@ struct MechanicsPoint {
   double body_force[2];  ///< b per unit reference volume
 };
 
+/// \brief Basis values, reference gradients and weight of quadrature point iq of element l
+/// from a body's quadrature views N(l, q, A), dNdX(l, q, A, J), weight(l, q).
+template <int NB, class ViewN, class ViewG, class ViewW>
+KOKKOS_INLINE_FUNCTION void load_point(const ViewN& N, const ViewG& dNdX, const ViewW& weight,
+                                       int l, int iq, MechanicsPoint<NB>& pt) {
+  for (int A = 0; A < NB; ++A) {
+    pt.N[A] = N(l, iq, A);
+    pt.dNdX[A][0] = dNdX(l, iq, A, 0);
+    pt.dNdX[A][1] = dNdX(l, iq, A, 1);
+  }
+  pt.weight = weight(l, iq);
+}
+
 /// \brief Deformation gradient F = I + Σ_A u_A ⊗ ∇N_A at the point.
 template <int NB>
 KOKKOS_INLINE_FUNCTION void deformation_gradient(const MechanicsPoint<NB>& q, const double (*u)[2],

@@ -15,18 +15,12 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
     : disc_(d), comm_(comm) {
   using Teuchos::rcp;
   for (int b = 0; b < d.num_bodies(); ++b) quad_.push_back(build_body_quadrature(d, b, ppd));
-  FEGraph g = build_fe_graph(d, quad_, 2, coupled_dofs, comm, "FESystem");
-  owned_map_ = g.owned_map;
-  overlap_map_ = g.overlap_map;
-  graph_ = g.graph;
-  matrix_ = g.matrix;
-  row_lids_ = g.row_lids;
-  value_offsets_ = g.value_offsets;
-  importer_ = rcp(new Import(owned_map_, overlap_map_));
-  exporter_ = rcp(new Export(overlap_map_, owned_map_));
-  u_overlap_ = rcp(new Vector(overlap_map_));
-  r_overlap_ = rcp(new Vector(overlap_map_));
-  u_committed_overlap_ = rcp(new Vector(overlap_map_));
+  fe_ = build_fe_graph(d, quad_, 2, coupled_dofs, comm, "FESystem");
+  importer_ = rcp(new Import(fe_.owned_map, fe_.overlap_map));
+  exporter_ = rcp(new Export(fe_.overlap_map, fe_.owned_map));
+  u_overlap_ = rcp(new Vector(fe_.overlap_map));
+  r_overlap_ = rcp(new Vector(fe_.overlap_map));
+  u_committed_overlap_ = rcp(new Vector(fe_.overlap_map));
   committed_.resize(quad_.size());
   trial_.resize(quad_.size());
   integrals_.resize(quad_.size());
@@ -47,16 +41,16 @@ void FESystem::add_block(const std::vector<GO>& dofs, const std::vector<double>&
   const size_t n = dofs.size();
   std::vector<LO> cols(n);
   if (with_matrix) {
-    auto colmap = matrix_->getColMap();
+    auto colmap = fe_.matrix->getColMap();
     for (size_t b = 0; b < n; ++b) cols[b] = colmap->getLocalElement(dofs[b]);
-    matrix_->beginModify();
+    fe_.matrix->beginModify();
   }
   {
     // The owned matrix is fill complete: sum into its local values (host).
-    auto local =
-        with_matrix ? matrix_->getLocalMatrixHost() : typename CrsMatrix::local_matrix_host_type();
+    auto local = with_matrix ? fe_.matrix->getLocalMatrixHost()
+                             : typename CrsMatrix::local_matrix_host_type();
     for (size_t a = 0; a < n; ++a) {
-      const LO l = owned_map_->getLocalElement(dofs[a]);
+      const LO l = fe_.owned_map->getLocalElement(dofs[a]);
       if (l == Teuchos::OrdinalTraits<LO>::invalid()) continue;
       Rv.sumIntoLocalValue(l, R[a]);
       if (!with_matrix) continue;
@@ -65,7 +59,7 @@ void FESystem::add_block(const std::vector<GO>& dofs, const std::vector<double>&
                                  "FESystem::add_block: entries missing from the graph");
     }
   }
-  if (with_matrix) matrix_->endModify();
+  if (with_matrix) fe_.matrix->endModify();
 }
 
 void FESystem::to_overlap(const Vector& owned, Vector& overlap) const {
@@ -114,12 +108,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
         double acc[5] = {};
         element::MechanicsPoint<NB> pt;
         for (int iq = 0; iq < nq; ++iq) {
-          for (int A = 0; A < NB; ++A) {
-            pt.N[A] = N(l, iq, A);
-            pt.dNdX[A][0] = dNdX(l, iq, A, 0);
-            pt.dNdX[A][1] = dNdX(l, iq, A, 1);
-          }
-          pt.weight = weight(l, iq);
+          element::load_point<NB>(N, dNdX, weight, l, iq, pt);
           pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
           pt.body_force[1] = has_force ? bf(l, iq, 1) : 0.0;
           double F[2][2], Fo[2][2], c[3], co[3];
@@ -181,27 +170,27 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
   to_overlap(u, *u_overlap_);
   r_overlap_->putScalar(0.0);
   if (with_matrix) {
-    matrix_->beginAssembly();
-    matrix_->setAllToScalar(0.0);
+    fe_.matrix->beginAssembly();
+    fe_.matrix->setAllToScalar(0.0);
   }
   {
     auto uv = u_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
     auto uo = u_committed_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
     auto rv = r_overlap_->getLocalViewDevice(Tpetra::Access::ReadWrite);
     typename CrsMatrix::local_matrix_device_type K;
-    if (with_matrix) K = matrix_->getLocalMatrixDevice();
+    if (with_matrix) K = fe_.matrix->getLocalMatrixDevice();
     for (size_t b = 0; b < quad_.size(); ++b) {
       Kokkos::View<double[5]> sums("slipscale::assembly::integrals");
       basis::with_degree(quad_[b].degree, [&](auto p) {
         constexpr int P = decltype(p)::value;
         if (materials[b].law.symmetric_tangent())
-          launch_mechanics<P, true>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b], uv,
-                                    uo, rv, K, committed_[b], trial_[b], sums, point_theta_[b],
-                                    point_dissipation_[b], with_matrix);
+          launch_mechanics<P, true>(quad_[b], materials[b], dt, fe_.row_lids[b],
+                                    fe_.value_offsets[b], uv, uo, rv, K, committed_[b], trial_[b],
+                                    sums, point_theta_[b], point_dissipation_[b], with_matrix);
         else
-          launch_mechanics<P, false>(quad_[b], materials[b], dt, row_lids_[b], value_offsets_[b],
-                                     uv, uo, rv, K, committed_[b], trial_[b], sums, point_theta_[b],
-                                     point_dissipation_[b], with_matrix);
+          launch_mechanics<P, false>(quad_[b], materials[b], dt, fe_.row_lids[b],
+                                     fe_.value_offsets[b], uv, uo, rv, K, committed_[b], trial_[b],
+                                     sums, point_theta_[b], point_dissipation_[b], with_matrix);
       });
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
       double local[5], global[5];
@@ -210,7 +199,7 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
       integrals_[b] = {global[0], global[1], global[2], global[3], global[4]};
     }
   }
-  if (with_matrix) matrix_->endAssembly();
+  if (with_matrix) fe_.matrix->endAssembly();
   R.putScalar(0.0);
   R.doExport(*r_overlap_, *exporter_, Tpetra::ADD);
 }

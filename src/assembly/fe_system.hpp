@@ -8,6 +8,7 @@
 #include "assembly/body_material.hpp"
 #include "assembly/body_quadrature.hpp"
 #include "assembly/discretization.hpp"
+#include "assembly/fe_graph.hpp"
 #include "assembly/tpetra_types.hpp"
 
 namespace slipscale::assembly {
@@ -22,9 +23,9 @@ class FESystem {
 
   const Discretization& discretization() const { return disc_; }
   Teuchos::RCP<const Comm> comm() const { return comm_; }
-  Teuchos::RCP<const Map> owned_map() const { return owned_map_; }
-  Teuchos::RCP<const Map> overlap_map() const { return overlap_map_; }
-  Teuchos::RCP<FECrsMatrix> matrix() const { return matrix_; }
+  Teuchos::RCP<const Map> owned_map() const { return fe_.owned_map; }
+  Teuchos::RCP<const Map> overlap_map() const { return fe_.overlap_map; }
+  Teuchos::RCP<FECrsMatrix> matrix() const { return fe_.matrix; }
   std::vector<BodyQuadrature>& quadrature() { return quad_; }
   const std::vector<BodyQuadrature>& quadrature() const { return quad_; }
 
@@ -60,16 +61,10 @@ class FESystem {
  private:
   const Discretization& disc_;
   Teuchos::RCP<const Comm> comm_;
-  Teuchos::RCP<const Map> owned_map_, overlap_map_;
-  Teuchos::RCP<FECrsGraph> graph_;
-  Teuchos::RCP<FECrsMatrix> matrix_;
+  std::vector<BodyQuadrature> quad_;
+  FEGraph fe_;  // maps, graph, matrix, element rows and value offsets (2 dofs per node)
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<const Export> exporter_;
-  std::vector<BodyQuadrature> quad_;
-  std::vector<Kokkos::View<LO**>> row_lids_;  // per body: (l, element dof)
-  // Per body: (l, a nd + b) → position of element entry (a, b) in the values of the matrix
-  // while it is filled (owned+shared rows): the scatter is one atomic add per entry.
-  std::vector<Kokkos::View<size_t**>> value_offsets_;
   Teuchos::RCP<Vector> u_overlap_, r_overlap_, u_committed_overlap_;
   std::vector<Kokkos::View<double***>> committed_, trial_;
   std::vector<BodyIntegrals> integrals_;

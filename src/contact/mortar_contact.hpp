@@ -79,7 +79,7 @@ class MortarContact {
   double tangential_force() const;  ///< Σ t_A w_A⁰
   double contact_length() const;    ///< Σ_{A active} w_A⁰
   double max_penetration() const;   ///< max(0, max_A −g̃_A/w_A⁰)
-  /// \brief Σ_A t_A Δs̃ᵖ_A / Δt of the last committed step: the frictional dissipation 𝓕
+  /// \brief Σ_A t_A Δs̃ᵖ_A / Δt of the last committed step: the frictional dissipation 𝓕 (2.10)
   /// integrated over the slave period (Δs̃ᵖ = s̃ less the elastic slip change w⁰Δt_A/ε_T of the
   /// penalty regularization; the augmented Lagrangian has none).
   double friction_power() const { return friction_power_; }

@@ -15,8 +15,8 @@
 
 namespace slipscale::homogenization {
 
-/// \brief γ⁽¹⁾ of DESIGN.md §1.5: the share of the frictional dissipation put onto the slave
-/// (γ⁽²⁾ = 1 − γ⁽¹⁾ onto the master).
+/// \brief γ⁽¹⁾ of DESIGN.md §1.5: the share of the frictional dissipation put onto the slave in
+/// (2.11) (γ⁽²⁾ = 1 − γ⁽¹⁾ onto the master, (2.12)).
 constexpr double gamma1_local = 0.5;
 
 /// \brief What the averages need besides the steps (all times in µs).

@@ -61,6 +61,13 @@ struct MaterialInput {
   double damage_alpha = 0.1;
 };
 
+/// \brief The slave's material keys by default: μ_oe = 5 MPa (Table 1), the rest computed.
+inline MaterialInput slave_material_defaults() {
+  MaterialInput m;
+  m.mu_oe = 5.0;
+  return m;
+}
+
 /// \brief A validated scene. Every key has its default here (the option structs' initializers)
 /// and is declared once, with its range and help, in scene_schema.cpp.
 struct Scene {
@@ -69,7 +76,7 @@ struct Scene {
   geometry::SampleSpec sample;
   double theta0_C = 20.0;  ///< θ₀ (°C)
   /// [0] slave (μ_oe = 5 MPa, Table 1), [1] master (moduli from the slave's, DESIGN.md §1.4)
-  std::array<MaterialInput, 2> material_input = {MaterialInput{5.0}, MaterialInput{}};
+  std::array<MaterialInput, 2> material_input = {slave_material_defaults(), MaterialInput{}};
   LoadingOptions loading;
   AveragingOptions averaging;
   contact::ContactOptions contact;

@@ -162,7 +162,8 @@ Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
 
 namespace {
 
-/// The thermal contact of a step (DESIGN.md §1.5) through the frozen pressure and active set:
+/// The thermal contact of a step (DESIGN.md §1.5; paper (5.16), (2.14)) through the frozen
+/// pressure and active set:
 /// per active slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
 /// ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
 /// carries the flux k_c p^a ϑ per unit area. Kc over the contact nodes (slave face, master face).
@@ -234,7 +235,8 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
 }
 
 /// The full load: h̄ᶜ on the slave's outer face and, transient, (C/Δt) θₙ, the bulk dissipation
-/// as a volume source and the frictional power: γ⁽¹⁾P_A at slave control point A, the rest
+/// as a volume source and the frictional power, partitioned as in (2.11): γ⁽¹⁾P_A at slave
+/// control point A, the rest
 /// spread over the master by the mortar matrix (Σ_C M_AC/w_A = 1). Returns the total source.
 double ThermalPhase::Impl::loads(const contact::MortarContact& contact, const MortarMatrices& mm,
                                  const std::vector<double>& w, double c_dt, double gamma1,

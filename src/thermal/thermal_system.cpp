@@ -14,14 +14,8 @@ using Teuchos::rcp;
 ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<GO>& coupled)
     : mech_(mech) {
   const auto& quad = mech.quadrature();
-  assembly::FEGraph g = assembly::build_fe_graph(mech.discretization(), quad, 1, {coupled},
-                                                 mech.comm(), "ThermalSystem");
-  owned_map_ = g.owned_map;
-  overlap_map_ = g.overlap_map;
-  graph_ = g.graph;
-  matrix_ = g.matrix;
-  node_lids_ = g.row_lids;
-  value_offsets_ = g.value_offsets;
+  fe_ = assembly::build_fe_graph(mech.discretization(), quad, 1, {coupled}, mech.comm(),
+                                 "ThermalSystem");
   // The displacement rows of every element node in the mechanical overlap map (the conduction
   // kernel evaluates the frozen deformed configuration).
   auto mech_overlap = mech.overlap_map();
@@ -38,10 +32,10 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
     disp_lids_.push_back(dl);
   }
   u_overlap_ = rcp(new Vector(mech_overlap));
-  t_overlap_ = rcp(new Vector(overlap_map_));
-  r_overlap_ = rcp(new Vector(overlap_map_));
-  importer_ = rcp(new Import(owned_map_, overlap_map_));
-  exporter_ = rcp(new Export(overlap_map_, owned_map_));
+  t_overlap_ = rcp(new Vector(fe_.overlap_map));
+  r_overlap_ = rcp(new Vector(fe_.overlap_map));
+  importer_ = rcp(new Import(fe_.owned_map, fe_.overlap_map));
+  exporter_ = rcp(new Export(fe_.overlap_map, fe_.owned_map));
 }
 
 namespace {
@@ -66,12 +60,7 @@ double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_
         for (int k2 = 0; k2 < NB * NB; ++k2) Ke[k2] = 0.0;
         element::MechanicsPoint<NB> pt;
         for (int iq = 0; iq < nq; ++iq) {
-          for (int A = 0; A < NB; ++A) {
-            pt.N[A] = N(l, iq, A);
-            pt.dNdX[A][0] = dNdX(l, iq, A, 0);
-            pt.dNdX[A][1] = dNdX(l, iq, A, 1);
-          }
-          pt.weight = weight(l, iq);
+          element::load_point<NB>(N, dNdX, weight, l, iq, pt);
           double F[2][2];
           element::deformation_gradient<NB>(pt, ue, F);
           sum += pt.weight * element::conduction_point<NB>(pt, F, k, c0_dt, Ke);
@@ -92,19 +81,19 @@ std::vector<double> ThermalSystem::assemble(const Vector& u, const std::vector<d
                              std::invalid_argument,
                              "ThermalSystem::assemble: one conductivity and capacity per body");
   mech_.to_overlap(u, *u_overlap_);
-  matrix_->beginAssembly();
-  matrix_->setAllToScalar(0.0);
+  fe_.matrix->beginAssembly();
+  fe_.matrix->setAllToScalar(0.0);
   std::vector<double> local(quad.size()), area(quad.size());
   {
     auto uv = u_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
-    auto K = matrix_->getLocalMatrixDevice();
+    auto K = fe_.matrix->getLocalMatrixDevice();
     for (size_t b = 0; b < quad.size(); ++b)
       basis::with_degree(quad[b].degree, [&](auto p) {
         local[b] = launch_conduction<decltype(p)::value>(quad[b], k[b], c0_dt[b], disp_lids_[b],
-                                                         value_offsets_[b], uv, K);
+                                                         fe_.value_offsets[b], uv, K);
       });
   }
-  matrix_->endAssembly();
+  fe_.matrix->endAssembly();
   Teuchos::reduceAll(*mech_.comm(), Teuchos::REDUCE_SUM, static_cast<int>(local.size()),
                      local.data(), area.data());
   return area;
@@ -113,20 +102,20 @@ std::vector<double> ThermalSystem::assemble(const Vector& u, const std::vector<d
 void ThermalSystem::add_block(const std::vector<GO>& nodes, const std::vector<double>& K) {
   const size_t n = nodes.size();
   std::vector<LO> cols(n);
-  auto colmap = matrix_->getColMap();
+  auto colmap = fe_.matrix->getColMap();
   for (size_t b = 0; b < n; ++b) cols[b] = colmap->getLocalElement(nodes[b]);
-  matrix_->beginModify();
+  fe_.matrix->beginModify();
   {
-    auto local = matrix_->getLocalMatrixHost();
+    auto local = fe_.matrix->getLocalMatrixHost();
     for (size_t a = 0; a < n; ++a) {
-      const LO l = owned_map_->getLocalElement(nodes[a]);
+      const LO l = fe_.owned_map->getLocalElement(nodes[a]);
       if (l == Teuchos::OrdinalTraits<LO>::invalid()) continue;
       const LO added = local.sumIntoValues(l, cols.data(), static_cast<LO>(n), &K[a * n]);
       TEUCHOS_TEST_FOR_EXCEPTION(added != static_cast<LO>(n), std::logic_error,
                                  "ThermalSystem::add_block: entries missing from the graph");
     }
   }
-  matrix_->endModify();
+  fe_.matrix->endModify();
 }
 
 void ThermalSystem::load(const Vector& theta_old, const std::vector<double>& c0_dt,
@@ -142,7 +131,7 @@ void ThermalSystem::load(const Vector& theta_old, const std::vector<double>& c0_
       const auto& q = quad[b];
       const auto N = q.N;
       const auto weight = q.weight;
-      const auto nl = node_lids_[b];
+      const auto nl = fe_.row_lids[b];
       const int nb = q.num_basis, nq = q.points;
       const double c = c0_dt[b];
       const auto s = b < source.size() ? source[b] : Kokkos::View<double**>();
@@ -170,7 +159,7 @@ Kokkos::View<double**> ThermalSystem::point_values(const Vector& theta, int b) {
   Kokkos::View<double**> out("slipscale::thermal::point_theta", q.num_elements(), q.points);
   auto tv = t_overlap_->getLocalViewDevice(Tpetra::Access::ReadOnly);
   const auto N = q.N;
-  const auto nl = node_lids_[b];
+  const auto nl = fe_.row_lids[b];
   const int nb = q.num_basis, nq = q.points;
   Kokkos::parallel_for(
       "slipscale::thermal::point_values", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "assembly/fe_graph.hpp"
 #include "assembly/fe_system.hpp"
 #include "assembly/tpetra_types.hpp"
 
@@ -18,8 +19,8 @@ class ThermalSystem {
   /// \param coupled_nodes a block of global nodes that couple all-to-all (the contact faces)
   ThermalSystem(const assembly::FESystem& mech, const std::vector<GO>& coupled_nodes);
 
-  Teuchos::RCP<const Map> owned_map() const { return owned_map_; }
-  Teuchos::RCP<FECrsMatrix> matrix() const { return matrix_; }
+  Teuchos::RCP<const Map> owned_map() const { return fe_.owned_map; }
+  Teuchos::RCP<FECrsMatrix> matrix() const { return fe_.matrix; }
 
   /// \brief K = Σ_bodies ∫ k_b J C⁻¹∇N_A·∇N_B dV (+ ∫ c_b N_A N_B dV with c_b = c₀/Δt where
   /// positive) at the displacement u (mechanical owned vector): owned matrix, fill complete.
@@ -40,12 +41,8 @@ class ThermalSystem {
 
  private:
   const assembly::FESystem& mech_;
-  Teuchos::RCP<const Map> owned_map_, overlap_map_;
-  Teuchos::RCP<FECrsGraph> graph_;
-  Teuchos::RCP<FECrsMatrix> matrix_;
+  assembly::FEGraph fe_;  // node maps, graph, matrix; row_lids (l, A), offsets (l, A NB + B)
   std::vector<Kokkos::View<LO**>> disp_lids_;  // per body: (l, 2A + i) in the mech overlap map
-  std::vector<Kokkos::View<LO**>> node_lids_;  // per body: (l, A) in the thermal overlap map
-  std::vector<Kokkos::View<size_t**>> value_offsets_;  // per body: (l, A NB + B)
   Teuchos::RCP<Vector> u_overlap_, t_overlap_, r_overlap_;
   Teuchos::RCP<const Import> importer_;
   Teuchos::RCP<const Export> exporter_;

@@ -98,6 +98,8 @@ TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
   EXPECT_NEAR(a.at("gamma1_reactions"), a.at("gamma1"), 0.02 * a.at("gamma1"));
   EXPECT_NEAR(a.at("gamma2_reactions"), a.at("gamma2"), 0.02 * a.at("gamma2"));
   EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 0.02);
+  std::printf("gamma1 (3.27)_1 %.6f (3.27)_2 %.6f; gamma_sum %.6f\n", a.at("gamma1_reactions"),
+              a.at("gamma1"), r.identities.at("gamma_sum"));
   EXPECT_GT(a.at("k_m"), 0.2);  // roughness and hysteresis add to k₀
   int worst = 0;
   for (const auto& s : r.steps) worst = std::max(worst, s.solver.newton_its);
