@@ -56,9 +56,9 @@ TEST(StepController, StopsAfterTheAllowedCutbacksWithTheLastReason) {
         return "attempt " + std::to_string(attempts);
       });
   EXPECT_FALSE(out.ok);
-  EXPECT_EQ(attempts, 4);       // base level 2, then 3 cutbacks
-  EXPECT_EQ(last_level, 5);     // 2 + 3: the smallest substep, 1/32 of the nominal one
-  EXPECT_TRUE(saw_last);        // where the fallbacks may be tried
+  EXPECT_EQ(attempts, 4);    // base level 2, then 3 cutbacks
+  EXPECT_EQ(last_level, 5);  // 2 + 3: the smallest substep, 1/32 of the nominal one
+  EXPECT_TRUE(saw_last);     // where the fallbacks may be tried
   EXPECT_EQ(out.cutbacks, 3);
   EXPECT_EQ(out.failure, "attempt 4");
 }
@@ -81,7 +81,7 @@ TEST(TimeLine, RampThenDragging) {
   EXPECT_TRUE(line.dragging_at(1.25 * T0));
   EXPECT_DOUBLE_EQ(line.slip_at(0.5 * T0), 0.0);
   EXPECT_DOUBLE_EQ(line.slip_at(2.0 * T0), 5.0 * T0);  // v̄_T (t − ramp)
-  EXPECT_EQ(line.base_level(5), 2);  // the drag onset in quarter steps
+  EXPECT_EQ(line.base_level(5), 2);                    // the drag onset in quarter steps
   EXPECT_EQ(line.base_level(6), 0);
 }
 

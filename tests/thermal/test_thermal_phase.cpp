@@ -37,8 +37,9 @@ TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
   ASSERT_FALSE(r.steps.empty());
   for (const auto& s : r.steps) {
     ASSERT_TRUE(s.thermal);
-    EXPECT_LT(std::abs(s.heat.balance), 1e-11) << "t " << s.point.t;      // heat out = h̄ᶜ
-    EXPECT_NEAR(s.heat.contact_heat, h, 1e-11 * h) << "t " << s.point.t;  // all of it crosses the contact
+    EXPECT_LT(std::abs(s.heat.balance), 1e-11) << "t " << s.point.t;  // heat out = h̄ᶜ
+    EXPECT_NEAR(s.heat.contact_heat, h, 1e-11 * h)
+        << "t " << s.point.t;  // all of it crosses the contact
     EXPECT_GT(s.heat.jump, 0.0);
     EXPECT_GT(s.heat.contact_jump, 0.0);
   }
