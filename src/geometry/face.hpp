@@ -13,6 +13,11 @@ enum class Face { bottom = 0, top = 1 };
 /// \brief The bodies of the sample.
 enum Body : int { slave = 0, master = 1 };
 
+/// \brief The name of body b in scene keys and outputs.
+constexpr const char* body_name(int b) {
+  return b == slave ? "slave" : "master";
+}
+
 /// \brief The face of body b that touches the other body.
 constexpr Face contact_face(int b) {
   return b == slave ? Face::bottom : Face::top;

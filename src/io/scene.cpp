@@ -58,7 +58,7 @@ void apply_keys(const Teuchos::ParameterList& root, Scene& s) {
 /// / 8, κ_oe = 12 μ_oe, μ_ov = 5 μ_oe, κ_ov = 12 μ_ov, η(θ₀) = 10⁻² T₀ μ_ov, θ̄ = θ₀.
 assembly::BodyMaterial body_material(const Scene& s, int b) {
   const MaterialInput& in = s.material_input[b];
-  const std::string pre = std::string("material.") + (b == 0 ? "slave" : "master") + ".";
+  const std::string pre = std::string("material.") + geometry::body_name(b) + ".";
   const double theta0 = s.theta0_C + 273.15;
   assembly::BodyMaterial bm;
   material::ThermoViscoelastic& m = bm.law;
@@ -134,7 +134,7 @@ void check_consistency(const Scene& s) {
                      s.thermal.k_theta1 * (s.materials[b].theta - s.materials[b].law.theta0);
     if (s.outputs.temperature_jump && !(k > 0.0))
       fail(s, std::string("keys 'thermal.k_theta0', 'thermal.k_theta1' give the ") +
-                  (b == 0 ? "slave" : "master") + " a conductivity " + std::to_string(k) +
+                  geometry::body_name(b) + " a conductivity " + std::to_string(k) +
                   " at its temperature θ̄; allowed: positive");
   }
   const auto& a = s.averaging;
@@ -155,7 +155,7 @@ void check_consistency(const Scene& s) {
     const geometry::BodyMesh& m = b == 0 ? s.sample.slave : s.sample.master;
     if (m.nx < m.degree + 1)
       fail(s,
-           "key 'sample." + std::string(b == 0 ? "slave" : "master") + ".elements' = [" +
+           "key 'sample." + std::string(geometry::body_name(b)) + ".elements' = [" +
                std::to_string(m.nx) + ", " + std::to_string(m.ny) +
                "]: a periodic direction needs N_X >= degree + 1 = " + std::to_string(m.degree + 1));
   }

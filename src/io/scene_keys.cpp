@@ -67,8 +67,8 @@ void roughness_keys(Schema& s) {
 /// The material keys of one body (DESIGN.md §1.4; master defaults derive from the slave's).
 void body_material_keys(Schema& s, int body) {
   const bool slave = body == 0;
-  const std::string b = std::string("material.") + (slave ? "slave" : "master");
-  s.section(b, std::string(slave ? "slave" : "master") + " material");
+  const std::string b = std::string("material.") + geometry::body_name(body);
+  s.section(b, std::string(geometry::body_name(body)) + " material");
   auto optional = [body](std::optional<double> MaterialInput::*m) {
     return [body, m](Scene& c, double v) { c.material_input[body].*m = v; };
   };

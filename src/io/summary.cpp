@@ -16,7 +16,7 @@ json bodies_json(const Scene& scene) {
   json bodies = json::array();
   for (size_t b = 0; b < scene.materials.size(); ++b) {
     const auto& m = scene.materials[b];
-    bodies.push_back({{"body", b == 0 ? "slave" : "master"},
+    bodies.push_back({{"body", geometry::body_name(static_cast<int>(b))},
                       {"viscous", m.law.viscous()},
                       {"damage", m.law.damage},
                       {"theta_K", m.theta},

@@ -103,7 +103,7 @@ struct ThermalPhase::Impl {
       if (!(conductivity[b] > 0.0))
         throw std::invalid_argument(
             std::string("ThermalPhase: the conductivity k_θ0 + k_θ1 (θ̄ − θ₀) of the ") +
-            (b == 0 ? "slave" : "master") + " is " + std::to_string(conductivity[b]) +
+            geometry::body_name(b) + " is " + std::to_string(conductivity[b]) +
             "; allowed: positive");
     }
     // Nodal heat inflow h̄ᶜ ∫ N_a dx on the slave's outer face (projected length; the face stays
