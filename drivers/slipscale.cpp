@@ -11,19 +11,24 @@
 //
 //   slipscale run drivers/scenes/default.yaml
 //   slipscale run drivers/scenes/default.yaml --out /tmp/r --set loading.pressure=2.0
+//   slipscale check drivers/scenes/default.yaml       (the resolved scene, nothing run)
 //   mpiexec -n 2 slipscale run drivers/scenes/default.yaml
 //   slipscale keys            (every scene key with its default and allowed values)
+//   slipscale help run        (options, outputs, exit codes)
 //
-// Writes OUT/series.csv (one row per time step, flushed as it goes), OUT/summary.json,
-// OUT/newton.log (residual norms of every Newton solve), OUT/timings.txt and, when Python with
-// matplotlib is found, a plot. OUT defaults to results/<scene name>.
+// Writes OUT/scene.yaml first (the resolved scene), OUT/summary.json (status running, then
+// finished or failed), OUT/series.csv with series_columns.csv (one row per time step, flushed as
+// it goes), OUT/newton.log, OUT/timings.txt and, when Python with matplotlib is found, a plot.
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>
 
-#include <filesystem>
 #include <iostream>
 
 #include "homogenization/averages.hpp"
+#include "io/command_line.hpp"
+#include "io/output_dir.hpp"
+#include "io/resolved_scene.hpp"
 #include "io/results_table.hpp"
 #include "io/run_files.hpp"
 #include "io/scene.hpp"
@@ -36,39 +41,34 @@ namespace {
 
 using slipscale::Comm;
 using slipscale::io::Scene;
+namespace io = slipscale::io;
 
-struct CommandLine {
-  std::string command, scene_path, out_dir;
-  std::vector<std::string> sets;
-};
-
-int usage(std::ostream& os) {
-  os << "usage: slipscale run SCENE.yaml [--out DIR] [--set key=value ...]\n"
-        "       slipscale keys\n";
-  return 2;
-}
-
-/// `run SCENE [--out DIR] [--set k=v]...` or `keys`; false on a malformed call.
-bool parse(int argc, char* argv[], CommandLine& cl) {
-  if (argc < 2) return false;
-  cl.command = argv[1];
-  if (cl.command == "keys") return argc == 2;
-  if (cl.command != "run" || argc < 3) return false;
-  cl.scene_path = argv[2];
-  for (int i = 3; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc)
-      cl.out_dir = argv[++i];
-    else if (a == "--set" && i + 1 < argc)
-      cl.sets.push_back(argv[++i]);
-    else
-      return false;
+/// Rank 0 prepares the output directory and writes the resolved scene and a `running`
+/// summary; every rank learns whether that worked (a collective call).
+bool start_outputs(const Scene& scene, const io::CommandLine& cl, const std::string& out,
+                   const io::RunStatus& status, const Comm& comm) {
+  int ok = 1;
+  if (comm.getRank() == 0) {
+    try {
+      io::prepare_output_dir(out, cl.force);
+      io::write_atomically(out + "/scene.yaml",
+                           io::resolved_scene_yaml(scene, "the resolved scene of this run (" +
+                                                              io::version_text() + ")"));
+      if (scene.problem == "sliding")
+        io::write_sliding_summary(scene, status, nullptr, out + "/summary.json");
+      else
+        io::write_compression_summary(scene, status, nullptr, out + "/summary.json");
+    } catch (const std::exception& e) {
+      std::cerr << "slipscale: " << e.what() << "\n";
+      ok = 0;
+    }
   }
-  return true;
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(ok));
+  return ok != 0;
 }
 
-int run_compression(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::string& out) {
-  namespace io = slipscale::io;
+int run_compression(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::string& out,
+                    io::RunStatus status) {
   const bool root = comm->getRank() == 0;
   std::unique_ptr<io::CompressionWriter> writer;
   if (root)
@@ -79,22 +79,23 @@ int run_compression(const Scene& scene, Teuchos::RCP<const Comm> comm, const std
     if (writer) writer->step(st);
   };
   const auto r = slipscale::problems::run_compression(scene, comm, false, on_step);
-  if (root) io::write_compression_summary(scene, r, out + "/summary.json");
   io::write_timings(*comm, out);
+  if (!root) return r.converged ? 0 : 1;
+  status.status = r.converged ? "finished" : "failed";
+  status.failure = r.message;
+  io::write_compression_summary(scene, status, &r, out + "/summary.json");
   if (!r.converged) {
-    if (root) std::cerr << "slipscale: " << r.message << "\n";
+    std::cerr << "slipscale: " << r.message << "\n";
     return 1;
   }
-  if (root) {
-    io::print_compression_results(scene, r, std::cout);
-    std::cout << "outputs in " << out << "\n";
-    io::plot("plot_compression.py", out, "compression.png");
-  }
+  io::print_compression_results(scene, r, std::cout);
+  std::cout << "outputs in " << out << "\n";
+  io::plot("plot_compression.py", out, "compression.png");
   return 0;
 }
 
-int run_sliding(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::string& out) {
-  namespace io = slipscale::io;
+int run_sliding(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::string& out,
+                io::RunStatus status) {
   const bool root = comm->getRank() == 0;
   // The step writers follow the loop on rank 0: series.csv and newton.log flushed step by
   // step, so a run that stops keeps what it did.
@@ -106,7 +107,7 @@ int run_sliding(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::st
     std::cout << io::modeled_lines(scene);
     const slipscale::homogenization::AveragingSetup setup{
         scene.loading.pressure, scene.loading.velocity, scene.T0, 0.0, 0.0};
-    csv = std::make_unique<io::SeriesCsv>(out + "/series.csv", setup);
+    csv = std::make_unique<io::SeriesCsv>(out, setup, scene.outputs.temperature_jump);
     newton_log = std::make_unique<io::NewtonLog>(out + "/newton.log", scene.T0);
     observers.add(*csv);
     observers.add(*newton_log);
@@ -115,12 +116,15 @@ int run_sliding(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::st
   const auto r = slipscale::problems::run_sliding(scene, comm, &observers);
   io::write_timings(*comm, out);
   if (!root) return r.converged ? 0 : 1;
-  io::write_sliding_summary(scene, r, comm->getSize(), out + "/summary.json");
+  status.status = r.converged ? "finished" : "failed";
+  status.failure = r.message;
+  io::write_sliding_summary(scene, status, &r, out + "/summary.json");
   if (!r.converged) {
     std::cerr << "slipscale: " << r.message << "\n";
     return 1;
   }
   io::print_sliding_results(scene, r, std::cout);
+  for (const std::string& w : io::sliding_warnings(scene, r)) std::cout << "warning: " << w << "\n";
   std::cout << "outputs in " << out << "\n";
   io::plot("plot_sliding.py", out, "sliding.png");
   return 0;
@@ -130,10 +134,23 @@ int run_sliding(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::st
 
 int main(int argc, char* argv[]) {
   // 1. Parse the command line (before MPI/Kokkos, so a bad call does no work).
-  CommandLine cl;
-  if (!parse(argc, argv, cl)) return usage(std::cerr);
+  io::CommandLine cl;
+  try {
+    cl = io::parse_command_line(argc, argv);
+  } catch (const io::UsageError& e) {
+    std::cerr << "slipscale: " << e.what() << " (see 'slipscale help')\n";
+    return 2;
+  }
+  if (cl.command == "help") {
+    std::cout << io::help_text(cl.topic);
+    return 0;
+  }
+  if (cl.command == "version") {
+    std::cout << io::version_text() << "\n";
+    return 0;
+  }
   if (cl.command == "keys") {
-    std::cout << "scene keys:\n" << slipscale::io::scene_schema_help();
+    std::cout << "scene keys:\n" << io::scene_schema_help();
     return 0;
   }
   // 2. MPI and Kokkos.
@@ -143,24 +160,43 @@ int main(int argc, char* argv[]) {
   // 3. Read and validate the scene: errors end here, before any work or output.
   Scene scene;
   try {
-    scene = slipscale::io::read_scene(cl.scene_path, cl.sets);
-  } catch (const slipscale::io::SceneError& e) {
+    scene = io::read_scene(cl.scene, cl.sets);
+  } catch (const io::SceneError& e) {
     if (root) std::cerr << "slipscale: " << e.what() << "\n";
     return 1;
   }
-  const std::string out = cl.out_dir.empty() ? "results/" + scene.name : cl.out_dir;
-  if (root) {
-    std::filesystem::create_directories(out);
+  if (cl.command == "check") {
+    if (root) std::cout << io::resolved_scene_yaml(scene, "scene '" + scene.name + "': valid");
+    return 0;
+  }
+  // 4. The output directory, checked before any work: the resolved scene and a `running`
+  //    summary first.
+  const std::string out = cl.out.empty() ? io::default_output_dir(scene.name, cl.sets) : cl.out;
+  io::RunStatus status;
+  status.ranks = comm->getSize();
+  status.started_utc = io::utc_now();
+  if (!start_outputs(scene, cl, out, status, *comm)) return 1;
+  if (root)
     std::cout << "slipscale: scene '" << scene.name << "' (" << scene.problem << "), "
               << comm->getSize() << " rank(s), Kokkos " << slipscale::ExecSpace::name() << " x"
-              << slipscale::ExecSpace().concurrency() << "\n";
-  }
-  // 4. Run the problem; its writers follow it; 5. summary, results and plots at the end.
+              << slipscale::ExecSpace().concurrency() << ", outputs in " << out << "\n";
+  // 5. Run the problem; its writers follow it; the summary, results and plots at the end.
   try {
-    return scene.problem == "sliding" ? run_sliding(scene, comm, out)
-                                      : run_compression(scene, comm, out);
+    return scene.problem == "sliding" ? run_sliding(scene, comm, out, status)
+                                      : run_compression(scene, comm, out, status);
   } catch (const std::exception& e) {
-    if (root) std::cerr << "\nslipscale: run failed: " << e.what() << "\n";
+    if (root) {
+      std::cerr << "\nslipscale: run failed: " << e.what() << "\n";
+      status.status = "failed";
+      status.failure = e.what();
+      try {
+        if (scene.problem == "sliding")
+          io::write_sliding_summary(scene, status, nullptr, out + "/summary.json");
+        else
+          io::write_compression_summary(scene, status, nullptr, out + "/summary.json");
+      } catch (const std::exception&) {
+      }
+    }
     return 1;
   }
 }

@@ -4,7 +4,17 @@ add_library(slipscale_kernels INTERFACE)
 target_include_directories(slipscale_kernels INTERFACE ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(slipscale_kernels INTERFACE slipscale::trilinos)
 
+# The git commit the program is built from (summary.json, --version), refreshed every build.
+set(SLIPSCALE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(slipscale_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SLIPSCALE_VERSION_CPP}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/SlipscaleVersion.cmake
+  BYPRODUCTS ${SLIPSCALE_VERSION_CPP}
+  COMMENT "slipscale: git version")
+
 add_library(slipscale
+  ${SLIPSCALE_VERSION_CPP}
+  io/command_line.cpp
   geometry/knot_vector.cpp
   geometry/fourier_profile.cpp
   geometry/patch.cpp
@@ -21,6 +31,8 @@ add_library(slipscale
   io/scene_keys.cpp
   io/scene_schema.cpp
   io/scene_validator.cpp
+  io/resolved_scene.cpp
+  io/output_dir.cpp
   io/step_writers.cpp
   io/summary.cpp
   io/results_table.cpp
@@ -40,6 +52,7 @@ add_library(slipscale
   thermal/thermal_phase.cpp
   util/timers.cpp
 )
+add_dependencies(slipscale slipscale_version)
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)
 target_compile_options(slipscale PRIVATE -Wall -Wextra)

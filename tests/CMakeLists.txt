@@ -21,7 +21,7 @@ function(slipscale_add_regression name scene)
                      ${CMAKE_CURRENT_SOURCE_DIR}/regression/${name}.json --
                      ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${SLIPSCALE_MPIEXEC_EXTRA}
                      $<TARGET_FILE:slipscale_exe> run ${scene}
-                     --out ${CMAKE_CURRENT_BINARY_DIR}/regression_${name}_np${np})
+                     --force --out ${CMAKE_CURRENT_BINARY_DIR}/regression_${name}_np${np})
     set(labels regression)
     if(np GREATER 1)
       list(APPEND labels mpi)
@@ -31,6 +31,12 @@ function(slipscale_add_regression name scene)
   endforeach()
 endfunction()
 if(Python3_Interpreter_FOUND)
+  # The command line: bad calls end in one line with exit 1 (2 for usage) and no result files.
+  add_test(NAME test_cli
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
+                   $<TARGET_FILE:slipscale_exe> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  set_tests_properties(test_cli PROPERTIES LABELS unit ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   slipscale_add_regression(compression ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml 1 2)
   slipscale_add_regression(coarse-default ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-default.yaml 1 2)
   slipscale_add_regression(coarse-bilateral ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-bilateral.yaml 1)

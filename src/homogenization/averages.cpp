@@ -95,59 +95,110 @@ void average(const AveragingSetup& setup, SlidingResult& r) {
   running(r.steps, setup, r.running);
 }
 
+const std::vector<SeriesColumn>& series_columns() {
+  using S = SlidingStep;
+  using A = AveragingSetup;
+  static const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto F = [](const S& s) { return s.measures.F_fric + s.measures.V1 + s.measures.V2; };
+  auto gamma = [F](const S& s, double g, double V) {
+    return s.point.dragging && F(s) > 0.0 ? (g * s.measures.F_fric + V) / F(s) : nan;
+  };
+  static const std::vector<SeriesColumn> columns = {
+      {"step", "1", "accepted step", [](const S& s, const A&) { return s.point.step; }},
+      {"t", "us", "time since the start of the compression ramp",
+       [](const S& s, const A&) { return s.point.t; }},
+      {"t_over_T0", "1", "t / T0, T0 = L0 / v_T",
+       [](const S& s, const A& a) { return s.point.t / a.T0; }},
+      {"pressure", "MPa", "applied pressure t_N (ramped, then constant)",
+       [](const S& s, const A&) { return s.point.pressure; }},
+      {"slip", "um", "imposed slip v_T (t - ramp time) of the slave's outer face",
+       [](const S& s, const A&) { return s.point.slip; }},
+      {"k_m", "1",
+       "friction coefficient from the reactions t_T / t_N (6.1); empty without pressure",
+       [](const S& s, const A&) {
+         return s.point.pressure > 0 ? s.measures.t_T / s.point.pressure : nan;
+       }},
+      {"k_d", "1",
+       "friction coefficient from the dissipation F / (t_N v_T) (6.2); empty before dragging",
+       [F](const S& s, const A& a) {
+         return s.point.dragging ? F(s) / (a.pressure * a.velocity) : nan;
+       }},
+      {"F_bar", "MPa m/s", "total dissipation per projected length <F> + <V1> + <V2> (3.15)",
+       [F](const S& s, const A&) { return F(s); }},
+      {"F_fric", "MPa m/s", "frictional dissipation per projected length <F>",
+       [](const S& s, const A&) { return s.measures.F_fric; }},
+      {"V1", "MPa m/s", "slave bulk (viscous + damage) dissipation per projected length",
+       [](const S& s, const A&) { return s.measures.V1; }},
+      {"V2", "MPa m/s", "master bulk (viscous + damage) dissipation per projected length",
+       [](const S& s, const A&) { return s.measures.V2; }},
+      {"gamma1", "1", "slave share of the dissipation (3.27), empty before dragging",
+       [gamma](const S& s, const A&) { return gamma(s, gamma1_local, s.measures.V1); }},
+      {"gamma2", "1", "master share of the dissipation (3.27), empty before dragging",
+       [gamma](const S& s, const A&) { return gamma(s, 1.0 - gamma1_local, s.measures.V2); }},
+      {"He1", "MPa m/s", "slave elastic heating term (5.14) per projected length",
+       [](const S& s, const A&) { return s.measures.He1; }},
+      {"Hv1", "MPa m/s", "slave viscous heating term (5.14) per projected length",
+       [](const S& s, const A&) { return s.measures.Hv1; }},
+      {"He2", "MPa m/s", "master elastic heating term (5.14) per projected length",
+       [](const S& s, const A&) { return s.measures.He2; }},
+      {"Hv2", "MPa m/s", "master viscous heating term (5.14) per projected length",
+       [](const S& s, const A&) { return s.measures.Hv2; }},
+      {"contact_fraction", "1", "active share of the slave's reference arc length (control points)",
+       [](const S& s, const A&) { return s.measures.contact_fraction; }},
+      {"max_penetration", "um", "largest penetration -g/w over the active control points",
+       [](const S& s, const A&) { return s.measures.max_penetration; }},
+      {"t_T", "MPa", "tangential traction <t_T> from the reactions of the slave's outer face",
+       [](const S& s, const A&) { return s.measures.t_T; }},
+      {"contact_t_T", "MPa", "tangential traction carried by the contact, sum t_A w_A / L",
+       [](const S& s, const A&) { return s.measures.contact_t_T; }},
+      {"normal_force", "MPa", "normal traction carried by the contact, sum p_A w_A / L",
+       [](const S& s, const A&) { return s.measures.normal_force; }},
+      {"newton_its", "1", "Newton iterations of the step",
+       [](const S& s, const A&) { return s.solver.newton_its; }},
+      {"linear_its", "1", "linear (Krylov) iterations of the step",
+       [](const S& s, const A&) { return s.solver.linear_its; }},
+      {"augmentations", "1", "augmented-Lagrangian multiplier updates of the step",
+       [](const S& s, const A&) { return s.solver.augmentations; }},
+      {"cutbacks", "1", "failed attempts (halvings) before the step was accepted",
+       [](const S& s, const A&) { return s.solver.cutbacks; }},
+      {"violation", "um", "last augmented-Lagrangian constraint violation",
+       [](const S& s, const A&) { return s.solver.violation; }},
+      {"penalty_factor", "1", "growth of the penalties the augmented Lagrangian needed",
+       [](const S& s, const A&) { return s.solver.penalty_factor; }},
+      {"stabilization", "1", "stabilization factor of a last-resort step (0: none)",
+       [](const S& s, const A&) { return s.solver.stabilization; }},
+      {"stabilization_force", "1", "stabilization force / external force",
+       [](const S& s, const A&) { return s.measures.stabilization_force; }},
+      {"stabilization_power", "MPa m/s", "power of the stabilization force per projected length",
+       [](const S& s, const A&) { return s.measures.stabilization_power; }},
+      {"theta_c_macro", "K", "macroscopic temperature jump <theta_OHP - theta_ABP>_e (4.1)",
+       [](const S& s, const A&) { return s.heat.jump; }, true},
+      {"theta_c_micro", "K", "mean temperature jump over the conducting contact",
+       [](const S& s, const A&) { return s.heat.contact_jump; }, true},
+      {"contact_heat", "W/mm^2", "heat conducted across the contact per projected length / L",
+       [](const S& s, const A&) { return s.heat.contact_heat; }, true},
+      {"outflow", "W/mm^2", "heat leaving the master's outer face / L",
+       [](const S& s, const A&) { return s.heat.outflow; }, true},
+      {"heat_balance", "1", "(outflow + storage - supplied) / supplied of the thermal solve",
+       [](const S& s, const A&) { return s.heat.balance; }, true},
+      {"mean_theta_slave", "K", "volume-mean slave temperature",
+       [](const S& s, const A&) { return s.heat.mean_slave; }, true},
+      {"mean_theta_master", "K", "volume-mean master temperature",
+       [](const S& s, const A&) { return s.heat.mean_master; }, true},
+      {"heat_sources", "W/mm^2", "coupled variant: heat sources per projected length",
+       [](const S& s, const A&) { return s.heat.sources; }, true},
+      {"heat_storage", "W/mm^2", "transient modes: rate of stored heat per projected length",
+       [](const S& s, const A&) { return s.heat.storage; }, true},
+      {"thermal_linear_its", "1", "linear iterations of the thermal solve",
+       [](const S& s, const A&) { return s.heat.linear_iterations; }, true}};
+  return columns;
+}
+
 std::vector<std::pair<std::string, double>> step_quantities(const SlidingStep& s,
                                                             const AveragingSetup& setup) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const StepPoint& p = s.point;
-  const StepMeasures& m = s.measures;
-  const SolverStats& n = s.solver;
-  const double F = m.F_fric + m.V1 + m.V2;
-  const double g1 = gamma1_local, g2 = 1.0 - gamma1_local;
-  const bool drag = p.dragging && F > 0.0;
-  std::vector<std::pair<std::string, double>> row = {
-      {"step", p.step},
-      {"t", p.t},
-      {"t_over_T0", p.t / setup.T0},
-      {"pressure", p.pressure},
-      {"slip", p.slip},
-      {"k_m", p.pressure > 0 ? m.t_T / p.pressure : nan},
-      {"k_d", p.dragging ? F / (setup.pressure * setup.velocity) : nan},
-      {"F_bar", F},
-      {"F_fric", m.F_fric},
-      {"V1", m.V1},
-      {"V2", m.V2},
-      {"gamma1", drag ? (g1 * m.F_fric + m.V1) / F : nan},
-      {"gamma2", drag ? (g2 * m.F_fric + m.V2) / F : nan},
-      {"He1", m.He1},
-      {"Hv1", m.Hv1},
-      {"He2", m.He2},
-      {"Hv2", m.Hv2},
-      {"contact_fraction", m.contact_fraction},
-      {"max_penetration", m.max_penetration},
-      {"t_T", m.t_T},
-      {"contact_t_T", m.contact_t_T},
-      {"normal_force", m.normal_force},
-      {"newton_its", n.newton_its},
-      {"linear_its", n.linear_its},
-      {"augmentations", n.augmentations},
-      {"cutbacks", n.cutbacks},
-      {"violation", n.violation},
-      {"penalty_factor", n.penalty_factor},
-      {"stabilization", n.stabilization},
-      {"stabilization_force", m.stabilization_force},
-      {"stabilization_power", m.stabilization_power}};
-  if (!s.thermal) return row;
-  const thermal::ThermalStep& h = s.heat;
-  row.insert(row.end(), {{"theta_c_macro", h.jump},
-                         {"theta_c_micro", h.contact_jump},
-                         {"contact_heat", h.contact_heat},
-                         {"outflow", h.outflow},
-                         {"heat_balance", h.balance},
-                         {"mean_theta_slave", h.mean_slave},
-                         {"mean_theta_master", h.mean_master},
-                         {"heat_sources", h.sources},
-                         {"heat_storage", h.storage},
-                         {"thermal_linear_its", h.linear_iterations}});
+  std::vector<std::pair<std::string, double>> row;
+  for (const SeriesColumn& c : series_columns())
+    if (!c.thermal || s.thermal) row.emplace_back(c.name, c.value(s, setup));
   return row;
 }
 

@@ -6,6 +6,7 @@
 /// macroscopic temperature jump ϑ̄_c (4.1), the surface heat fluxes h̄⁽ˡ⁾ (3.26), the identities
 /// that check them, and running averages. Plain arithmetic on the step records.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -46,6 +47,18 @@ struct AveragingSetup {
 /// (mortar conductance) and once as leaving the master (reactions): the thermal phase's energy
 /// balance, the dissipative parts cancelling by construction.
 void average(const AveragingSetup& setup, SlidingResult& r);
+
+/// \brief One column of series.csv: name, unit, meaning and how a step gives its value.
+struct SeriesColumn {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  std::function<double(const SlidingStep&, const AveragingSetup&)> value;
+  bool thermal = false;  ///< only when the thermal phase runs
+};
+/// \brief The columns of series.csv, in order (units of DESIGN.md §1.1; per projected length
+/// L where a quantity is an integral over the sample).
+const std::vector<SeriesColumn>& series_columns();
 
 /// \brief The per-step quantities series.csv records, in column order (NaN where undefined:
 /// k_m without pressure, k_d and γ before dragging).

@@ -3,7 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "io/scene_schema.hpp"
@@ -17,24 +20,70 @@ namespace {
   throw SceneError("scene '" + s.name + "': " + what);
 }
 
-/// Apply one "a.b.c=value" override to the YAML tree.
-void apply_override(YAML::Node root, const std::string& kv, const std::string& origin) {
+/// Apply one "a.b.c=value" override to the YAML tree; returns the key path.
+std::string apply_override(YAML::Node root, const std::string& kv, const std::string& origin) {
+  const std::string where = "scene '" + origin + "': --set '" + kv + "'";
   const size_t eq = kv.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw SceneError("scene '" + origin + "': --set '" + kv + "': expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw SceneError(where + ": expected key.path=value");
   const std::string path = kv.substr(0, eq);
   const std::string value = kv.substr(eq + 1);
   std::vector<std::string> parts;
   std::stringstream ss(path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  for (std::string p; std::getline(ss, p, '.');) {
+    if (p.empty()) throw SceneError(where + ": empty part in the key path '" + path + "'");
+    parts.push_back(p);
+  }
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(where + ": the value '" + value + "' is not valid YAML (" + e.msg + ")");
+  }
   std::vector<YAML::Node> chain{root};
+  std::string prefix;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    prefix += (i ? "." : "") + parts[i];
     YAML::Node child = chain.back()[parts[i]];
     if (!child.IsDefined() || child.IsNull())
       chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    else if (!child.IsMap())
+      throw SceneError(where + ": key '" + prefix + "' is not a mapping in the scene, so '" + path +
+                       "' cannot be set");
     chain.push_back(chain.back()[parts[i]]);
   }
-  chain.back()[parts.back()] = YAML::Load(value);
+  chain.back()[parts.back()] = parsed;
+  return path;
+}
+
+/// The dotted paths of every entry in a YAML mapping (maps and their leaves).
+void given_paths(const YAML::Node& node, const std::string& parent, std::set<std::string>& out) {
+  if (!node.IsMap()) return;
+  for (const auto& kv : node) {
+    const std::string path = (parent.empty() ? "" : parent + ".") + kv.first.as<std::string>();
+    out.insert(path);
+    given_paths(kv.second, path, out);
+  }
+}
+
+/// Where each key's value came from: "--set", "file", or "default" (a key with a default)
+/// or "computed" (one without: derived from other keys, see its help).
+std::map<std::string, std::string> key_sources(const std::set<std::string>& in_file,
+                                               const std::set<std::string>& from_set) {
+  std::map<std::string, std::string> out;
+  auto given = [](const std::set<std::string>& s, const std::string& path) {
+    auto it = s.lower_bound(path);
+    return it != s.end() && (*it == path || it->rfind(path + ".", 0) == 0);
+  };
+  for (const schema::Key& k : schema::scene_schema().keys()) {
+    if (k.type == schema::Type::map) continue;
+    bool set = false;
+    for (const std::string& p : from_set) set = set || p == k.path || p.rfind(k.path + ".", 0) == 0;
+    out[k.path] = set                      ? "--set"
+                  : given(in_file, k.path) ? "file"
+                  : k.def.empty()          ? "computed"
+                                           : "default";
+  }
+  return out;
 }
 
 /// Every key's value into the scene, through the schema (in declaration order).
@@ -182,8 +231,15 @@ Scene parse_scene(const std::string& text, const std::string& origin,
   } catch (const YAML::Exception& e) {
     throw SceneError("scene '" + origin + "': YAML syntax error: " + e.what());
   }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  for (const std::string& o : overrides) apply_override(root, o, origin);
+  if (root.IsNull())
+    throw SceneError("scene '" + origin +
+                     "': empty (no keys); a scene is a mapping of keys (`slipscale keys`); write "
+                     "'{}' to run every default deliberately");
+  if (!root.IsMap())
+    throw SceneError("scene '" + origin + "': not a mapping of keys (`slipscale keys`)");
+  std::set<std::string> in_file, from_set;
+  given_paths(root, "", in_file);
+  for (const std::string& o : overrides) from_set.insert(apply_override(root, o, origin));
   Teuchos::ParameterList pl("scene");
   validate_scene(root, origin, pl);
   if (!pl.isParameter("name")) {
@@ -194,10 +250,17 @@ Scene parse_scene(const std::string& text, const std::string& origin,
     if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
     pl.set("name", stem);
   }
-  return to_scene(pl);
+  Scene scene = to_scene(pl);
+  scene.sources = key_sources(in_file, from_set);
+  scene.overrides = overrides;
+  scene.origin = origin;
+  return scene;
 }
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError("scene '" + path + "': is a directory, not a scene file");
   std::ifstream in(path);
   if (!in) throw SceneError("scene '" + path + "': cannot open the file for reading");
   std::stringstream buf;

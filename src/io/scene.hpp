@@ -7,6 +7,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 #include <array>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,11 @@ struct Scene {
   solvers::NewtonOptions newton;
   solvers::FallbackOptions fallbacks;
   Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
+
+  // Where it came from.
+  std::string origin;                          ///< the file (or what parse_scene was told)
+  std::vector<std::string> overrides;          ///< the --set strings, in order
+  std::map<std::string, std::string> sources;  ///< key → file | --set | default | computed
 
   // Derived from the keys.
   double T0 = 1.0;                                ///< T₀ = L₀/v̄_T (µs)

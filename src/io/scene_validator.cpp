@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "io/scene_schema.hpp"
@@ -22,9 +23,11 @@ class Validator {
   /// Walk a mapping node at `parent`, converting into pl.
   void walk(const YAML::Node& node, const std::string& parent, Teuchos::ParameterList& pl) const {
     if (!node.IsMap()) fail(parent.empty() ? "(top level)" : parent, text(node), "not a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : node) {
       const std::string name = kv.first.as<std::string>();
       const std::string path = parent.empty() ? name : parent + "." + name;
+      if (!seen.insert(name).second) fail(path, "", "given twice; allowed: once");
       const Key* k = schema::scene_schema().find(path);
       if (k == nullptr)
         fail(path, "", "unknown key; allowed here: " + schema::scene_schema().children_of(parent));
@@ -143,9 +146,11 @@ void Validator::convert(const Key& k, const std::string& name, const YAML::Node&
 /// Solver sublists: passed through with scalar type inference.
 void Validator::verbatim(const YAML::Node& n, const std::string& path,
                          Teuchos::ParameterList& pl) const {
+  std::set<std::string> seen;
   for (const auto& kv : n) {
     const std::string name = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
+    if (!seen.insert(name).second) fail(path + "." + name, "", "given twice; allowed: once");
     if (v.IsMap()) {
       verbatim(v, path + "." + name, pl.sublist(name));
     } else if (v.IsScalar()) {

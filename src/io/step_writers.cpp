@@ -9,9 +9,14 @@
 
 namespace slipscale::io {
 
-SeriesCsv::SeriesCsv(const std::string& path, const homogenization::AveragingSetup& setup)
-    : out_(path), setup_(setup) {
+SeriesCsv::SeriesCsv(const std::string& dir, const homogenization::AveragingSetup& setup,
+                     bool thermal)
+    : out_(dir + "/series.csv"), setup_(setup) {
   out_.precision(12);
+  std::ofstream columns(dir + "/series_columns.csv");
+  columns << "name,unit,meaning\n";
+  for (const auto& c : homogenization::series_columns())
+    if (!c.thermal || thermal) columns << c.name << "," << c.unit << ",\"" << c.meaning << "\"\n";
 }
 
 void SeriesCsv::accepted(const homogenization::SlidingStep& s) {

@@ -13,11 +13,12 @@
 
 namespace slipscale::io {
 
-/// \brief series.csv: the columns of homogenization::step_quantities; an undefined value
-/// (k_m without pressure, k_d and γ before dragging) is an empty field.
+/// \brief series.csv: the columns of homogenization::series_columns; an undefined value
+/// (k_m without pressure, k_d and γ before dragging) is an empty field. Beside it
+/// series_columns.csv: name, unit and meaning of every column.
 class SeriesCsv : public SlidingObserver {
  public:
-  SeriesCsv(const std::string& path, const homogenization::AveragingSetup& setup);
+  SeriesCsv(const std::string& dir, const homogenization::AveragingSetup& setup, bool thermal);
   void accepted(const homogenization::SlidingStep& s) override;
 
  private:

@@ -1,10 +1,15 @@
 #include "io/summary.hpp"
 
+#include <cmath>
+#include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "homogenization/averages.hpp"
+#include "io/command_line.hpp"
+#include "io/output_dir.hpp"
+#include "io/scene_schema.hpp"
 
 namespace slipscale::io {
 
@@ -104,7 +109,116 @@ json iterations_json(const homogenization::SlidingResult& r) {
            dissipated > 0 ? stabilization_work / dissipated : 0.0}};
 }
 
+json list_json(const Teuchos::ParameterList& pl) {
+  json j = json::object();
+  for (auto it = pl.begin(); it != pl.end(); ++it) {
+    const std::string& name = pl.name(it);
+    const Teuchos::ParameterEntry& e = pl.entry(it);
+    if (e.isList())
+      j[name] = list_json(pl.sublist(name));
+    else if (e.isType<double>())
+      j[name] = e.getValue<double>(nullptr);
+    else if (e.isType<int>())
+      j[name] = e.getValue<int>(nullptr);
+    else if (e.isType<long long>())
+      j[name] = e.getValue<long long>(nullptr);
+    else if (e.isType<bool>())
+      j[name] = e.getValue<bool>(nullptr);
+    else if (e.isType<std::string>())
+      j[name] = e.getValue<std::string>(nullptr);
+    else if (e.isType<Teuchos::Array<int>>())
+      j[name] = e.getValue<Teuchos::Array<int>>(nullptr).toVector();
+    else {
+      std::ostringstream v;
+      v << e.getAny(false);
+      j[name] = v.str();
+    }
+  }
+  return j;
+}
+
+/// The units of every average and per-step quantity (DESIGN.md §1.1).
+json units_json() {
+  json u;
+  for (const auto& c : homogenization::series_columns()) u[c.name] = c.unit;
+  for (const char* k : {"gamma1_F", "gamma1_V", "gamma2_F", "gamma2_V", "gamma1_reactions",
+                        "gamma2_reactions", "k_d_vs_k_m", "gamma_sum", "h_sum_vs_F"})
+    u[k] = "1";
+  u["h1"] = u["h2"] = "W/mm^2";
+  u["time"] = "us";
+  u["length"] = "um";
+  u["stress"] = "MPa";
+  u["velocity"] = "m/s";
+  u["temperature"] = "K (scene keys ending in _C: degrees Celsius)";
+  return u;
+}
+
+/// What every summary.json starts with: the run's identity, inputs, units and clock.
+json header_json(const Scene& scene, const RunStatus& st) {
+  json j;
+  j["schema_version"] = summary_schema_version;
+  j["status"] = st.status;
+  if (!st.failure.empty()) j["failure"] = st.failure;
+  j["scene"] = scene.name;
+  j["problem"] = scene.problem;
+  j["code_version"] = version_text();
+  j["started_utc"] = st.started_utc;
+  j["ranks"] = st.ranks;
+  j["inputs"] = {{"file", scene.origin},
+                 {"overrides", scene.overrides},
+                 {"keys", list_json(scene.parameters)},
+                 {"solver_linear", list_json(scene.linear_solver)},
+                 {"sources", scene.sources}};
+  j["units"] = units_json();
+  const double ramp = scene.loading.ramp_time;
+  j["clock"] = {
+      {"convention", "t is the time since the start of the compression ramp; T0 = L0/v_T = " +
+                         schema::number_text(scene.T0) +
+                         " us; dragging starts at t/T0 = " + schema::number_text(ramp) +
+                         " (the scene's averaging keys count dragging time)"},
+      {"T0_us", scene.T0},
+      {"drag_start_t_over_T0", ramp}};
+  return j;
+}
+
 }  // namespace
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buf;
+}
+
+std::vector<std::string> sliding_warnings(const Scene& scene,
+                                          const homogenization::SlidingResult& r) {
+  std::vector<std::string> w;
+  auto pct = [](double x) { return schema::number_text(std::round(x * 1e4) / 1e2) + " %"; };
+  const auto& id = r.identities;
+  if (id.count("k_d_vs_k_m") && !(std::abs(id.at("k_d_vs_k_m")) <= 0.02))
+    w.push_back("(k_d - k_m)/k_m = " + pct(id.at("k_d_vs_k_m")) +
+                " exceeds 2 %: friction from the reactions and from the dissipations disagree "
+                "(is the averaging window inside the start-up transient?)");
+  if (id.count("h_sum_vs_F") && !(std::abs(id.at("h_sum_vs_F")) <= 0.02))
+    w.push_back("(h1 + h2 - F)/F = " + pct(id.at("h_sum_vs_F")) + " exceeds 2 %");
+  const auto& km = r.running.k_m;
+  if (km.size() < 2)
+    w.push_back(
+        "the averaging window is shorter than 2 T0: whether the averages have settled "
+        "is not checked");
+  else if (!(std::abs((km.back() - km[km.size() - 2]) / km.back()) <= 1e-3))
+    w.push_back("the running average of k_m still moves by " +
+                pct((km.back() - km[km.size() - 2]) / km.back()) +
+                " over the last T0 of the window: the averages have not settled");
+  int stabilized = 0;
+  for (const auto& st : r.steps) stabilized += st.solver.stabilization > 0.0;
+  if (stabilized > 0)
+    w.push_back(std::to_string(stabilized) +
+                " steps were stabilized (not in equilibrium; summary iterations.stabilization_"
+                "work_over_dissipation says how much)");
+  (void)scene;
+  return w;
+}
 
 std::string modeled_lines(const Scene& scene) {
   std::ostringstream s;
@@ -130,67 +244,68 @@ std::string modeled_lines(const Scene& scene) {
   return s.str();
 }
 
-void write_sliding_summary(const Scene& scene, const homogenization::SlidingResult& r, int ranks,
-                           const std::string& path) {
-  json j;
-  j["schema_version"] = summary_schema_version;
-  j["scene"] = scene.name;
-  j["problem"] = scene.problem;
+void write_sliding_summary(const Scene& scene, const RunStatus& status,
+                           const homogenization::SlidingResult* r, const std::string& path) {
+  json j = header_json(scene, status);
   j["modeled"] = sliding_modeled(scene);
-  j["averages"] = homogenization::published(r.averages, scene.outputs.partitioning);
-  j["averaging_window_T0"] = {scene.averaging.start,
-                              scene.averaging.start + scene.averaging.duration};
-  j["identities"] = r.identities;
-  j["identity_notes"] = {
-      {"k_d_vs_k_m", "(k_d - k_m)/k_m, (3.15): friction from the reactions vs the dissipations"},
-      {"gamma_sum",
-       "gamma1 + gamma2 with F = t_T v_T from the reactions, (3.27)_1: = k_d/k_m; "
-       "the averages' gamma1 + gamma2 (F from the dissipations) is 1 by construction"},
-      {"h_sum_vs_F",
-       "(h1 + h2 - F)/F, (3.25), h_c once as conducted across the contact and once "
-       "as leaving the master: the thermal phase's energy balance"}};
-  j["running_average"] = running_json(scene, r.running);
-  j["iterations"] = iterations_json(r);
-  j["timings"] = r.timings;
-  j["wall_seconds"] = r.wall_seconds;
-  j["dofs"] = r.num_dofs;
-  j["ranks"] = ranks;
-  j["converged"] = r.converged;
-  if (!r.converged) j["failure"] = r.message;
-  std::ofstream(path) << j.dump(2) << "\n";
+  const double ramp = scene.loading.ramp_time;
+  const double a0 = scene.averaging.start, a1 = a0 + scene.averaging.duration;
+  j["averaging_window_t_over_T0"] = {ramp + a0, ramp + a1};
+  j["averaging_window_drag_T0"] = {a0, a1};
+  if (r != nullptr) {
+    j["averages"] = homogenization::published(r->averages, scene.outputs.partitioning);
+    j["identities"] = r->identities;
+    j["identity_notes"] = {
+        {"k_d_vs_k_m", "(k_d - k_m)/k_m, (3.15): friction from the reactions vs the dissipations"},
+        {"gamma_sum",
+         "gamma1 + gamma2 with F = t_T v_T from the reactions, (3.27)_1: = "
+         "k_d/k_m; the averages' gamma1 + gamma2 (F from the dissipations) is 1 by "
+         "construction"},
+        {"h_sum_vs_F",
+         "(h1 + h2 - F)/F, (3.25), h_c once as conducted across the contact and "
+         "once as leaving the master: the thermal phase's energy balance"}};
+    j["warnings"] = r->converged ? sliding_warnings(scene, *r) : std::vector<std::string>{};
+    json run = running_json(scene, r->running);
+    std::vector<double> t_end;
+    for (double t : r->running.t_end_over_T0) t_end.push_back(ramp + t);
+    run["t_end_over_T0"] = t_end;
+    j["running_average"] = run;
+    j["iterations"] = iterations_json(*r);
+    j["timings"] = r->timings;
+    j["wall_seconds"] = r->wall_seconds;
+    j["dofs"] = r->num_dofs;
+  }
+  write_atomically(path, j.dump(2) + "\n");
 }
 
-void write_compression_summary(const Scene& scene, const problems::CompressionResult& r,
-                               const std::string& path) {
-  json j;
-  j["schema_version"] = summary_schema_version;
-  j["scene"] = scene.name;
-  j["problem"] = scene.problem;
+void write_compression_summary(const Scene& scene, const RunStatus& status,
+                               const problems::CompressionResult* r, const std::string& path) {
+  json j = header_json(scene, status);
   j["modeled"] = {
       {"mechanics", "finite-strain thermo-viscoelasticity with damage (DESIGN.md §1.4)"},
       {"bodies", bodies_json(scene)},
       {"skipped",
        {{"contact", "bodies compressed separately"},
         {"thermal", "not part of the compression check (problem: sliding has it)"}}}};
-  const auto& last = r.steps.empty() ? problems::CompressionStep{} : r.steps.back();
-  const double L = scene.sample.length;
-  json per_body = json::array();
-  for (const auto& I : last.integrals)
-    per_body.push_back({{"V", I.viscous / L},
-                        {"D", I.damage / L},
-                        {"He", I.heating_e / L},
-                        {"Hv", I.heating_v / L},
-                        {"psi", I.energy / L}});
-  j["results"] = {{"pressure", last.pressure},
-                  {"body_integrals_per_length", per_body},
-                  {"slave_mean_uy", last.slave_mean_uy},
-                  {"master_mean_uy", last.master_mean_uy},
-                  {"master_uy_uniaxial_exact", r.master_uy_uniaxial},
-                  {"dofs", r.num_dofs}};
-  j["converged"] = r.converged;
-  if (!r.converged) j["failure"] = r.message;
-  j["wall_seconds"] = r.wall_seconds;
-  std::ofstream(path) << j.dump(2) << "\n";
+  if (r != nullptr) {
+    const auto& last = r->steps.empty() ? problems::CompressionStep{} : r->steps.back();
+    const double L = scene.sample.length;
+    json per_body = json::array();
+    for (const auto& I : last.integrals)
+      per_body.push_back({{"V", I.viscous / L},
+                          {"D", I.damage / L},
+                          {"He", I.heating_e / L},
+                          {"Hv", I.heating_v / L},
+                          {"psi", I.energy / L}});
+    j["results"] = {{"pressure", last.pressure},
+                    {"body_integrals_per_length", per_body},
+                    {"slave_mean_uy", last.slave_mean_uy},
+                    {"master_mean_uy", last.master_mean_uy},
+                    {"master_uy_uniaxial_exact", r->master_uy_uniaxial},
+                    {"dofs", r->num_dofs}};
+    j["wall_seconds"] = r->wall_seconds;
+  }
+  write_atomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace slipscale::io

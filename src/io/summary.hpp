@@ -7,6 +7,7 @@
 /// `wall_seconds`, `converged` (and `failure`).
 
 #include <string>
+#include <vector>
 
 #include "homogenization/sliding_record.hpp"
 #include "io/scene.hpp"
@@ -15,15 +16,33 @@
 namespace slipscale::io {
 
 /// \brief The version of summary.json's layout; raised whenever a key changes meaning or goes.
-constexpr int summary_schema_version = 2;
+constexpr int summary_schema_version = 3;
+
+/// \brief How the run stands: running, finished or failed (with the reason).
+struct RunStatus {
+  std::string status = "running";
+  std::string failure;
+  int ranks = 1;
+  std::string started_utc;  ///< ISO 8601
+};
+
+/// \brief The current time in UTC, ISO 8601.
+std::string utc_now();
+
+/// \brief What a reader of the results should know: identities off by more than 2 %,
+/// averages still moving over the last T₀ (more than 1e-3 relative) or not checkable (a window
+/// under 2 T₀), stabilized (not equilibrated) steps.
+std::vector<std::string> sliding_warnings(const Scene& scene,
+                                          const homogenization::SlidingResult& r);
 
 /// \brief What the scene modeled and skipped (summary.json's `modeled`) as JSON text, and as
 /// lines for the log.
 std::string modeled_lines(const Scene& scene);
 
-void write_sliding_summary(const Scene& scene, const homogenization::SlidingResult& r, int ranks,
-                           const std::string& path);
-void write_compression_summary(const Scene& scene, const problems::CompressionResult& r,
-                               const std::string& path);
+/// \brief r null: the run has not produced results (status running, or failed before).
+void write_sliding_summary(const Scene& scene, const RunStatus& status,
+                           const homogenization::SlidingResult* r, const std::string& path);
+void write_compression_summary(const Scene& scene, const RunStatus& status,
+                               const problems::CompressionResult* r, const std::string& path);
 
 }  // namespace slipscale::io
