@@ -54,10 +54,7 @@ bool start_outputs(const Scene& scene, const io::CommandLine& cl, const std::str
       io::write_atomically(out + "/scene.yaml",
                            io::resolved_scene_yaml(scene, "the resolved scene of this run (" +
                                                               io::version_text() + ")"));
-      if (scene.problem == "sliding")
-        io::write_sliding_summary(scene, status, nullptr, out + "/summary.json");
-      else
-        io::write_compression_summary(scene, status, nullptr, out + "/summary.json");
+      io::write_summary(scene, status, out + "/summary.json");
     } catch (const std::exception& e) {
       std::cerr << "slipscale: " << e.what() << "\n";
       ok = 0;
@@ -65,6 +62,14 @@ bool start_outputs(const Scene& scene, const io::CommandLine& cl, const std::str
   }
   Teuchos::broadcast(comm, 0, Teuchos::outArg(ok));
   return ok != 0;
+}
+
+/// How a run ended (rank 0): the status for its final summary; the reason printed if it failed.
+io::RunStatus ended(io::RunStatus status, bool converged, const std::string& message) {
+  status.status = converged ? "finished" : "failed";
+  status.failure = message;
+  if (!converged) std::cerr << "slipscale: " << message << "\n";
+  return status;
 }
 
 int run_compression(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::string& out,
@@ -81,13 +86,9 @@ int run_compression(const Scene& scene, Teuchos::RCP<const Comm> comm, const std
   const auto r = slipscale::problems::run_compression(scene, comm, false, on_step);
   io::write_timings(*comm, out);
   if (!root) return r.converged ? 0 : 1;
-  status.status = r.converged ? "finished" : "failed";
-  status.failure = r.message;
-  io::write_compression_summary(scene, status, &r, out + "/summary.json");
-  if (!r.converged) {
-    std::cerr << "slipscale: " << r.message << "\n";
-    return 1;
-  }
+  io::write_compression_summary(scene, ended(status, r.converged, r.message), &r,
+                                out + "/summary.json");
+  if (!r.converged) return 1;
   io::print_compression_results(scene, r, std::cout);
   std::cout << "outputs in " << out << "\n";
   io::plot("plot_compression.py", out, "compression.png");
@@ -116,15 +117,11 @@ int run_sliding(const Scene& scene, Teuchos::RCP<const Comm> comm, const std::st
   const auto r = slipscale::problems::run_sliding(scene, comm, &observers);
   io::write_timings(*comm, out);
   if (!root) return r.converged ? 0 : 1;
-  status.status = r.converged ? "finished" : "failed";
-  status.failure = r.message;
-  io::write_sliding_summary(scene, status, &r, out + "/summary.json");
-  if (!r.converged) {
-    std::cerr << "slipscale: " << r.message << "\n";
-    return 1;
-  }
+  io::write_sliding_summary(scene, ended(status, r.converged, r.message), &r,
+                            out + "/summary.json");
+  if (!r.converged) return 1;
   io::print_sliding_results(scene, r, std::cout);
-  for (const std::string& w : io::sliding_warnings(scene, r)) std::cout << "warning: " << w << "\n";
+  for (const std::string& w : io::sliding_warnings(r)) std::cout << "warning: " << w << "\n";
   std::cout << "outputs in " << out << "\n";
   io::plot("plot_sliding.py", out, "sliding.png");
   return 0;
@@ -190,11 +187,8 @@ int main(int argc, char* argv[]) {
       status.status = "failed";
       status.failure = e.what();
       try {
-        if (scene.problem == "sliding")
-          io::write_sliding_summary(scene, status, nullptr, out + "/summary.json");
-        else
-          io::write_compression_summary(scene, status, nullptr, out + "/summary.json");
-      } catch (const std::exception&) {
+        io::write_summary(scene, status, out + "/summary.json");
+      } catch (const std::exception&) {  // the reason is printed; the summary stays `running`
       }
     }
     return 1;

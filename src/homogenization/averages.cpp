@@ -202,6 +202,27 @@ std::vector<std::pair<std::string, double>> step_quantities(const SlidingStep& s
   return row;
 }
 
+SolverTotals solver_totals(const SlidingResult& r) {
+  SolverTotals t;
+  double work = 0.0, dissipated = 0.0;
+  for (const SlidingStep& st : r.steps) {
+    const SolverStats& n = st.solver;
+    const StepMeasures& m = st.measures;
+    t.newton_total += n.newton_its;
+    t.newton_max = std::max(t.newton_max, n.newton_its);
+    t.linear_total += n.linear_its;
+    t.cutbacks += n.cutbacks;
+    t.penalty_grown_steps += n.penalty_factor > 1.0;
+    t.penalty_factor_max = std::max(t.penalty_factor_max, n.penalty_factor);
+    t.stabilized_steps += n.stabilization > 0.0;
+    work += m.stabilization_power * st.point.dt;
+    if (st.point.dragging) dissipated += (m.F_fric + m.V1 + m.V2) * st.point.dt;
+  }
+  t.steps = static_cast<int>(r.steps.size());
+  t.stabilization_work_over_dissipation = dissipated > 0 ? work / dissipated : 0.0;
+  return t;
+}
+
 std::map<std::string, double> published(const std::map<std::string, double>& averages,
                                         bool partitioning) {
   std::map<std::string, double> out;

@@ -65,6 +65,16 @@ const std::vector<SeriesColumn>& series_columns();
 std::vector<std::pair<std::string, double>> step_quantities(const SlidingStep& s,
                                                             const AveragingSetup& setup);
 
+/// \brief The solvers' work over a run: Newton and linear totals, cutbacks, penalty growth,
+/// stabilized steps and their work relative to the dissipated work.
+struct SolverTotals {
+  int steps = 0, newton_total = 0, newton_max = 0, linear_total = 0, cutbacks = 0;
+  int penalty_grown_steps = 0, stabilized_steps = 0;
+  double penalty_factor_max = 1.0;
+  double stabilization_work_over_dissipation = 0.0;
+};
+SolverTotals solver_totals(const SlidingResult& r);
+
 /// \brief Which averages a scene's outputs publish (DESIGN.md §1.9): friction always, γ̄ and h̄
 /// with `partitioning`, the temperature jumps with the thermal phase.
 std::map<std::string, double> published(const std::map<std::string, double>& averages,

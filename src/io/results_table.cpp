@@ -10,28 +10,15 @@ namespace slipscale::io {
 namespace {
 
 void solver_work(const homogenization::SlidingResult& r, std::ostream& os) {
-  int total = 0, most = 0, cutbacks = 0, grown = 0, stabilized = 0;
-  double max_factor = 1.0, work = 0.0, dissipated = 0.0;
-  for (const auto& st : r.steps) {
-    total += st.solver.newton_its;
-    most = std::max(most, st.solver.newton_its);
-    cutbacks += st.solver.cutbacks;
-    grown += st.solver.penalty_factor > 1.0;
-    max_factor = std::max(max_factor, st.solver.penalty_factor);
-    stabilized += st.solver.stabilization > 0.0;
-    work += st.measures.stabilization_power * st.point.dt;
-    if (st.point.dragging)
-      dissipated += (st.measures.F_fric + st.measures.V1 + st.measures.V2) * st.point.dt;
-  }
-  os << "  Newton: " << total << " iterations, at most " << most << " in a step; " << cutbacks
-     << " cutbacks";
-  if (grown)
-    os << "; augmented Lagrangian: penalty grown in " << grown << " steps (up to x" << max_factor
-       << ")";
-  if (stabilized)
-    os << "; stabilized (not in equilibrium) " << stabilized
-       << " steps, stabilization work / dissipated work "
-       << (dissipated > 0 ? work / dissipated : 0.0);
+  const homogenization::SolverTotals t = homogenization::solver_totals(r);
+  os << "  Newton: " << t.newton_total << " iterations, at most " << t.newton_max << " in a step; "
+     << t.cutbacks << " cutbacks";
+  if (t.penalty_grown_steps)
+    os << "; augmented Lagrangian: penalty grown in " << t.penalty_grown_steps << " steps (up to x"
+       << t.penalty_factor_max << ")";
+  if (t.stabilized_steps)
+    os << "; stabilized (not in equilibrium) " << t.stabilized_steps
+       << " steps, stabilization work / dissipated work " << t.stabilization_work_over_dissipation;
   os << "\n  time per phase (s):";
   for (const auto& [k, v] : r.timings) os << "  " << k << " " << v << ";";
   os << "\n";

@@ -62,9 +62,12 @@ json sliding_modeled(const Scene& scene) {
   return m;
 }
 
+/// The running averages, their ends on the run's clock (t/T₀ since the ramp start).
 json running_json(const Scene& scene, const homogenization::RunningAverages& r) {
   json run;
-  run["t_end_over_T0"] = r.t_end_over_T0;
+  std::vector<double> t_end;
+  for (double t : r.t_end_over_T0) t_end.push_back(scene.loading.ramp_time + t);
+  run["t_end_over_T0"] = t_end;
   run["k_m"] = r.k_m;
   run["k_d"] = r.k_d;
   if (scene.outputs.partitioning) run["gamma1"] = r.gamma1;
@@ -82,31 +85,16 @@ json running_json(const Scene& scene, const homogenization::RunningAverages& r) 
 }
 
 json iterations_json(const homogenization::SlidingResult& r) {
-  int max_newton = 0, total_newton = 0, total_linear = 0, cutbacks = 0, grown = 0, stabilized = 0;
-  double max_factor = 1.0, stabilization_work = 0.0, dissipated = 0.0;
-  for (const auto& st : r.steps) {
-    const auto& n = st.solver;
-    const auto& m = st.measures;
-    grown += n.penalty_factor > 1.0;
-    stabilized += n.stabilization > 0.0;
-    stabilization_work += m.stabilization_power * st.point.dt;
-    if (st.point.dragging) dissipated += (m.F_fric + m.V1 + m.V2) * st.point.dt;
-    max_factor = std::max(max_factor, n.penalty_factor);
-    max_newton = std::max(max_newton, n.newton_its);
-    total_newton += n.newton_its;
-    total_linear += n.linear_its;
-    cutbacks += n.cutbacks;
-  }
-  return {{"steps", r.steps.size()},
-          {"newton_total", total_newton},
-          {"newton_max_per_step", max_newton},
-          {"linear_total", total_linear},
-          {"cutbacks", cutbacks},
-          {"penalty_grown_steps", grown},
-          {"penalty_factor_max", max_factor},
-          {"stabilized_steps", stabilized},
-          {"stabilization_work_over_dissipation",
-           dissipated > 0 ? stabilization_work / dissipated : 0.0}};
+  const homogenization::SolverTotals t = homogenization::solver_totals(r);
+  return {{"steps", t.steps},
+          {"newton_total", t.newton_total},
+          {"newton_max_per_step", t.newton_max},
+          {"linear_total", t.linear_total},
+          {"cutbacks", t.cutbacks},
+          {"penalty_grown_steps", t.penalty_grown_steps},
+          {"penalty_factor_max", t.penalty_factor_max},
+          {"stabilized_steps", t.stabilized_steps},
+          {"stabilization_work_over_dissipation", t.stabilization_work_over_dissipation}};
 }
 
 json list_json(const Teuchos::ParameterList& pl) {
@@ -190,8 +178,7 @@ std::string utc_now() {
   return buf;
 }
 
-std::vector<std::string> sliding_warnings(const Scene& scene,
-                                          const homogenization::SlidingResult& r) {
+std::vector<std::string> sliding_warnings(const homogenization::SlidingResult& r) {
   std::vector<std::string> w;
   auto pct = [](double x) { return schema::number_text(std::round(x * 1e4) / 1e2) + " %"; };
   const auto& id = r.identities;
@@ -210,13 +197,11 @@ std::vector<std::string> sliding_warnings(const Scene& scene,
     w.push_back("the running average of k_m still moves by " +
                 pct((km.back() - km[km.size() - 2]) / km.back()) +
                 " over the last T0 of the window: the averages have not settled");
-  int stabilized = 0;
-  for (const auto& st : r.steps) stabilized += st.solver.stabilization > 0.0;
+  const int stabilized = homogenization::solver_totals(r).stabilized_steps;
   if (stabilized > 0)
     w.push_back(std::to_string(stabilized) +
                 " steps were stabilized (not in equilibrium; summary iterations.stabilization_"
                 "work_over_dissipation says how much)");
-  (void)scene;
   return w;
 }
 
@@ -264,12 +249,8 @@ void write_sliding_summary(const Scene& scene, const RunStatus& status,
         {"h_sum_vs_F",
          "(h1 + h2 - F)/F, (3.25), h_c once as conducted across the contact and "
          "once as leaving the master: the thermal phase's energy balance"}};
-    j["warnings"] = r->converged ? sliding_warnings(scene, *r) : std::vector<std::string>{};
-    json run = running_json(scene, r->running);
-    std::vector<double> t_end;
-    for (double t : r->running.t_end_over_T0) t_end.push_back(ramp + t);
-    run["t_end_over_T0"] = t_end;
-    j["running_average"] = run;
+    j["warnings"] = r->converged ? sliding_warnings(*r) : std::vector<std::string>{};
+    j["running_average"] = running_json(scene, r->running);
     j["iterations"] = iterations_json(*r);
     j["timings"] = r->timings;
     j["wall_seconds"] = r->wall_seconds;
@@ -306,6 +287,13 @@ void write_compression_summary(const Scene& scene, const RunStatus& status,
     j["wall_seconds"] = r->wall_seconds;
   }
   write_atomically(path, j.dump(2) + "\n");
+}
+
+void write_summary(const Scene& scene, const RunStatus& status, const std::string& path) {
+  if (scene.problem == "sliding")
+    write_sliding_summary(scene, status, nullptr, path);
+  else
+    write_compression_summary(scene, status, nullptr, path);
 }
 
 }  // namespace slipscale::io

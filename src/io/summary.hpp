@@ -32,8 +32,7 @@ std::string utc_now();
 /// \brief What a reader of the results should know: identities off by more than 2 %,
 /// averages still moving over the last T₀ (more than 1e-3 relative) or not checkable (a window
 /// under 2 T₀), stabilized (not equilibrated) steps.
-std::vector<std::string> sliding_warnings(const Scene& scene,
-                                          const homogenization::SlidingResult& r);
+std::vector<std::string> sliding_warnings(const homogenization::SlidingResult& r);
 
 /// \brief What the scene modeled and skipped (summary.json's `modeled`) as JSON text, and as
 /// lines for the log.
@@ -44,5 +43,8 @@ void write_sliding_summary(const Scene& scene, const RunStatus& status,
                            const homogenization::SlidingResult* r, const std::string& path);
 void write_compression_summary(const Scene& scene, const RunStatus& status,
                                const problems::CompressionResult* r, const std::string& path);
+/// \brief The summary of a run without results (starting, or failed before any), whatever
+/// its problem.
+void write_summary(const Scene& scene, const RunStatus& status, const std::string& path);
 
 }  // namespace slipscale::io

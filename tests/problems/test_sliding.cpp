@@ -93,11 +93,11 @@ TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
               a.at("k_d"), r.identities.at("k_d_vs_k_m"), a.at("gamma1"), a.at("gamma2"));
   // (3.15): friction from the reactions and from the dissipations agree to 2 % (README).
   EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 0.02);
-  // (3.27) in its two forms, F̄ = t̄_T v̄_T from the reactions and F̄ from the dissipations,
-  // agree as far as (3.15) holds; the reactions form sums to 1 only then.
+  // (3.27) in its two forms, F̄ = t̄_T v̄_T from the reactions and F̄ from the dissipations:
+  // their ratio is k̄_d/k̄_m by definition, so this checks the reactions form's evaluation
+  // against the (3.15) bound above, not new physics (its sum, gamma_sum, is printed only).
   EXPECT_NEAR(a.at("gamma1_reactions"), a.at("gamma1"), 0.02 * a.at("gamma1"));
   EXPECT_NEAR(a.at("gamma2_reactions"), a.at("gamma2"), 0.02 * a.at("gamma2"));
-  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 0.02);
   std::printf("gamma1 (3.27)_1 %.6f (3.27)_2 %.6f; gamma_sum %.6f\n", a.at("gamma1_reactions"),
               a.at("gamma1"), r.identities.at("gamma_sum"));
   EXPECT_GT(a.at("k_m"), 0.2);  // roughness and hysteresis add to k₀

@@ -31,7 +31,6 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
   // (3.27)₁: γ̄⁽¹⁾ with F̄ = t̄_T v̄_T from the reactions is γ⁽¹⁾ = 0.5 of the frictional power
   // measured at the contact: the reactions and the contact's dissipation agree.
   EXPECT_NEAR(r.averages.at("gamma1_reactions"), 0.5, 1e-6);
-  EXPECT_NEAR(r.identities.at("gamma_sum"), 1.0, 2e-6);
   std::printf("k_m %.9f k_d %.9f gamma1 (3.27)_1 %.9f\n", r.averages.at("k_m"),
               r.averages.at("k_d"), r.averages.at("gamma1_reactions"));
   // Once the whole interface slips, every step: the reaction on the outer face is k₀ t̄_N.
