@@ -52,4 +52,5 @@ slipscale_add_test(NAME test_thermal_phase SOURCES thermal/test_thermal_phase.cp
 slipscale_add_test(NAME test_sliding SOURCES problems/test_sliding.cpp LABELS unit)
 slipscale_add_test(NAME test_sliding_flat SOURCES problems/test_sliding_flat.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_westergaard SOURCES contact/test_westergaard.cpp LABELS verification)
+slipscale_add_test(NAME test_constriction SOURCES thermal/test_constriction.cpp LABELS verification)
 slipscale_add_test(NAME test_sliding_periodic SOURCES problems/test_sliding_periodic.cpp LABELS verification)
