@@ -48,7 +48,6 @@ add_library(slipscale
   contact/mortar_segments.cpp
   contact/weighted_gap.cpp
   contact/mortar_contact.cpp
-  contact/thermal_contact.cpp
   thermal/thermal_system.cpp
   thermal/thermal_phase.cpp
   util/timers.cpp

@@ -7,7 +7,6 @@
 
 #include "basis/degree_dispatch.hpp"
 #include "contact/mortar_gap.hpp"
-#include "contact/mortar_point.hpp"
 #include "contact/mortar_segments.hpp"
 #include "contact/point_law_launch.hpp"
 #include "util/profiling_region.hpp"
@@ -16,6 +15,22 @@
 namespace slipscale::contact {
 
 using Teuchos::rcp;
+
+constexpr int max_local = 20;  // 2 (PS + 1) + 2 (PM + 1) with degrees up to 4
+
+namespace detail {
+
+/// Everything one integration point's integrand needs, in plain numbers (copied into the
+/// kernel): the slave span of its segment and the master span of its closest point.
+struct MortarPoint {
+  double knots_s[8], knots_m[8];
+  double X[max_local];  // deformed slave then master control points (x, y), images unwrapped
+  int loc[max_local];   // face-dof index of each local variable
+  int node[5];          // slave face control point of each slave function
+  double eta, weight, xi_start, xi_old;
+};
+
+}  // namespace detail
 
 using PointData = detail::MortarPoint;
 
@@ -472,6 +487,67 @@ double MortarContact::max_penetration() const {
   for (size_t A = 0; A < gap_.size(); ++A)
     if (state_[A] != 0) m = std::max(m, -gap_[A]);
   return m;
+}
+
+}  // namespace slipscale::contact
+
+namespace slipscale::contact {
+
+namespace {
+
+/// Mortar matrices kernel: one integration point per work item, D and M summed with atomics.
+template <int PS, int PM>
+void integrate_mortar_matrices(const std::vector<PointData>& points, int moff,
+                               MortarContact::MortarMatrices& mm) {
+  using Exec = Kokkos::DefaultHostExecutionSpace;
+  const PointData* pts = points.data();
+  double* D = mm.D.data();
+  double* M = mm.M.data();
+  const int ns = mm.ns, nm = mm.nm;
+  Kokkos::parallel_for(
+      "slipscale::contact::mortar_matrices",
+      Kokkos::RangePolicy<Exec>(0, static_cast<int>(points.size())), [=](const int k) {
+        const PointData& d = pts[k];
+        double Ns[PS + 1], dNs[PS + 1], Nm[PM + 1], dNm[PM + 1];
+        basis::BSpline<PS>::eval(d.knots_s, d.eta, Ns, dNs);
+        basis::BSpline<PM>::eval(d.knots_m, d.xi_start, Nm, dNm);
+        double tx = 0.0, ty = 0.0;
+        for (int a = 0; a <= PS; ++a) tx += dNs[a] * d.X[2 * a], ty += dNs[a] * d.X[2 * a + 1];
+        const double dgamma = d.weight * std::sqrt(tx * tx + ty * ty);
+        for (int a = 0; a <= PS; ++a) {
+          const int A = d.node[a];
+          for (int b = 0; b <= PS; ++b)
+            Kokkos::atomic_add(&D[size_t(A) * ns + d.node[b]], Ns[a] * Ns[b] * dgamma);
+          for (int c = 0; c <= PM; ++c) {
+            const int C = (d.loc[2 * (PS + 1) + 2 * c] - moff) / 2;
+            Kokkos::atomic_add(&M[size_t(A) * nm + C], Ns[a] * Nm[c] * dgamma);
+          }
+        }
+      });
+  Kokkos::fence();
+}
+
+}  // namespace
+
+MortarContact::MortarMatrices MortarContact::mortar_matrices(const Vector& u) const {
+  return mortar_matrices(face_values(u));
+}
+
+MortarContact::MortarMatrices MortarContact::mortar_matrices(const std::vector<double>& fu) const {
+  util::ScopedTimer timer(util::Phase::thermal_contact);
+  MortarMatrices mm;
+  mm.ns = disc_.body(0).num_cp_x();
+  mm.nm = disc_.body(1).num_cp_x();
+  mm.D.assign(size_t(mm.ns) * mm.ns, 0.0);
+  mm.M.assign(size_t(mm.ns) * mm.nm, 0.0);
+  int num_segments = 0;
+  const std::vector<PointData> data = prepare_points(fu, false, num_segments);
+  basis::with_degree(disc_.body(0).degree(), [&](auto ps) {
+    basis::with_degree(disc_.body(1).degree(), [&](auto pm) {
+      integrate_mortar_matrices<decltype(ps)::value, decltype(pm)::value>(data, 2 * mm.ns, mm);
+    });
+  });
+  return mm;
 }
 
 }  // namespace slipscale::contact

@@ -16,7 +16,7 @@
 namespace slipscale::contact {
 
 namespace detail {
-struct MortarPoint;  // one mortar integration point's plain data (mortar_point.hpp)
+struct MortarPoint;  // one mortar integration point's plain data (mortar_contact.cpp)
 }
 
 /// \brief Per slave control point A, with w_A⁰ the reference mortar weight:
@@ -77,7 +77,7 @@ class MortarContact {
   // Totals over the slave period, last evaluation.
   double normal_force() const;      ///< Σ p_A w_A⁰
   double tangential_force() const;  ///< Σ t_A w_A⁰
-  double contact_length() const;    ///< Σ_{A active} w_A⁰ (control points; see contact_support)
+  double contact_length() const;    ///< Σ_{A active} w_A⁰
   double max_penetration() const;   ///< max(0, max_A −g̃_A/w_A⁰)
   /// \brief Σ_A t_A Δs̃ᵖ_A / Δt of the last committed step: the frictional dissipation 𝓕 (2.10)
   /// integrated over the slave period (Δs̃ᵖ = s̃ less the elastic slip change w⁰Δt_A/ε_T of the
@@ -124,29 +124,6 @@ class MortarContact {
   };
   MortarMatrices mortar_matrices(const Vector& u) const;
   MortarMatrices mortar_matrices(const std::vector<double>& fu) const;
-
-  /// \brief The thermal contact of the slave face at face displacements fu (thermal_point.hpp;
-  /// DESIGN.md §1.5): at every mortar integration point (segments and closest points as the
-  /// mechanical evaluation) the pointwise pressure p(x) = ⟨Σ_A N_A λ_A − ε_N g_N(x)⟩ of the last
-  /// multipliers and the conductance k_c p^a. Over the contact nodes (slave face control points
-  /// A, then master face control points C), with v = (N_A, −N̂_C(ξ(x))):
-  ///   K = ∫ k_c p^a v vᵀ dγ   (the conducted heat vᵀθ k_c p^a, per unit current length),
-  ///   J = ∫_{p>0} v dγ         (Jᵀθ = ∫ ϑ_c dγ over the conducting region),
-  /// the conducting length ∫_{p>0} dγ and the face's current length ∫ dγ. K 1 = 0 (Σ_A N_A =
-  /// Σ_C N̂_C = 1): the heat leaving the slave is the heat entering the master, exactly.
-  struct ThermalContact {
-    int ns = 0, nm = 0;
-    std::vector<double> K;  ///< row-major (ns + nm)², only with_matrix
-    std::vector<double> J;  ///< ns + nm
-    double conducting = 0.0, length = 0.0;
-  };
-  ThermalContact thermal_contact(const Vector& u, double k_c, double exponent,
-                                 bool with_matrix) const;
-  ThermalContact thermal_contact(const std::vector<double>& fu, double k_c, double exponent,
-                                 bool with_matrix) const;
-  /// \brief The contact fraction: the share of the slave face's current arc length where the
-  /// pointwise pressure p(x) of thermal_contact is positive (its integration points).
-  double contact_support(const Vector& u) const;
 
  private:
   std::vector<double> face_values(const Vector& u) const;

@@ -30,7 +30,6 @@ Sums window(const std::vector<SlidingStep>& steps, const AveragingSetup& setup, 
     a["He2"] += m.He2 * p.dt;
     a["Hv2"] += m.Hv2 * p.dt;
     a["contact_fraction"] += m.contact_fraction * p.dt;
-    a["contact_fraction_nodal"] += m.contact_fraction_nodal * p.dt;
     if (s.thermal) {
       a["theta_c_macro"] += s.heat.jump * p.dt;
       a["theta_c_micro"] += s.heat.contact_jump * p.dt;
@@ -144,12 +143,8 @@ const std::vector<SeriesColumn>& series_columns() {
        [](const S& s, const A&) { return s.measures.He2; }},
       {"Hv2", "MPa m/s", "master viscous heating term (5.14) per projected length",
        [](const S& s, const A&) { return s.measures.Hv2; }},
-      {"contact_fraction", "1",
-       "share of the slave's arc length where the pointwise contact pressure is positive",
+      {"contact_fraction", "1", "active share of the slave's reference arc length (control points)",
        [](const S& s, const A&) { return s.measures.contact_fraction; }},
-      {"contact_fraction_nodal", "1",
-       "active share of the slave's reference arc length (control points)",
-       [](const S& s, const A&) { return s.measures.contact_fraction_nodal; }},
       {"max_penetration", "um", "largest penetration -g/w over the active control points",
        [](const S& s, const A&) { return s.measures.max_penetration; }},
       {"t_T", "MPa", "tangential traction <t_T> from the reactions of the slave's outer face",

@@ -33,8 +33,7 @@ struct AveragingSetup {
 /// dragging step lies in the window), the identities, and the running averages: fills
 /// r.averages, r.identities and r.running from r.steps.
 ///
-/// averages: k_m, k_d, F_bar, F_fric, V1, V2, He1, Hv1, He2, Hv2, contact_fraction (integration
-/// points), contact_fraction_nodal (control points),
+/// averages: k_m, k_d, F_bar, F_fric, V1, V2, He1, Hv1, He2, Hv2, contact_fraction,
 /// max_penetration; gamma1, gamma2 with F̄ from the dissipations ((3.27)₂, their sum is 1 by
 /// construction) and their split gamma1_F, gamma1_V, gamma2_F, gamma2_V (6.4);
 /// gamma1_reactions, gamma2_reactions with F̄ = t̄_T v̄_T from the reactions ((3.27)₁, the paper's

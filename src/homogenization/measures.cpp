@@ -4,7 +4,7 @@
 
 namespace slipscale::homogenization {
 
-StepMeasures measure_step(const assembly::FESystem& sys, const Vector& u, const Vector& R,
+StepMeasures measure_step(const assembly::FESystem& sys, const Vector& R,
                           const contact::MortarContact& contact, double pressure) {
   using geometry::master;
   using geometry::slave;
@@ -23,8 +23,7 @@ StepMeasures measure_step(const assembly::FESystem& sys, const Vector& u, const 
   m.Hv2 = I[master].heating_v / L;
   double surface = 0.0;  // the slave face's reference arc length Σ_A w_A⁰
   for (double w : contact.weight0()) surface += w;
-  m.contact_fraction_nodal = contact.contact_length() / surface;
-  m.contact_fraction = contact.contact_support(u);
+  m.contact_fraction = contact.contact_length() / surface;
   m.max_penetration = contact.max_penetration();
   m.normal_force = contact.normal_force() / L;
   m.contact_t_T = contact.tangential_force() / L;

@@ -14,7 +14,7 @@ namespace slipscale::homogenization {
 /// \brief Measures of a step whose contact has been committed (contact.commit(dt)): R is the
 /// unreduced bulk residual at the converged u (its entries on the slave's outer face are the
 /// reaction forces), the body integrals are those of the last assembly at u.
-StepMeasures measure_step(const assembly::FESystem& sys, const Vector& u, const Vector& R,
+StepMeasures measure_step(const assembly::FESystem& sys, const Vector& R,
                           const contact::MortarContact& contact, double pressure);
 
 /// \brief A stabilized step's force f = c (u − u_pred): ‖f‖/scale and the power f·(u − uₙ)/Δt

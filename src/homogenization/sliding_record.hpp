@@ -31,10 +31,7 @@ struct StepMeasures {
   double F_fric = 0.0;  ///< ⟨𝓕⟩: frictional dissipation (power per length)
   double V1 = 0.0, V2 = 0.0;  ///< ⟨V⁽ˡ⁾⟩: bulk (viscous + damage) dissipation per length
   double He1 = 0.0, Hv1 = 0.0, He2 = 0.0, Hv2 = 0.0;  ///< heating terms (5.14) per length
-  /// share of the slave's current arc length where the pointwise pressure is positive (its
-  /// integration points, MortarContact::contact_support)
-  double contact_fraction = 0.0;
-  double contact_fraction_nodal = 0.0;  ///< Σ_active w_A⁰ / Σ_A w_A⁰ (control points)
+  double contact_fraction = 0.0;                      ///< Σ_active w_A⁰ / Σ_A w_A⁰
   double max_penetration = 0.0;                       ///< max_A −g̃_A/w_A⁰ (µm)
   double normal_force = 0.0;  ///< Σ p_A w_A⁰ / L (= t̄_N at equilibrium)
   double contact_t_T = 0.0;   ///< Σ t_A w_A⁰ / L (friction traction carried by contact)

@@ -254,8 +254,7 @@ void SlidingTest::accept(const StepPoint& p, const contact::EnforcementResult& e
                e.residual_norms};
   model_.prob.bulk_residual(state_.u, state_.R);
   model_.contact.commit(p.dt);
-  st.measures = homogenization::measure_step(model_.sys, state_.u, state_.R, model_.contact,
-                                             p.pressure);
+  st.measures = homogenization::measure_step(model_.sys, state_.R, model_.contact, p.pressure);
   if (e.stabilization > 0.0)
     homogenization::measure_stabilization(state_.u, u_pred, state_.u_committed,
                                           e.stabilization_stiffness, full_load_, p.dt, model_.L,

@@ -39,7 +39,6 @@ struct FixedRow {
 };
 
 using MortarMatrices = contact::MortarContact::MortarMatrices;
-using ThermalContact = contact::MortarContact::ThermalContact;
 
 }  // namespace
 
@@ -60,13 +59,16 @@ struct ThermalPhase::Impl {
   std::vector<double> conductivity;
   double L = 1.0;
 
-  double loads(const contact::MortarContact& contact, const Vector& u, double c_dt,
-               double gamma1, bool transient, bool with_sources, Vector& load);
+  double loads(const contact::MortarContact& contact, const MortarMatrices& mm,
+               const std::vector<double>& w, double c_dt, double gamma1, bool transient,
+               bool with_sources, Vector& load);
   std::vector<FixedRow> eliminate_prescribed(const Vector& load);
   void solve_linear(ThermalStep& out);
-  void results(const std::vector<FixedRow>& fixed, const ThermalContact& tc, double c_dt,
+  void results(const std::vector<FixedRow>& fixed, const MortarMatrices& mm,
+               const std::vector<double>& H, const std::vector<double>& w, double c_dt,
                bool transient, ThermalStep& out);
-  void interface_results(const ThermalContact& tc, ThermalStep& out);
+  void interface_results(const MortarMatrices& mm, const std::vector<double>& H,
+                         const std::vector<double>& w, ThermalStep& out);
 
   Impl(assembly::FESystem& m, const ThermalOptions& o, std::vector<double> tb, double t0)
       : mech(m), opt(o), theta_bar(std::move(tb)), theta0(t0) {
@@ -161,13 +163,37 @@ Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
 namespace {
 
 /// The thermal contact of a step (DESIGN.md §1.5; paper (5.16), (2.14)) through the frozen
-/// configuration and multipliers, integrated at the mortar integration points
-/// (MortarContact::thermal_contact, kernels/contact/thermal_point.hpp): the conductance
-/// k_c p(x)^a of the pointwise pressure on the pointwise jump θ_s − θ_m.
-contact::MortarContact::ThermalContact contact_conductance(const contact::MortarContact& contact,
-                                                          const Vector& u,
-                                                          const ThermalOptions& opt) {
-  return contact.thermal_contact(u, opt.k_c, opt.exponent, true);
+/// pressure and active set:
+/// per active slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
+/// ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
+/// carries the flux k_c p^a ϑ per unit area. Kc over the contact nodes (slave face, master face).
+struct ContactConductance {
+  contact::MortarContact::MortarMatrices mm;
+  std::vector<double> H, w, Kc;
+};
+
+ContactConductance contact_conductance(const contact::MortarContact& contact, const Vector& u,
+                                       const ThermalOptions& opt) {
+  ContactConductance c{contact.mortar_matrices(u), {}, {}, {}};
+  const auto& mm = c.mm;
+  const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
+  const auto& p = contact.pressure();
+  c.H.assign(ns, 0.0);
+  c.w.assign(ns, 0.0);
+  c.Kc.assign(size_t(nc) * nc, 0.0);
+  std::vector<double> v(nc);
+  for (int A = 0; A < ns; ++A) {
+    for (int B = 0; B < ns; ++B) c.w[A] += mm.D[size_t(A) * ns + B];
+    if (!(p[A] > 0.0) || !(c.w[A] > 0.0)) continue;
+    c.H[A] = opt.k_c * std::pow(p[A], opt.exponent);
+    for (int B = 0; B < ns; ++B) v[B] = mm.D[size_t(A) * ns + B];
+    for (int C = 0; C < nm; ++C) v[ns + C] = -mm.M[size_t(A) * nm + C];
+    const double k = c.H[A] / c.w[A];
+    for (int i = 0; i < nc; ++i)
+      if (v[i] != 0.0)
+        for (int j = 0; j < nc; ++j) c.Kc[size_t(i) * nc + j] += k * v[i] * v[j];
+  }
+  return c;
 }
 
 }  // namespace
@@ -190,8 +216,8 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
   // 1. Conduction on the frozen configuration (paper §4.2: k at θ̄⁽ˡ⁾), capacity if transient.
   const std::vector<double> area = m.system->assemble(u, m.conductivity, {c_dt, c_dt});
   // 2. Thermal contact through the frozen pressure and active set.
-  const auto tc = contact_conductance(contact, u, m.opt);
-  m.system->add_block(m.contact_nodes, tc.K);
+  const ContactConductance cc = contact_conductance(contact, u, m.opt);
+  m.system->add_block(m.contact_nodes, cc.Kc);
   // 3. ABP: flat bars of the current mean heights in perfect contact at θ̄⁽²⁾.
   const double H1 = area[0] / m.L, H2 = area[1] / m.L, h = m.opt.heat_flux;
   out.theta_abp_master = m.theta_bar[1] - h * H2 / m.conductivity[1];
@@ -200,11 +226,11 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
   // capacity and sources).
   m.prescribed->update(out.theta_abp_master, *m.rmask, 0.0);
   Vector load(m.system->owned_map());
-  out.sources = m.loads(contact, u, c_dt, gamma1, transient, with_sources, load) / m.L;
+  out.sources = m.loads(contact, cc.mm, cc.w, c_dt, gamma1, transient, with_sources, load) / m.L;
   const std::vector<FixedRow> fixed = m.eliminate_prescribed(load);
   m.solve_linear(out);
   // 5. Results.
-  m.results(fixed, tc, c_dt, transient, out);
+  m.results(fixed, cc.mm, cc.H, cc.w, c_dt, transient, out);
   return out;
 }
 
@@ -212,9 +238,9 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
 /// as a volume source and the frictional power, partitioned as in (2.11): γ⁽¹⁾P_A at slave
 /// control point A, the rest
 /// spread over the master by the mortar matrix (Σ_C M_AC/w_A = 1). Returns the total source.
-double ThermalPhase::Impl::loads(const contact::MortarContact& contact, const Vector& u,
-                                 double c_dt, double gamma1, bool transient, bool with_sources,
-                                 Vector& load) {
+double ThermalPhase::Impl::loads(const contact::MortarContact& contact, const MortarMatrices& mm,
+                                 const std::vector<double>& w, double c_dt, double gamma1,
+                                 bool transient, bool with_sources, Vector& load) {
   Impl& m = *this;
   auto& sys = *m.system;
   load.assign(*m.flux);
@@ -227,11 +253,7 @@ double ThermalPhase::Impl::loads(const contact::MortarContact& contact, const Ve
     load.update(1.0, capacity_and_bulk, 1.0);
   }
   if (!(transient && with_sources)) return sources;
-  const MortarMatrices mm = contact.mortar_matrices(u);
   const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
-  std::vector<double> w(ns, 0.0);  // w_A = Σ_B D_AB
-  for (int A = 0; A < ns; ++A)
-    for (int B = 0; B < ns; ++B) w[A] += mm.D[size_t(A) * ns + B];
   const auto& P = contact.friction_power_nodes();
   std::vector<double> surface(nc, 0.0);
   for (int A = 0; A < ns && A < static_cast<int>(P.size()); ++A) {
@@ -307,7 +329,8 @@ void ThermalPhase::Impl::solve_linear(ThermalStep& out) {
 /// equals inflow + sources − storage, the balance checked with the storage ∫ c₀(θ − θₙ)/Δt dV
 /// computed on its own. The macroscopic jump (4.1), the mean temperatures, and over the
 /// contact the conducted heat, the mean microscopic jump and the conducting fraction.
-void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const ThermalContact& tc,
+void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const MortarMatrices& mm,
+                                 const std::vector<double>& H, const std::vector<double>& w,
                                  double c_dt, bool transient, ThermalStep& out) {
   Impl& m = *this;
   auto& sys = *m.system;
@@ -339,16 +362,13 @@ void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const Therm
   const auto means = sys.body_means(*m.theta);
   out.mean_slave = means[0];
   out.mean_master = means[1];
-  m.interface_results(tc, out);
+  m.interface_results(mm, H, w, out);
 }
 
-/// The macroscopic jump (4.1) from the slave's outer face, and over the conducting region of
-/// the contact (p(x) > 0 at the integration points) the conducted heat Σ_{slave rows} (K θ), the
-/// mean microscopic jump Jᵀθ / ∫_{p>0} dγ and the conducting fraction of the slave's current
-/// arc length.
-void ThermalPhase::Impl::interface_results(const ThermalContact& tc, ThermalStep& out) {
+void ThermalPhase::Impl::interface_results(const MortarMatrices& mm, const std::vector<double>& H,
+                                           const std::vector<double>& w, ThermalStep& out) {
   Impl& m = *this;
-  const int ns = tc.ns, nc = tc.ns + tc.nm;
+  const int ns = mm.ns, nm = mm.nm;
   Vector top(m.face_map), face(m.contact_map);
   top.doImport(*m.theta, *m.face_import, Tpetra::INSERT);
   face.doImport(*m.theta, *m.contact_import, Tpetra::INSERT);
@@ -358,17 +378,23 @@ void ThermalPhase::Impl::interface_results(const ThermalContact& tc, ThermalStep
     mean += m.top_weight[a] * tv(m.face_map->getLocalElement(m.slave_top[a]), 0);
   out.jump = mean / m.L - out.theta_abp_slave;  // (4.1)
   auto fv = face.getLocalViewHost(Tpetra::Access::ReadOnly);
-  std::vector<double> theta(nc);
-  for (int i = 0; i < nc; ++i) theta[i] = fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0);
-  double heat = 0.0, jump = 0.0;
-  for (int i = 0; i < nc; ++i) {
-    jump += tc.J[i] * theta[i];
-    if (i < ns)
-      for (int j = 0; j < nc; ++j) heat += tc.K[size_t(i) * nc + j] * theta[j];
+  auto node_theta = [&](int i) {
+    return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0);
+  };
+  double heat = 0.0, jump_w = 0.0, active_w = 0.0, total_w = 0.0;
+  for (int A = 0; A < ns; ++A) {
+    total_w += w[A];
+    if (H[A] == 0.0) continue;
+    double jump = 0.0;
+    for (int B = 0; B < ns; ++B) jump += mm.D[size_t(A) * ns + B] * node_theta(B);
+    for (int C = 0; C < nm; ++C) jump -= mm.M[size_t(A) * nm + C] * node_theta(ns + C);
+    heat += H[A] * jump;
+    jump_w += jump;
+    active_w += w[A];
   }
   out.contact_heat = heat / m.L;
-  out.contact_jump = tc.conducting > 0.0 ? jump / tc.conducting : 0.0;
-  out.contact_fraction = tc.length > 0.0 ? tc.conducting / tc.length : 0.0;
+  out.contact_jump = active_w > 0.0 ? jump_w / active_w : 0.0;
+  out.contact_fraction = total_w > 0.0 ? active_w / total_w : 0.0;
 }
 
 }  // namespace slipscale::thermal
