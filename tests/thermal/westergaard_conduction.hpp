@@ -29,9 +29,9 @@
 namespace slipscale::testing {
 
 struct WavyConduction {
-  double lambda = 10.0;  ///< period (µm)
-  double ratio = 0.5;    ///< t̄_N / p* = sin²(πa/λ)
-  double pressure = 1.0; ///< t̄_N (MPa)
+  double lambda = 10.0;   ///< period (µm)
+  double ratio = 0.5;     ///< t̄_N / p* = sin²(πa/λ)
+  double pressure = 1.0;  ///< t̄_N (MPa)
   double k_c = 1e4, exponent = 1.0;
   double k1 = 1.0, k2 = 1.0, heat_flux = 1.0;
 
@@ -73,7 +73,8 @@ struct WavyConduction {
     b[0] = heat_flux;
     for (int m = 1; m <= N; ++m) {
       at(m, 0) = Hk[m];
-      for (int j = 1; j <= N; ++j) at(m, j) = -c / kappa(j) * 0.5 * (Hk[std::abs(j - m)] + Hk[j + m]);
+      for (int j = 1; j <= N; ++j)
+        at(m, j) = -c / kappa(j) * 0.5 * (Hk[std::abs(j - m)] + Hk[j + m]);
       at(m, m) -= 0.5;
     }
     std::vector<int> piv(n);
