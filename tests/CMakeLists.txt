@@ -54,3 +54,4 @@ slipscale_add_test(NAME test_sliding SOURCES problems/test_sliding.cpp LABELS un
 slipscale_add_test(NAME test_sliding_flat SOURCES problems/test_sliding_flat.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_westergaard SOURCES contact/test_westergaard.cpp LABELS verification)
 slipscale_add_test(NAME test_sliding_periodic SOURCES problems/test_sliding_periodic.cpp LABELS verification)
+slipscale_add_test(NAME test_rate SOURCES problems/test_rate.cpp LABELS verification)

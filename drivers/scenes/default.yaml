@@ -16,7 +16,7 @@ roughness:
   rms: 1.5              # sigma(1) = 3 L0 / 20
 material:               # thermo-viscoelastic Ogden law of DESIGN.md §1.4, Table 1
   theta0_C: 20.0        # reference temperature
-  slave:                # kappa = 12 mu; mu_ov = 5 mu_oe; eta = 1e-2 T0 mu_ov
+  slave:                # kappa = 12 mu; mu_ov = 5 mu_oe; eta = 1e-2 µs mu_ov (0.25 MPa µs, any velocity)
     mu_oe: 5.0
     damage: false
   master: {}            # mu_oe = slave / 8, the rest computed the same way

@@ -103,8 +103,15 @@ void apply_keys(const Teuchos::ParameterList& root, Scene& s) {
   }
 }
 
+/// T₀ of Table 1's defaults, L₀/v̄_T = 10 µm / (10 m/s) = 1 µs: the time in the default viscosity
+/// η(θ₀) = 10⁻² T₀ μ_ov, fixed so that η is a material constant (DESIGN.md §1.4). Taken from the
+/// scene's own L₀/v̄_T instead, it would rescale with the velocity: every time of a scene is in
+/// T₀ too, so a velocity study would be self-similar and show no rate effect.
+constexpr double viscosity_T0_us = 1.0;
+
 /// The law of body b from its keys (DESIGN.md §1.4): the master's μ_oe defaults to the slave's
-/// / 8, κ_oe = 12 μ_oe, μ_ov = 5 μ_oe, κ_ov = 12 μ_ov, η(θ₀) = 10⁻² T₀ μ_ov, θ̄ = θ₀.
+/// / 8, κ_oe = 12 μ_oe, μ_ov = 5 μ_oe, κ_ov = 12 μ_ov, η(θ₀) = 10⁻² µs μ_ov (Table 1 with its
+/// T₀ = 1 µs; 0.25 MPa·µs for the default slave), θ̄ = θ₀.
 assembly::BodyMaterial body_material(const Scene& s, int b) {
   const MaterialInput& in = s.material_input[b];
   const std::string pre = std::string("material.") + geometry::body_name(b) + ".";
@@ -116,7 +123,7 @@ assembly::BodyMaterial body_material(const Scene& s, int b) {
   m.kappa_e = in.kappa_oe.value_or(12.0 * m.mu_e);
   m.mu_v = in.mu_ov.value_or(5.0 * m.mu_e);
   m.kappa_v = in.kappa_ov.value_or(12.0 * m.mu_v);
-  m.eta0 = in.eta.value_or(1e-2 * s.T0 * m.mu_v);
+  m.eta0 = in.eta.value_or(1e-2 * viscosity_T0_us * m.mu_v);
   m.alpha = in.alpha;
   m.g_a = in.f_a;
   m.g_b = in.f_b;

@@ -92,7 +92,7 @@ void body_material_keys(Schema& s, int body) {
   s.real(b + ".kappa_ov", optional(&MaterialInput::kappa_ov), non_negative(),
          "κ_ov (MPa), default 12 μ_ov");
   s.real(b + ".eta", optional(&MaterialInput::eta), positive(),
-         "η(θ₀) (MPa·µs), default 10⁻² T₀ μ_ov");
+         "η(θ₀) (MPa·µs), default 10⁻² µs × μ_ov (Table 1, T₀ = 1 µs), whatever the velocity");
   s.real(b + ".alpha", given(&MaterialInput::alpha), between(0, 1.0e-2),
          "linear thermal expansion α_ox (1/K)");
   s.real(b + ".f_a", given(&MaterialInput::f_a), any(), "a of g(θ) = b (θ/θ₀)^a (A.2)");
