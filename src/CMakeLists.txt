@@ -51,6 +51,10 @@ add_library(slipscale
   thermal/thermal_system.cpp
   thermal/thermal_phase.cpp
   util/timers.cpp
+  runner/run_scene.cpp
+  study/study.cpp
+  study/study_table.cpp
+  study/sweep.cpp
 )
 add_dependencies(slipscale slipscale_version)
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -8,7 +8,8 @@ namespace slipscale::io {
 
 namespace {
 
-const char* const commands[] = {"run", "check", "keys", "help"};
+const char* const commands[] = {"run", "sweep", "check", "keys", "help"};
+const char* const command_list = "run, sweep, check, keys, help";
 
 bool is_command(const std::string& s) {
   for (const char* c : commands)
@@ -55,16 +56,16 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
       cl.command = "help";
       return cl;
     }
-    throw UsageError("no command; allowed: run, check, keys, help");
+    throw UsageError(std::string("no command; allowed: ") + command_list);
   }
   cl.command = positional[0];
   if (!is_command(cl.command))
-    throw UsageError("unknown command '" + cl.command + "'; allowed: run, check, keys, help");
+    throw UsageError("unknown command '" + cl.command + "'; allowed: " + command_list);
   if (cl.command == "help") {
     if (positional.size() > 2) throw UsageError("'help' takes at most one command");
     cl.topic = positional.size() == 2 ? positional[1] : "";
     if (!cl.topic.empty() && !is_command(cl.topic))
-      throw UsageError("unknown command '" + cl.topic + "'; allowed: run, check, keys, help");
+      throw UsageError("unknown command '" + cl.topic + "'; allowed: " + command_list);
     return cl;
   }
   if (cl.help) {
@@ -72,16 +73,19 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     cl.command = "help";
     return cl;
   }
-  const bool needs_scene = cl.command == "run" || cl.command == "check";
+  const bool needs_scene = cl.command == "run" || cl.command == "check" || cl.command == "sweep";
+  const std::string what = cl.command == "sweep" ? "study file" : "scene file";
   if (needs_scene && positional.size() != 2)
-    throw UsageError(positional.size() < 2 ? "'" + cl.command + "' needs a scene file"
-                                           : "'" + cl.command + "' takes one scene file, got " +
+    throw UsageError(positional.size() < 2 ? "'" + cl.command + "' needs a " + what
+                                           : "'" + cl.command + "' takes one " + what + ", got " +
                                                  std::to_string(positional.size() - 1));
   if (!needs_scene && positional.size() != 1)
     throw UsageError("'" + cl.command + "' takes no arguments, got '" + positional[1] + "'");
   if (needs_scene) cl.scene = positional[1];
-  if (cl.command != "run" && (!cl.out.empty() || cl.force))
-    throw UsageError("'" + cl.command + "' takes no --out or --force (only run does)");
+  if (cl.command != "run" && cl.command != "sweep" && (!cl.out.empty() || cl.force))
+    throw UsageError("'" + cl.command + "' takes no --out or --force (only run and sweep do)");
+  if (cl.command == "sweep" && cl.force)
+    throw UsageError("'sweep' takes no --force: it resumes, skipping finished cases");
   if (cl.command == "keys" && !cl.sets.empty()) throw UsageError("'keys' takes no --set");
   return cl;
 }
@@ -107,6 +111,22 @@ Examples:
       --set averaging.duration=1 --out /tmp/quick
   mpiexec -n 2 slipscale run drivers/scenes/default-amg.yaml
 )";
+  if (command == "sweep")
+    return R"(usage: [mpiexec -n N] slipscale sweep STUDY.yaml [--out DIR] [--set key.path=value ...]
+
+Runs a study: the cases of a base scene over its axes (a grid, zipped lists, seeds, derived
+keys), each into DIR/cases/<case>/ (scene.yaml, summary.json, series.csv, ...), on MPI
+sub-communicators of ranks_per_case ranks (default 1) that take the next case as they finish.
+Every case's scene is resolved and checked before any runs. Writes DIR/study.csv (one row per
+case: swept values, status, wall time, averages, identities) and DIR/study.yaml (the study as
+read). Resumable: a rerun skips each case whose directory holds a finished summary of the same
+resolved scene. A case that fails is recorded with its reason; the others go on.
+  --out DIR        study directory (default results/<study name>)
+  --set k.p=v      override a scene key in every case (before the study's axes)
+Exit status: 0 every case finished, 1 some failed (counted in the last line), 2 usage error.
+Study file: see docs/studies.md. Example:
+  mpiexec -n 2 slipscale sweep drivers/studies/velocity.yaml
+)";
   if (command == "check")
     return R"(usage: slipscale check SCENE.yaml [--set key.path=value ...]
 
@@ -128,6 +148,7 @@ homogenization over a two-body micromechanical sample (Temizer 2016, JMPS).
 
 Commands:
   run SCENE.yaml [--out DIR] [--set k=v ...] [--force]   run a scene
+  sweep STUDY.yaml [--out DIR] [--set k=v ...]           run a study (cases over MPI)
   check SCENE.yaml [--set k=v ...]                       validate and print the resolved scene
   keys                                                   list every scene key
   help [COMMAND]                                         this text, or a command's

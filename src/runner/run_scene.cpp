@@ -1,0 +1,157 @@
+/// \file run_scene.cpp
+/// \brief One scene run into its output directory: the problem, the writers that follow it and
+/// the end-of-run files.
+#include "runner/run_scene.hpp"
+
+#include "assembly/tpetra_types.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "homogenization/averages.hpp"
+#include "io/output_dir.hpp"
+#include "io/resolved_scene.hpp"
+#include "io/results_table.hpp"
+#include "io/run_files.hpp"
+#include "io/step_writers.hpp"
+#include "io/summary.hpp"
+#include "problems/compression.hpp"
+#include "problems/sliding.hpp"
+
+namespace slipscale::runner {
+
+namespace {
+
+using io::Scene;
+using CommPtr = Teuchos::RCP<const Teuchos::Comm<int>>;
+
+/// Rank 0 prepares the output directory and writes the resolved scene and a `running`
+/// summary; every rank learns whether that worked (a collective call).
+bool start_outputs(const Scene& scene, const RunOptions& opt, const io::RunStatus& status,
+                   const Teuchos::Comm<int>& comm) {
+  int ok = 1;
+  if (comm.getRank() == 0) {
+    try {
+      io::prepare_output_dir(opt.out, opt.force);
+      io::write_atomically(opt.out + "/scene.yaml", io::resolved_scene_yaml(scene, opt.header));
+      io::write_summary(scene, status, opt.out + "/summary.json");
+    } catch (const std::exception& e) {
+      std::cerr << "slipscale: " << e.what() << "\n";
+      ok = 0;
+    }
+  }
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(ok));
+  return ok != 0;
+}
+
+/// How a run ended (rank 0): the status for its final summary; the reason printed if it failed.
+io::RunStatus ended(io::RunStatus status, bool converged, const std::string& message,
+                    bool console) {
+  status.status = converged ? "finished" : "failed";
+  status.failure = message;
+  if (!converged && console) std::cerr << "slipscale: " << message << "\n";
+  return status;
+}
+
+/// Where the results table goes: stdout, or OUT/results.txt.
+class ResultsStream {
+ public:
+  ResultsStream(const RunOptions& opt) {
+    if (!opt.console) file_.open(opt.out + "/results.txt");
+  }
+  std::ostream& get() { return file_.is_open() ? file_ : std::cout; }
+
+ private:
+  std::ofstream file_;
+};
+
+int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status) {
+  const bool root = comm->getRank() == 0;
+  std::unique_ptr<io::CompressionWriter> writer;
+  if (root)
+    writer = std::make_unique<io::CompressionWriter>(opt.out + "/series.csv",
+                                                     scene.loading.ramp_time * scene.T0,
+                                                     scene.loading.ramp_steps, scene.sample.length);
+  auto on_step = [&](const problems::CompressionStep& st) {
+    if (writer) writer->step(st);
+  };
+  const auto r = problems::run_compression(scene, comm, false, on_step);
+  io::write_timings(*comm, opt.out);
+  if (!root) return r.converged ? 0 : 1;
+  io::write_compression_summary(scene, ended(status, r.converged, r.message, opt.console), &r,
+                                opt.out + "/summary.json");
+  if (!r.converged) return 1;
+  ResultsStream results(opt);
+  io::print_compression_results(scene, r, results.get());
+  if (!opt.console) return 0;
+  std::cout << "outputs in " << opt.out << "\n";
+  io::plot("plot_compression.py", opt.out, "compression.png");
+  return 0;
+}
+
+int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status) {
+  const bool root = comm->getRank() == 0;
+  // The step writers follow the loop on rank 0: series.csv and newton.log flushed step by
+  // step, so a run that stops keeps what it did.
+  io::Observers observers;
+  std::unique_ptr<io::SeriesCsv> csv;
+  std::unique_ptr<io::NewtonLog> newton_log;
+  io::ProgressLine progress;
+  if (root) {
+    if (opt.console) std::cout << io::modeled_lines(scene);
+    const homogenization::AveragingSetup setup{scene.loading.pressure, scene.loading.velocity,
+                                               scene.T0, 0.0, 0.0};
+    csv = std::make_unique<io::SeriesCsv>(opt.out, setup, scene.outputs.temperature_jump);
+    newton_log = std::make_unique<io::NewtonLog>(opt.out + "/newton.log", scene.T0);
+    observers.add(*csv);
+    observers.add(*newton_log);
+    if (opt.console) observers.add(progress);
+  }
+  const auto r = problems::run_sliding(scene, comm, &observers);
+  io::write_timings(*comm, opt.out);
+  if (!root) return r.converged ? 0 : 1;
+  io::write_sliding_summary(scene, ended(status, r.converged, r.message, opt.console), &r,
+                            opt.out + "/summary.json");
+  if (!r.converged) return 1;
+  ResultsStream results(opt);
+  io::print_sliding_results(scene, r, results.get());
+  for (const std::string& w : io::sliding_warnings(r)) results.get() << "warning: " << w << "\n";
+  if (!opt.console) return 0;
+  std::cout << "outputs in " << opt.out << "\n";
+  io::plot("plot_sliding.py", opt.out, "sliding.png");
+  return 0;
+}
+
+}  // namespace
+
+int run_scene(const Scene& scene, CommPtr comm, const RunOptions& opt) {
+  const bool root = comm->getRank() == 0;
+  io::RunStatus status;
+  status.ranks = comm->getSize();
+  status.started_utc = io::utc_now();
+  if (!start_outputs(scene, opt, status, *comm)) return 1;
+  if (root && opt.console)
+    std::cout << "slipscale: scene '" << scene.name << "' (" << scene.problem << "), "
+              << comm->getSize() << " rank(s), Kokkos " << ExecSpace::name() << " x"
+              << ExecSpace().concurrency() << ", outputs in " << opt.out << "\n";
+  try {
+    return scene.problem == "sliding" ? run_sliding(scene, comm, opt, status)
+                                      : run_compression(scene, comm, opt, status);
+  } catch (const std::exception& e) {
+    if (root) {
+      if (opt.console) std::cerr << "\nslipscale: run failed: " << e.what() << "\n";
+      status.status = "failed";
+      status.failure = e.what();
+      try {
+        io::write_summary(scene, status, opt.out + "/summary.json");
+      } catch (const std::exception&) {  // the reason is printed; the summary stays `running`
+      }
+    }
+    return 1;
+  }
+}
+
+}  // namespace slipscale::runner
