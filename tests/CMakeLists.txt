@@ -37,6 +37,20 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:slipscale_exe> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli)
   set_tests_properties(test_cli PROPERTIES LABELS unit ENVIRONMENT
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
+  # slipscale sweep end to end: failure isolation, table = single runs, kill and resume, bad
+  # studies (tests/study/test_sweep.py).
+  foreach(np 1 2)
+    add_test(NAME test_sweep_np${np}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/test_sweep.py
+                     $<TARGET_FILE:slipscale_exe> ${MPIEXEC_EXECUTABLE} ${np}
+                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_np${np} ${SLIPSCALE_MPIEXEC_EXTRA})
+    set(labels unit)
+    if(np GREATER 1)
+      list(APPEND labels mpi)
+    endif()
+    set_tests_properties(test_sweep_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
+  endforeach()
   slipscale_add_regression(compression ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml 1 2)
   slipscale_add_regression(coarse-default ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-default.yaml 1 2)
   slipscale_add_regression(coarse-bilateral ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-bilateral.yaml 1)

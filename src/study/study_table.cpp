@@ -36,7 +36,7 @@ std::string field(const std::string& v) {
 
 std::string number(double v) {
   std::ostringstream o;
-  o.precision(15);
+  o.precision(17);
   o << v;
   return o.str();
 }
