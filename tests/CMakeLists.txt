@@ -51,6 +51,12 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(test_sweep_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   endforeach()
+  # The self-consistent temperature jump (tests/thermal/test_self_consistent.py).
+  add_test(NAME test_self_consistent
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/thermal/test_self_consistent.py
+                   $<TARGET_FILE:slipscale_exe> ${CMAKE_CURRENT_BINARY_DIR}/self_consistent)
+  set_tests_properties(test_self_consistent PROPERTIES LABELS unit
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   slipscale_add_regression(compression ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml 1 2)
   slipscale_add_regression(coarse-default ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-default.yaml 1 2)
   slipscale_add_regression(coarse-bilateral ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-bilateral.yaml 1)

@@ -217,6 +217,22 @@ void check_consistency(const Scene& s) {
   }
 }
 
+/// The self-consistent temperature jump sets θ̄⁽¹⁾ itself, on the stationary two-phase test
+/// (needs the keys' sources: after they are known).
+void check_self_consistent(const Scene& s) {
+  if (s.thermal.self_consistent_tolerance > 0.0) {
+    const std::string key = "key 'thermal.self_consistent_tolerance' = " +
+                            std::to_string(s.thermal.self_consistent_tolerance);
+    if (!s.outputs.temperature_jump || s.thermal.coupled || s.thermal.transient)
+      fail(s, key +
+                  " needs the stationary two-phase thermal phase: "
+                  "'outputs.temperature_jump' = true and 'thermal.mode' = two_phase");
+    const auto given = s.sources.find("material.slave.temperature_C");
+    if (given != s.sources.end() && (given->second == "file" || given->second == "--set"))
+      fail(s, key + " sets θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c itself: remove 'material.slave.temperature_C'");
+  }
+}
+
 Scene to_scene(const Teuchos::ParameterList& p) {
   Scene s;
   s.parameters = p;
@@ -261,6 +277,7 @@ Scene parse_scene(const std::string& text, const std::string& origin,
   scene.sources = key_sources(in_file, from_set);
   scene.overrides = overrides;
   scene.origin = origin;
+  check_self_consistent(scene);
   return scene;
 }
 

@@ -192,6 +192,12 @@ void thermal_keys(Schema& s) {
            });
   s.real("thermal.c0", t(&ThermalOptions::c0), positive(),
          "heat capacity c₀ per reference volume (MPa/K), transient modes");
+  s.real("thermal.self_consistent_tolerance", t(&ThermalOptions::self_consistent_tolerance),
+         non_negative(),
+         "0: θ̄⁽¹⁾ as given; > 0: θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c made self-consistent (paper §4.3) by whole "
+         "runs repeated from ϑ̄_c = 0 until ϑ̄_c changes by less than this (K)");
+  s.integer("thermal.self_consistent_iterations", t(&ThermalOptions::self_consistent_iterations),
+            between(1, 100), "the most runs of the self-consistent iteration");
   s.verbatim("thermal.linear",
              "LinearSolver parameters of the thermal system (KLU2 default; Belos CG + MueLu)",
              [](Scene& c, const Teuchos::ParameterList& p) { c.thermal.linear = p; });

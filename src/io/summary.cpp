@@ -152,6 +152,15 @@ json header_json(const Scene& scene, const RunStatus& st) {
   j["code_version"] = version_text();
   j["started_utc"] = st.started_utc;
   j["ranks"] = st.ranks;
+  if (!st.self_consistent_jumps.empty())
+    j["self_consistent"] = {
+        {"runs", st.self_consistent_jumps.size()},
+        {"theta_c_macro_per_run", st.self_consistent_jumps},
+        {"converged", st.self_consistent_converged},
+        {"tolerance_K", scene.thermal.self_consistent_tolerance},
+        {"note",
+         "run k has theta1 = theta2 + theta_c_macro of run k-1 (run 1: theta1 = theta2); the "
+         "averages and series are those of the last run"}};
   j["inputs"] = {{"file", scene.origin},
                  {"overrides", scene.overrides},
                  {"keys", list_json(scene.parameters)},

@@ -24,6 +24,10 @@ struct RunStatus {
   std::string failure;
   int ranks = 1;
   std::string started_utc;  ///< ISO 8601
+  /// The self-consistent iteration (paper §4.3), when the scene asks for it: ϑ̄_c of each run
+  /// (run k with θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c of run k − 1, run 1 with ϑ̄_c = 0), converged or not.
+  std::vector<double> self_consistent_jumps;
+  bool self_consistent_converged = false;
 };
 
 /// \brief The current time in UTC, ISO 8601.

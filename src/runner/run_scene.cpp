@@ -7,9 +7,11 @@
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "homogenization/averages.hpp"
 #include "io/output_dir.hpp"
@@ -92,16 +94,15 @@ int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io:
   return 0;
 }
 
-int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status) {
-  const bool root = comm->getRank() == 0;
-  // The step writers follow the loop on rank 0: series.csv and newton.log flushed step by
-  // step, so a run that stops keeps what it did.
+/// One run of the sliding test; the step writers follow the loop on rank 0: series.csv and
+/// newton.log flushed step by step, so a run that stops keeps what it did.
+homogenization::SlidingResult sliding_once(const Scene& scene, CommPtr comm,
+                                           const RunOptions& opt) {
   io::Observers observers;
   std::unique_ptr<io::SeriesCsv> csv;
   std::unique_ptr<io::NewtonLog> newton_log;
   io::ProgressLine progress;
-  if (root) {
-    if (opt.console) std::cout << io::modeled_lines(scene);
+  if (comm->getRank() == 0) {
     const homogenization::AveragingSetup setup{scene.loading.pressure, scene.loading.velocity,
                                                scene.T0, 0.0, 0.0};
     csv = std::make_unique<io::SeriesCsv>(opt.out, setup, scene.outputs.temperature_jump);
@@ -110,13 +111,67 @@ int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::Run
     observers.add(*newton_log);
     if (opt.console) observers.add(progress);
   }
-  const auto r = problems::run_sliding(scene, comm, &observers);
+  return problems::run_sliding(scene, comm, &observers);
+}
+
+/// The self-consistent temperature jump (paper §4.3): with h̄ᶜ given, θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c
+/// depends on the result. Whole runs from ϑ̄_c = 0, each with θ̄⁽¹⁾ from the one before (the
+/// scene re-read with material.slave.temperature_C set), until ϑ̄_c changes by less than the
+/// tolerance; the last run's outputs stay.
+homogenization::SlidingResult self_consistent(const Scene& scene, CommPtr comm,
+                                              const RunOptions& opt, io::RunStatus& status) {
+  const double theta2_C = scene.materials[1].theta - 273.15;
+  const auto& th = scene.thermal;
+  double jump = 0.0;
+  homogenization::SlidingResult r;
+  for (int k = 1; k <= th.self_consistent_iterations; ++k) {
+    std::vector<std::string> sets = scene.overrides;
+    std::ostringstream t;
+    t.precision(17);
+    t << theta2_C + jump;
+    sets.push_back("thermal.self_consistent_tolerance=0");
+    sets.push_back("material.slave.temperature_C=" + t.str());
+    if (opt.console && comm->getRank() == 0)
+      std::cout << "self-consistent run " << k << ": theta1 = theta2 + " << jump << " K\n";
+    r = sliding_once(io::read_scene(scene.origin, sets), comm, opt);
+    if (!r.converged) return r;
+    const double next = r.averages.at("theta_c_macro");
+    status.self_consistent_jumps.push_back(next);
+    const bool done = std::abs(next - jump) < th.self_consistent_tolerance;
+    jump = next;
+    if (done) {
+      status.self_consistent_converged = true;
+      return r;
+    }
+  }
+  r.converged = false;
+  r.message = "self-consistent temperature jump: no convergence in " +
+              std::to_string(th.self_consistent_iterations) + " runs (last change " +
+              std::to_string(status.self_consistent_jumps.size() > 1
+                                 ? status.self_consistent_jumps.back() -
+                                       status.self_consistent_jumps.end()[-2]
+                                 : jump) +
+              " K, tolerance " + std::to_string(th.self_consistent_tolerance) + " K)";
+  return r;
+}
+
+int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status) {
+  const bool root = comm->getRank() == 0;
+  if (root && opt.console) std::cout << io::modeled_lines(scene);
+  const auto r = scene.thermal.self_consistent_tolerance > 0.0
+                     ? self_consistent(scene, comm, opt, status)
+                     : sliding_once(scene, comm, opt);
   io::write_timings(*comm, opt.out);
   if (!root) return r.converged ? 0 : 1;
   io::write_sliding_summary(scene, ended(status, r.converged, r.message, opt.console), &r,
                             opt.out + "/summary.json");
   if (!r.converged) return 1;
   ResultsStream results(opt);
+  if (!status.self_consistent_jumps.empty())
+    results.get() << "self-consistent theta_c: " << status.self_consistent_jumps.size()
+                  << " runs, theta_c_macro per run:";
+  for (double j : status.self_consistent_jumps) results.get() << " " << j;
+  if (!status.self_consistent_jumps.empty()) results.get() << " K\n";
   io::print_sliding_results(scene, r, results.get());
   for (const std::string& w : io::sliding_warnings(r)) results.get() << "warning: " << w << "\n";
   if (!opt.console) return 0;

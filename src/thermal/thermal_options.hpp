@@ -19,6 +19,10 @@ struct ThermalOptions {
   /// Two-phase test with a transient (c₀, backward Euler) instead of a stationary thermal phase.
   bool transient = false;
   double c0 = 1.74;  ///< heat capacity per reference volume (MPa/K = pJ/(µm³K))
+  /// Self-consistent temperature jump (paper §4.3): > 0 makes θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c by whole runs
+  /// repeated from ϑ̄_c = 0 until ϑ̄_c changes by less than this (K); 0: θ̄⁽¹⁾ as given.
+  double self_consistent_tolerance = 0.0;
+  int self_consistent_iterations = 10;  ///< the most runs of that iteration
 };
 
 /// \brief The scene's name of the thermal mode (`thermal.mode`).
