@@ -15,5 +15,6 @@ for axis in pressure velocity temperature; do
   mpiexec -n "$ranks" --oversubscribe "$bin" sweep "drivers/studies/fig8-$axis.yaml" \
     --out "results/fig8-$axis" "$@" || status=1
 done
-python3 drivers/studies/plot_fig8.py results && echo "figure: results/fig8.png"
+py=$(command -v /usr/bin/python3 || command -v python3)
+"$py" drivers/studies/plot_fig8.py results && echo "figure: results/fig8.png"
 exit $status
