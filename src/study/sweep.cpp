@@ -165,25 +165,64 @@ void start_study_dir(const Study& s, const std::string& out) {
                        "# study '" + s.path + "' as read by " + io::version_text() + "\n" + s.text);
 }
 
+/// The study and every case's scene, checked before anything runs (every rank reads them).
+/// Throws StudyError (or the error of a derived key's value).
+struct Loaded {
+  Study study;
+  std::vector<Case> cases;
+  std::vector<io::Scene> scenes;
+};
+
+Loaded load(const io::CommandLine& cl, const Teuchos::Comm<int>& comm) {
+  Loaded l;
+  l.study = read_study(cl.scene, cl.sets);
+  l.cases = expand_cases(l.study);
+  l.scenes = resolve_cases(l.study, l.cases);
+  if (comm.getSize() % l.study.ranks_per_case != 0)
+    throw StudyError("study '" + l.study.path + "': key 'ranks_per_case' = " +
+                     std::to_string(l.study.ranks_per_case) + " does not divide the " +
+                     std::to_string(comm.getSize()) + " ranks; allowed: a divisor of them");
+  return l;
+}
+
+/// Every group takes the next case from the shared counter until none is left; returns each
+/// case's outcome (one_case), summed over the world.
+std::vector<int> run_cases(const Loaded& l, const std::string& out, const CommPtr& comm) {
+  const Study& s = l.study;
+  const CommPtr group = comm->split(comm->getRank() / s.ranks_per_case, comm->getRank());
+  std::vector<int> outcome(l.cases.size(), 0);
+  {
+    SharedCounters counters(raw(comm));
+    Progress progress;
+    progress.total = static_cast<int>(l.cases.size());
+    for (;;) {
+      long next = group->getRank() == 0 ? counters.take(0) : 0;
+      Teuchos::broadcast(*group, 0, Teuchos::outArg(next));
+      if (next >= static_cast<long>(l.cases.size())) break;
+      const Case& c = l.cases[next];
+      outcome[next] =
+          one_case(s, c, l.scenes[next], out + "/cases/" + c.id, group, counters, progress);
+    }
+    comm->barrier();
+  }
+  std::vector<int> all(outcome.size(), 0);
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, static_cast<int>(outcome.size()), outcome.data(),
+                     all.data());
+  return all;
+}
+
 }  // namespace
 
 int sweep_main(const io::CommandLine& cl, CommPtr comm) {
   const bool root = comm->getRank() == 0;
-  Study s;
-  std::vector<Case> cases;
-  std::vector<io::Scene> scenes;
+  Loaded l;
   try {
-    s = read_study(cl.scene, cl.sets);
-    cases = expand_cases(s);
-    scenes = resolve_cases(s, cases);
-    if (comm->getSize() % s.ranks_per_case != 0)
-      throw StudyError("study '" + s.path + "': key 'ranks_per_case' = " +
-                       std::to_string(s.ranks_per_case) + " does not divide the " +
-                       std::to_string(comm->getSize()) + " ranks; allowed: a divisor of them");
-  } catch (const std::exception& e) {  // StudyError, or a derived key's value (expand_cases)
+    l = load(cl, *comm);
+  } catch (const std::exception& e) {
     if (root) std::cerr << "slipscale: " << e.what() << "\n";
     return 1;
   }
+  const Study& s = l.study;
   const std::string out = cl.out.empty() ? "results/" + s.name : cl.out;
   int ok = 1;
   if (root) try {
@@ -194,35 +233,16 @@ int sweep_main(const io::CommandLine& cl, CommPtr comm) {
     }
   Teuchos::broadcast(*comm, 0, Teuchos::outArg(ok));
   if (!ok) return 1;
-  const int groups = comm->getSize() / s.ranks_per_case;
   if (root)
-    std::cout << "slipscale: study '" << s.name << "': " << cases.size() << " cases of '" << s.scene
-              << "', " << groups << " at a time (" << s.ranks_per_case
-              << " rank(s) each), outputs in " << out << std::endl;
-  const CommPtr group = comm->split(comm->getRank() / s.ranks_per_case, comm->getRank());
-  std::vector<int> outcome(cases.size(), 0);
-  {
-    SharedCounters counters(raw(comm));
-    Progress progress;
-    progress.total = static_cast<int>(cases.size());
-    for (;;) {
-      long next = group->getRank() == 0 ? counters.take(0) : 0;
-      Teuchos::broadcast(*group, 0, Teuchos::outArg(next));
-      if (next >= static_cast<long>(cases.size())) break;
-      const Case& c = cases[next];
-      outcome[next] =
-          one_case(s, c, scenes[next], out + "/cases/" + c.id, group, counters, progress);
-    }
-    comm->barrier();
-  }
-  std::vector<int> all(outcome.size(), 0);
-  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, static_cast<int>(outcome.size()), outcome.data(),
-                     all.data());
+    std::cout << "slipscale: study '" << s.name << "': " << l.cases.size() << " cases of '"
+              << s.scene << "', " << comm->getSize() / s.ranks_per_case << " at a time ("
+              << s.ranks_per_case << " rank(s) each), outputs in " << out << std::endl;
+  const std::vector<int> outcome = run_cases(l, out, comm);
   int failed = 0;
   if (root) {
-    const StudyTable table = write_study_table(s, cases, all, out);
+    const StudyTable table = write_study_table(s, l.cases, outcome, out);
     failed = table.failed;
-    std::cout << "slipscale: study '" << s.name << "': " << cases.size() << " cases, "
+    std::cout << "slipscale: study '" << s.name << "': " << l.cases.size() << " cases, "
               << table.finished << " finished (" << table.skipped << " of them earlier, skipped), "
               << table.failed << " failed; table " << out << "/study.csv\n";
     io::plot("plot_study.py", out, "study.png");
