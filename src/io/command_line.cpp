@@ -125,7 +125,7 @@ resolved scene. A case that fails is recorded with its reason; the others go on.
   --set k.p=v      override a scene key in every case (before the study's axes)
 Exit status: 0 every case finished, 1 some failed (counted in the last line), 2 usage error.
 Study file: see docs/studies.md. Example:
-  mpiexec -n 2 slipscale sweep drivers/studies/velocity.yaml
+  mpiexec -n 2 slipscale sweep drivers/studies/fig8-velocity.yaml
 )";
   if (command == "check")
     return R"(usage: slipscale check SCENE.yaml [--set key.path=value ...]
