@@ -4,8 +4,10 @@ continuation), run on NP ranks (one rank per case). Asserted:
 - the failing case fails alone: exit status 1, its row 'failed' with the reason, the other two
   'finished';
 - the table equals the single-scene runs: every average of each finished row equals the
-  summary.json of `slipscale run` with the same overrides (relative 1e-12; the same code on one
-  rank, so expected bit-identical);
+  summary.json of `slipscale run` with the same overrides, to the regression tests' tolerance
+  (rtol 1e-8, atol 1e-12). Measured: the Serial build 0 and 3e-15 (the same code on one rank);
+  the OpenMP build with two threads up to 9.5e-11, because its atomic sums are not
+  bit-reproducible and Newton's 1e-8 tolerance amplifies the round-off;
 - resumable: a sweep killed (SIGKILL to the whole process group) right after its first finished
   case (a failed one does not count: a rerun runs it again) and rerun skips that case ('finished earlier', its summary.json byte-identical) and
   finishes the rest;
@@ -87,9 +89,12 @@ for case, sets in overrides.items():
         args += ["--set", s]
     subprocess.run(args, capture_output=True, text=True, check=True)
     averages = json.load(open(f"single_{case}/summary.json"))["averages"]
+    excess = max(abs(float(rows[case][k]) - v) / (1e-8 * abs(v) + 1e-12)
+                 for k, v in averages.items() if v is not None)
     worst = max(abs(float(rows[case][k]) - v) / max(abs(v), 1e-300)
                 for k, v in averages.items() if v is not None)
-    check(worst <= 1e-12, f"{case}: table = single run, worst relative difference {worst:.1e}")
+    check(excess <= 1.0, f"{case}: table = single run, worst relative difference {worst:.1e} "
+          f"({excess:.1e} of rtol 1e-8 + atol 1e-12)")
 
 # 3. Killed after its first finished case, then rerun.
 os.makedirs("k")
