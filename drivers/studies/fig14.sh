@@ -3,13 +3,10 @@
 # sample at θ̄ = θ₀ + 25 (fig14.yaml, 9 cases), drawn into results/fig14/fig14.png.
 # usage: bash drivers/studies/fig14.sh [RANKS] [--set key=value ...]   (default 2 ranks)
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+source "$(dirname "$0")/env.sh"
 ranks=${1:-2}
 shift || true
-bin=${SLIPSCALE:-build/drivers/slipscale}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpiexec -n "$ranks" --oversubscribe "$bin" sweep drivers/studies/fig14.yaml --out results/fig14 "$@"
 status=$?
-py=$(command -v /usr/bin/python3 || command -v python3)
 "$py" drivers/studies/plot_fig14.py results/fig14 && echo "figure: results/fig14/fig14.png"
 exit $status

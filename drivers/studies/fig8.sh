@@ -4,17 +4,14 @@
 # usage: bash drivers/studies/fig8.sh [RANKS] [--set key=value ...]   (default 2 ranks; the
 # --set go to every case; a rerun resumes, skipping finished cases)
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+source "$(dirname "$0")/env.sh"
 ranks=${1:-2}
 shift || true
-bin=${SLIPSCALE:-build/drivers/slipscale}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 status=0
 for axis in pressure velocity temperature; do
   # A failed case is in its study's table and the plot leaves it out: go on, report at the end.
   mpiexec -n "$ranks" --oversubscribe "$bin" sweep "drivers/studies/fig8-$axis.yaml" \
     --out "results/fig8-$axis" "$@" || status=1
 done
-py=$(command -v /usr/bin/python3 || command -v python3)
 "$py" drivers/studies/plot_fig8.py results && echo "figure: results/fig8.png"
 exit $status

@@ -4,9 +4,6 @@
 # usage: bash drivers/studies/fig9.sh [--set key=value ...]   (the paper's full time line by
 # default: 10 T₀ of dragging, ~2 min here)
 set -euo pipefail
-cd "$(dirname "$0")/../.."
-bin=${SLIPSCALE:-build/drivers/slipscale}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+source "$(dirname "$0")/env.sh"
 "$bin" run drivers/scenes/default.yaml --force --out results/fig9 "$@"
-py=$(command -v /usr/bin/python3 || command -v python3)
 "$py" drivers/studies/plot_fig9.py results/fig9 && echo "figure: results/fig9/fig9.png"

@@ -70,6 +70,14 @@ class ResultsStream {
   std::ofstream file_;
 };
 
+/// On the console, where the outputs are and the plot of them (drivers/`script`).
+int shown(const RunOptions& opt, const char* script, const char* png) {
+  if (!opt.console) return 0;
+  std::cout << "outputs in " << opt.out << "\n";
+  io::plot(script, opt.out, png);
+  return 0;
+}
+
 int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status) {
   const bool root = comm->getRank() == 0;
   std::unique_ptr<io::CompressionWriter> writer;
@@ -88,10 +96,7 @@ int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io:
   if (!r.converged) return 1;
   ResultsStream results(opt);
   io::print_compression_results(scene, r, results.get());
-  if (!opt.console) return 0;
-  std::cout << "outputs in " << opt.out << "\n";
-  io::plot("plot_compression.py", opt.out, "compression.png");
-  return 0;
+  return shown(opt, "plot_compression.py", "compression.png");
 }
 
 /// One run of the sliding test; the step writers follow the loop on rank 0: series.csv and
@@ -167,17 +172,15 @@ int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::Run
                             opt.out + "/summary.json");
   if (!r.converged) return 1;
   ResultsStream results(opt);
-  if (!status.self_consistent_jumps.empty())
+  if (!status.self_consistent_jumps.empty()) {
     results.get() << "self-consistent theta_c: " << status.self_consistent_jumps.size()
                   << " runs, theta_c_macro per run:";
-  for (double j : status.self_consistent_jumps) results.get() << " " << j;
-  if (!status.self_consistent_jumps.empty()) results.get() << " K\n";
+    for (double j : status.self_consistent_jumps) results.get() << " " << j;
+    results.get() << " K\n";
+  }
   io::print_sliding_results(scene, r, results.get());
   for (const std::string& w : io::sliding_warnings(r)) results.get() << "warning: " << w << "\n";
-  if (!opt.console) return 0;
-  std::cout << "outputs in " << opt.out << "\n";
-  io::plot("plot_sliding.py", opt.out, "sliding.png");
-  return 0;
+  return shown(opt, "plot_sliding.py", "sliding.png");
 }
 
 }  // namespace

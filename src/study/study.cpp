@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -226,9 +227,12 @@ std::vector<Case> expand_cases(const Study& s) {
         c.swept.emplace_back(a.key, a.values[rest / stride]);
         rest %= stride;
       }
-      for (const Derived& d : s.derived)
-        for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>(c.swept))
-          if (k == d.from) c.swept.emplace_back(d.key, derive(d, v));
+      for (const Derived& d : s.derived) {  // check_shape: `from` is swept
+        const auto from = std::find_if(c.swept.begin(), c.swept.end(),
+                                       [&](const auto& kv) { return kv.first == d.from; });
+        const std::string value = from->second;  // emplace_back may move the vector
+        c.swept.emplace_back(d.key, derive(d, value));
+      }
       c.overrides = s.sets;
       for (const auto& [k, v] : c.swept) c.overrides.push_back(k + "=" + v);
       cases.push_back(c);
