@@ -74,8 +74,11 @@ int main(int argc, char* argv[]) {
   // 4. Run it into its output directory (checked before any work): the resolved scene and a
   //    `running` summary first, the writers following the run, the results and plots at the end.
   slipscale::runner::RunOptions opt;
-  opt.out = cl.out.empty() ? io::default_output_dir(scene.name, cl.sets) : cl.out;
+  opt.out = !cl.restart.empty() ? cl.restart
+            : cl.out.empty()    ? io::default_output_dir(scene.name, cl.sets)
+                                : cl.out;
   opt.force = cl.force;
+  opt.restart = !cl.restart.empty();
   opt.header = "the resolved scene of this run (" + io::version_text() + ")";
   return slipscale::runner::run_scene(scene, comm, opt);
 }

@@ -23,6 +23,7 @@ add_library(slipscale
   assembly/body_quadrature.cpp
   assembly/fe_graph.cpp
   assembly/fe_system.cpp
+  assembly/fe_system_fields.cpp
   assembly/face_loads.cpp
   assembly/mechanics_problem.cpp
   solvers/linear_solver.cpp
@@ -37,8 +38,14 @@ add_library(slipscale
   io/summary.cpp
   io/results_table.cpp
   io/run_files.cpp
+  io/h5_file.cpp
+  io/checkpoint.cpp
+  io/checkpoint_records.cpp
+  io/field_file.cpp
   problems/compression.cpp
   problems/sliding.cpp
+  problems/sliding_checkpoint.cpp
+  problems/field_frames.cpp
   stepping/time_line.cpp
   stepping/predictor.cpp
   contact/enforcement.cpp
@@ -51,6 +58,7 @@ add_library(slipscale
   thermal/thermal_system.cpp
   thermal/thermal_phase.cpp
   util/timers.cpp
+  util/stop_signal.cpp
   runner/run_scene.cpp
   study/study.cpp
   study/study_table.cpp

@@ -36,6 +36,42 @@ void FESystem::commit(const Vector& u) {
     if (trial_[b].extent(0) > 0) Kokkos::deep_copy(committed_[b], trial_[b]);
 }
 
+std::vector<double> FESystem::committed_values(int b) const {
+  if (committed_[b].extent(0) == 0) return {};
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), committed_[b]);
+  std::vector<double> v;
+  v.reserve(h.size());
+  for (size_t l = 0; l < h.extent(0); ++l)
+    for (size_t q = 0; q < h.extent(1); ++q)
+      for (size_t k = 0; k < h.extent(2); ++k) v.push_back(h(l, q, k));
+  return v;
+}
+
+void FESystem::restore_committed(const Vector& u, const std::vector<std::vector<double>>& history,
+                                 const std::vector<BodyMaterial>& materials) {
+  to_overlap(u, *u_committed_overlap_);
+  for (size_t b = 0; b < quad_.size(); ++b) {
+    const size_t ns = materials[b].law.state_size();
+    const size_t ne = quad_[b].num_elements(), nq = quad_[b].points;
+    if (history[b].size() != ne * nq * ns)
+      throw std::runtime_error("checkpoint: body " + std::to_string(b) + " history holds " +
+                               std::to_string(history[b].size()) + " values on this rank, the run " +
+                               std::to_string(ne * nq * ns));
+    if (ns == 0) {
+      committed_[b] = trial_[b] = Kokkos::View<double***>();
+      continue;
+    }
+    committed_[b] = Kokkos::View<double***>("slipscale::assembly::state", ne, nq, ns);
+    trial_[b] = Kokkos::View<double***>("slipscale::assembly::trial_state", ne, nq, ns);
+    auto h = Kokkos::create_mirror_view(committed_[b]);
+    size_t i = 0;
+    for (size_t l = 0; l < ne; ++l)
+      for (size_t q = 0; q < nq; ++q)
+        for (size_t k = 0; k < ns; ++k) h(l, q, k) = history[b][i++];
+    Kokkos::deep_copy(committed_[b], h);
+  }
+}
+
 void FESystem::add_block(const std::vector<GO>& dofs, const std::vector<double>& R,
                          const std::vector<double>& K, Vector& Rv, bool with_matrix) {
   const size_t n = dofs.size();

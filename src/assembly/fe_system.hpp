@@ -13,6 +13,15 @@
 
 namespace slipscale::assembly {
 
+/// \brief The field output's values at a body's quadrature points, (l, q[, k]).
+struct PointFields {
+  Kokkos::View<double***> x, u;            ///< deformed position, displacement
+  Kokkos::View<double***> stress;          ///< Cauchy σ_xx, σ_yy, σ_xy, in-plane von Mises
+  Kokkos::View<double**> viscous_strain;   ///< ½‖ln C_v‖
+  Kokkos::View<double***> damage;          ///< Ξ_e, Ξ_v (0 without damage)
+  Kokkos::View<double**> dissipation;      ///< 𝒱 + 𝒟 per reference volume
+};
+
 /// \brief Distributed linear-algebra objects of the mechanical problem.
 class FESystem {
  public:
@@ -43,6 +52,14 @@ class FESystem {
   /// what the body models; empty when it keeps none.
   Kokkos::View<double***> committed_state(int b) const { return committed_[b]; }
 
+  /// \brief Back to a checkpoint's committed state: u (owned) and each body's history
+  /// (committed_state(b) flattened, empty for a body that keeps none). Throws
+  /// std::runtime_error when a history does not fit this rank's points.
+  void restore_committed(const Vector& u, const std::vector<std::vector<double>>& history,
+                         const std::vector<BodyMaterial>& materials);
+  /// \brief committed_state(b) flattened (l, q, k), host copy.
+  std::vector<double> committed_values(int b) const;
+
   /// \brief Add a dense block K(rows, cols) and R(rows) (global dofs) into the owned matrix and
   /// residual, for the rows this rank owns (call after assemble_mechanics; replicated input).
   void add_block(const std::vector<GO>& dofs, const std::vector<double>& R,
@@ -54,6 +71,11 @@ class FESystem {
   /// \brief Dissipation density (viscous + damage, per reference volume) at every quadrature
   /// point of body b in the last assembly, (l, q).
   Kokkos::View<double**> point_dissipation(int b) const { return point_dissipation_[b]; }
+
+  /// \brief The field output's values of body b at u for the step of length dt from the
+  /// committed state (call before commit; fe_system_fields.cpp).
+  PointFields point_fields(const std::vector<BodyMaterial>& materials, double dt, const Vector& u,
+                           int b);
 
   /// \brief Owned-to-overlap import of a vector (e.g. for evaluation at quadrature points).
   void to_overlap(const Vector& owned, Vector& overlap) const;

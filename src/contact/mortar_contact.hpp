@@ -48,6 +48,8 @@ class MortarContact {
   /// ∂Rc_a/∂fu_b). Updates the contact states like add().
   void face_block(const std::vector<double>& fu, std::vector<double>& Rc, std::vector<double>& Kc,
                   bool with_matrix);
+  /// \brief The face displacements of u (owned), replicated, in face_dofs order.
+  std::vector<double> face_values(const Vector& u) const;
   /// \brief Augmented Lagrangian: λ_N ← p, λ_T ← t; returns the constraint violation of the
   /// last evaluation in length units, max_A max(|p_A − λ_A|/ε_N, |t_A − λ_T,A|/ε_T) (for an
   /// active point the penetration, for a sticking one its slip). Penalty: changes nothing and
@@ -72,6 +74,9 @@ class MortarContact {
   const std::vector<double>& normalized_gap() const { return gap_; }    ///< g̃_A/w_A⁰
   const std::vector<double>& normalized_slip() const { return slip_; }  ///< s̃_A/w_A⁰
   const std::vector<double>& weight0() const { return weight0_; }
+  /// \brief Restore the reference weights w_A⁰ of a checkpoint (they come from the run's first
+  /// evaluation, so a restarted run must not take them from its own).
+  void set_weight0(const std::vector<double>& w) { weight0_ = w; }
   const std::vector<int>& state() const { return state_; }  ///< 0 open, 1 stick, 2 slip
 
   // Totals over the slave period, last evaluation.
@@ -126,7 +131,6 @@ class MortarContact {
   MortarMatrices mortar_matrices(const std::vector<double>& fu) const;
 
  private:
-  std::vector<double> face_values(const Vector& u) const;
   double penalty_factor_ = 1.0;
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;

@@ -69,7 +69,8 @@ struct RunningAverages {
 /// DESIGN.md §4's names, the identities, and how the run went.
 struct SlidingResult {
   bool converged = false;
-  std::string message;  ///< why it stopped, when it did not converge
+  bool interrupted = false;  ///< stopped by a signal after a checkpoint (not a failure)
+  std::string message;       ///< why it stopped, when it did not converge
   std::vector<SlidingStep> steps;
   std::map<std::string, double> averages;
   std::map<std::string, double> identities;

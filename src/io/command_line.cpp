@@ -43,10 +43,14 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
       cl.sets.push_back(a.substr(6));
     } else if (a == "--force") {
       cl.force = true;
+    } else if (a == "--restart") {
+      cl.restart = value(a);
+    } else if (a.rfind("--restart=", 0) == 0) {
+      cl.restart = a.substr(10);
     } else if (a.size() > 1 && a[0] == '-') {
       throw UsageError("unknown option '" + a +
                        "'; allowed: --out DIR, --set key=value, "
-                       "--force, --help, --version");
+                       "--force, --restart DIR, --help, --version");
     } else {
       positional.push_back(a);
     }
@@ -84,6 +88,11 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   if (needs_scene) cl.scene = positional[1];
   if (cl.command != "run" && cl.command != "sweep" && (!cl.out.empty() || cl.force))
     throw UsageError("'" + cl.command + "' takes no --out or --force (only run and sweep do)");
+  if (!cl.restart.empty() && cl.command != "run")
+    throw UsageError("'" + cl.command + "' takes no --restart (only run does)");
+  if (!cl.restart.empty() && (cl.force || (!cl.out.empty() && cl.out != cl.restart)))
+    throw UsageError("--restart DIR continues the run in DIR: no --force, and no --out other "
+                     "than DIR");
   if (cl.command == "sweep" && cl.force)
     throw UsageError("'sweep' takes no --force: it resumes, skipping finished cases");
   if (cl.command == "keys" && !cl.sets.empty()) throw UsageError("'keys' takes no --set");
@@ -93,17 +102,23 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
 std::string help_text(const std::string& command) {
   if (command == "run")
     return R"(usage: slipscale run SCENE.yaml [--out DIR] [--set key.path=value ...] [--force]
+       slipscale run SCENE.yaml --restart DIR [--set key.path=value ...]
 
 Runs one scene: the sliding test (problem: sliding) or the compression check.
   --out DIR        output directory (default results/<scene name>, or
                    results/<scene name>-<hash of the --set values> when there are --set)
   --set k.p=v      override a scene key (any number; `slipscale keys` lists them)
   --force          reuse a directory that holds an earlier run (its outputs are removed first)
+  --restart DIR    continue the sliding run in DIR from DIR/checkpoint.h5 (same scene and
+                   --set values, same number of ranks; refused otherwise, nothing written)
 Writes, in DIR: scene.yaml (the resolved scene: every key, its value and where it came from,
 first), summary.json (status running/finished/failed; averages, identities, inputs, units),
 series.csv and series_columns.csv (one row per step; name, unit and meaning of each column),
-newton.log, timings.txt, and a plot (sliding.png or compression.png).
-Exit status: 0 finished, 1 failed (the reason is printed and in summary.json), 2 usage error.
+newton.log, timings.txt, and a plot (sliding.png or compression.png); the sliding test also
+checkpoint.h5 (keys checkpoint.*: at an interval, at the end, and at SIGINT/SIGTERM, after
+which it stops) and, with fields.interval > 0, fields.h5 + fields.xdmf (open in ParaView).
+Exit status: 0 finished, 1 failed (the reason is printed and in summary.json), 2 usage error,
+130/143 stopped by SIGINT/SIGTERM after a checkpoint (status interrupted).
 Options may come before or after the scene.
 Examples:
   slipscale run drivers/scenes/default.yaml

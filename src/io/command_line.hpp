@@ -23,6 +23,7 @@ struct CommandLine {
   std::string out;                ///< --out DIR ("" = the default directory)
   std::vector<std::string> sets;  ///< every --set key=value, in order
   bool force = false;             ///< --force: reuse a directory that holds an earlier run
+  std::string restart;            ///< --restart DIR: continue the run in DIR
   bool help = false;              ///< --help: print the command's help and exit 0
 };
 

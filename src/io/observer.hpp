@@ -5,6 +5,7 @@
 /// notes the loop makes (cutbacks, the reason it stops) and the finished result. A new output is
 /// a new observer.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ class SlidingObserver {
   /// \brief A line worth logging: a step cutback and its reason, why the run stops.
   virtual void note(const std::string&) {}
   virtual void finished(const homogenization::SlidingResult&) {}
+  /// \brief A checkpoint is written: flush, and give the size of each file written so far (a
+  /// restart truncates them to it, so that no row is missing or repeated).
+  virtual void file_sizes(std::map<std::string, long long>&) {}
 };
 
 /// \brief Several observers as one (in order).
@@ -48,6 +52,9 @@ class Observers : public SlidingObserver {
   }
   void finished(const homogenization::SlidingResult& r) override {
     for (auto* o : list_) o->finished(r);
+  }
+  void file_sizes(std::map<std::string, long long>& sizes) override {
+    for (auto* o : list_) o->file_sizes(sizes);
   }
 
  private:

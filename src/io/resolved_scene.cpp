@@ -118,4 +118,12 @@ std::string resolved_scene_yaml(const Scene& scene, const std::string& header_co
   return std::string(e.c_str()) + "\n";
 }
 
+std::string yaml_content(const std::string& yaml) {
+  return YAML::Dump(YAML::Load(yaml));
+}
+
+std::string scene_content(const Scene& scene) {
+  return yaml_content(resolved_scene_yaml(scene));
+}
+
 }  // namespace slipscale::io

@@ -12,4 +12,10 @@ namespace slipscale::io {
 
 std::string resolved_scene_yaml(const Scene& scene, const std::string& header_comment = "");
 
+/// \brief The resolved scene's content: its YAML re-emitted without comments (what a resumed
+/// case or a restart compares).
+std::string scene_content(const Scene& scene);
+/// \brief The same of a YAML text (a case directory's scene.yaml).
+std::string yaml_content(const std::string& yaml);
+
 }  // namespace slipscale::io

@@ -50,6 +50,17 @@ struct OutputRequest {
   bool temperature_jump = false;  ///< ϑ̄_c: the thermal phase and the ABP
 };
 
+/// \brief Field output (OUT/fields.h5, OUT/fields.xdmf).
+struct FieldOptions {
+  double interval = 0.0;  ///< T₀ between frames; 0: none
+};
+
+/// \brief When OUT/checkpoint.h5 is written (also at the end and at SIGINT/SIGTERM).
+struct CheckpointOptions {
+  int steps = 0;           ///< every this many nominal steps; 0: not by count
+  double seconds = 300.0;  ///< after this much wall time since the last; 0: not by time
+};
+
 /// \brief The material keys of one body as the scene gives them (°C; empty: computed, see the
 /// schema's help), before they become its law (Scene::materials).
 struct MaterialInput {
@@ -86,6 +97,8 @@ struct Scene {
   solvers::NewtonOptions newton;
   solvers::FallbackOptions fallbacks;
   Teuchos::ParameterList linear_solver;  ///< passed to solvers::LinearSolver
+  FieldOptions fields;
+  CheckpointOptions checkpoint;
 
   // Where it came from.
   std::string origin;                          ///< the file (or what parse_scene was told)

@@ -237,6 +237,20 @@ void solver_keys(Schema& s) {
          "largest factor of the stabilization before the run stops");
 }
 
+void output_keys(Schema& s) {
+  s.section("fields", "fields in OUT/fields.h5 + OUT/fields.xdmf for ParaView (docs/fields.md)");
+  s.real("fields.interval", field(&Scene::fields, &FieldOptions::interval), non_negative(),
+         "time between field frames (T₀); a frame at the first accepted step at or after each "
+         "multiple of it, and at the end; 0 = no fields");
+  s.section("checkpoint", "OUT/checkpoint.h5, to continue with --restart OUT (docs/fields.md)");
+  s.integer("checkpoint.interval_steps", field(&Scene::checkpoint, &CheckpointOptions::steps),
+            between(0, 100000000), "a checkpoint every this many nominal steps; 0 = none by count");
+  s.real("checkpoint.interval_seconds", field(&Scene::checkpoint, &CheckpointOptions::seconds),
+         non_negative(),
+         "a checkpoint when this much wall time has passed since the last; 0 = none by time. "
+         "Also always at the end and at SIGINT/SIGTERM");
+}
+
 }  // namespace
 
 const Schema& scene_schema() {
@@ -248,6 +262,7 @@ const Schema& scene_schema() {
     contact_keys(s);
     thermal_keys(s);
     solver_keys(s);
+    output_keys(s);
     return s;
   }();
   return schema;

@@ -3,16 +3,37 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 namespace slipscale::io {
 
+namespace {
+
+std::ios::openmode mode(bool append) {
+  return append ? std::ios::out | std::ios::app : std::ios::out | std::ios::trunc;
+}
+
+/// The size of a file once its stream is flushed.
+long long flushed_size(std::ofstream& out, const std::string& path) {
+  out.flush();
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(path, ec);
+  return ec ? 0 : static_cast<long long>(n);
+}
+
+}  // namespace
+
 SeriesCsv::SeriesCsv(const std::string& dir, const homogenization::AveragingSetup& setup,
-                     bool thermal)
-    : out_(dir + "/series.csv"), setup_(setup) {
+                     bool thermal, bool append)
+    : path_(dir + "/series.csv"), out_(path_, mode(append)), setup_(setup) {
   out_.precision(12);
+  if (append) {
+    header_ = flushed_size(out_, path_) > 0;
+    return;
+  }
   std::ofstream columns(dir + "/series_columns.csv");
   columns << "name,unit,meaning\n";
   for (const auto& c : homogenization::series_columns())
@@ -33,9 +54,19 @@ void SeriesCsv::accepted(const homogenization::SlidingStep& s) {
   out_ << std::endl;
 }
 
-NewtonLog::NewtonLog(const std::string& path, double T0) : out_(path), T0_(T0) {
-  out_ << "# step t/T0: residual norms of each Newton solve (one solve per augmentation)\n";
+void SeriesCsv::file_sizes(std::map<std::string, long long>& sizes) {
+  sizes["series.csv"] = flushed_size(out_, path_);
+}
+
+NewtonLog::NewtonLog(const std::string& path, double T0, bool append)
+    : path_(path), out_(path, mode(append)), T0_(T0) {
   out_.precision(3);
+  if (append) return;
+  out_ << "# step t/T0: residual norms of each Newton solve (one solve per augmentation)\n";
+}
+
+void NewtonLog::file_sizes(std::map<std::string, long long>& sizes) {
+  sizes["newton.log"] = flushed_size(out_, path_);
 }
 
 void NewtonLog::accepted(const homogenization::SlidingStep& s) {

@@ -18,10 +18,14 @@ namespace slipscale::io {
 /// series_columns.csv: name, unit and meaning of every column.
 class SeriesCsv : public SlidingObserver {
  public:
-  SeriesCsv(const std::string& dir, const homogenization::AveragingSetup& setup, bool thermal);
+  /// \brief `append`: continue a restarted run's file (already truncated to its checkpoint).
+  SeriesCsv(const std::string& dir, const homogenization::AveragingSetup& setup, bool thermal,
+            bool append = false);
   void accepted(const homogenization::SlidingStep& s) override;
+  void file_sizes(std::map<std::string, long long>& sizes) override;
 
  private:
+  std::string path_;
   std::ofstream out_;
   homogenization::AveragingSetup setup_;
   bool header_ = false;
@@ -30,10 +34,12 @@ class SeriesCsv : public SlidingObserver {
 /// \brief newton.log: "step t/T0: [ ‖R‖ … ] …", one bracket per Newton solve of the step.
 class NewtonLog : public SlidingObserver {
  public:
-  NewtonLog(const std::string& path, double T0);
+  NewtonLog(const std::string& path, double T0, bool append = false);
   void accepted(const homogenization::SlidingStep& s) override;
+  void file_sizes(std::map<std::string, long long>& sizes) override;
 
  private:
+  std::string path_;
   std::ofstream out_;
   double T0_;
 };

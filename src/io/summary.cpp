@@ -152,6 +152,7 @@ json header_json(const Scene& scene, const RunStatus& st) {
   j["code_version"] = version_text();
   j["started_utc"] = st.started_utc;
   j["ranks"] = st.ranks;
+  if (!st.restarted_after_steps.empty()) j["restarted_after_steps"] = st.restarted_after_steps;
   if (!st.self_consistent_jumps.empty())
     j["self_consistent"] = {
         {"runs", st.self_consistent_jumps.size()},

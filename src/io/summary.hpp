@@ -28,6 +28,8 @@ struct RunStatus {
   /// (run k with θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c of run k − 1, run 1 with ϑ̄_c = 0), converged or not.
   std::vector<double> self_consistent_jumps;
   bool self_consistent_converged = false;
+  /// Restarts (`run --restart`): the accepted steps of the checkpoint each continued from.
+  std::vector<long long> restarted_after_steps;
 };
 
 /// \brief The current time in UTC, ISO 8601.

@@ -2,194 +2,84 @@
 
 #include <chrono>
 #include <cmath>
-#include <memory>
-#include <stdexcept>
 
-#include "assembly/face_loads.hpp"
-#include "assembly/mechanics_problem.hpp"
-#include "contact/enforcement.hpp"
-#include "contact/mortar_contact.hpp"
-#include "geometry/sample.hpp"
 #include "homogenization/averages.hpp"
 #include "homogenization/measures.hpp"
-#include "solvers/linear_solver.hpp"
-#include "stepping/predictor.hpp"
+#include "problems/field_frames.hpp"
+#include "problems/sliding_test.hpp"
 #include "stepping/step_controller.hpp"
-#include "stepping/time_line.hpp"
-#include "thermal/thermal_phase.hpp"
+#include "util/stop_signal.hpp"
 #include "util/timers.hpp"
 
 namespace slipscale::problems {
 
-namespace {
-
-using geometry::Face;
-using homogenization::StepPoint;
-
-/// 1 at the owned dofs of component comp of body b, 0 elsewhere.
-Teuchos::RCP<Vector> body_mask(const assembly::Discretization& d, Teuchos::RCP<const Map> map,
-                               int body, int comp) {
-  auto v = Teuchos::rcp(new Vector(map));
-  auto h = v->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  const auto& owned = d.owned_dofs();
-  for (size_t l = 0; l < owned.size(); ++l) {
-    int b, cp;
-    d.node_location(static_cast<int>(owned[l] / 2), b, cp);
-    h(l, 0) = (b == body && owned[l] % 2 == comp) ? 1.0 : 0.0;
-  }
-  return v;
-}
-
-/// The sliding test's objects (DESIGN.md §2, data flow): samples, numbering and partition, the
-/// Tpetra system with the contact faces coupled all-to-all, the mechanics with mortar contact,
-/// the thermal phase when ϑ̄_c is requested (§1.9), the linear solver.
-struct SlidingModel {
-  geometry::Sample sample;
-  assembly::Discretization disc;
-  assembly::FESystem sys;
-  assembly::MechanicsProblem prob;
-  contact::MortarContact contact;
-  Teuchos::RCP<Vector> unit;     // dead load of a unit pressure on the slave's outer face
-  Teuchos::RCP<Vector> slave_y;  // the slave's vertical dofs (its rigid approach)
-  std::unique_ptr<thermal::ThermalPhase> thermal;
-  solvers::LinearSolver linear;
-  double L;
-
-  SlidingModel(const io::Scene& scene, Teuchos::RCP<const Comm> comm)
-      : sample(geometry::build_sample(scene.sample)),
-        disc({&sample.bodies[0], &sample.bodies[1]}, comm->getSize(), comm->getRank()),
-        sys(disc, comm, 0, {contact::MortarContact::face_dofs(disc)}),
-        prob(sys, scene.materials),
-        contact(disc, sys.owned_map(), scene.contact),
-        unit(assembly::face_traction(sys, geometry::slave, Face::top, 0.0, -1.0)),
-        slave_y(body_mask(disc, sys.owned_map(), geometry::slave, 1)),
-        thermal(thermal_phase(scene, sys)),
-        linear(scene.linear_solver),
-        L(scene.sample.length) {
-    prob.set_extra_terms([this](const Vector& u, Vector& R, bool with_matrix) {
-      contact.add(u, sys, R, with_matrix);
-    });
-    linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
-  }
-
-  /// The thermal phase (DESIGN.md §1.6 step 2, §1.9): only when ϑ̄_c is requested.
-  static std::unique_ptr<thermal::ThermalPhase> thermal_phase(const io::Scene& scene,
-                                                              assembly::FESystem& sys) {
-    if (!scene.outputs.temperature_jump) return nullptr;
-    return std::make_unique<thermal::ThermalPhase>(
-        sys, scene.thermal, std::vector<double>{scene.materials[0].theta, scene.materials[1].theta},
-        scene.materials[0].law.theta0);
-  }
-
-  /// Boundary conditions and load of a step (DESIGN.md §1.3): the master's outer face clamped,
-  /// the slave's outer face moved by the slip, the dead load −t̄_N on it.
-  void load_step(const StepPoint& p, Vector& f) {
-    prob.clear_dirichlet();
-    auto zero = [](double, double) { return 0.0; };
-    prob.prescribe_face(geometry::master, Face::bottom, 0, zero);
-    prob.prescribe_face(geometry::master, Face::bottom, 1, zero);
-    const double ux = p.slip;
-    prob.prescribe_face(geometry::slave, Face::top, 0, [ux](double, double) { return ux; });
-    f.update(p.pressure, *unit, 0.0);
-    prob.set_external_force(f);
-    prob.set_time_step(p.dt);
-  }
-};
-
-/// A failure that no cutback can help (the thermal phase's linear solve): the run stops.
-struct RunStop : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// The step loop's state between steps.
-struct LoopState {
-  Vector u, u_committed, f, R;
-  stepping::Predictor predictor;
-  double t_done = 0.0;
-  double t_attempt = 0.0;  // end of the last attempted substep
-  int steps = 0;
-  bool first = true;
-  bool previous_stabilized = false;
-  explicit LoopState(Teuchos::RCP<const Map> map) : u(map), u_committed(map), f(map), R(map) {}
-};
-
-class SlidingTest {
- public:
-  SlidingTest(const io::Scene& scene, Teuchos::RCP<const Comm> comm, io::SlidingObserver* obs)
-      : scene_(scene),
-        model_(scene, comm),
-        line_(scene),
-        state_(model_.sys.owned_map()),
-        obs_(obs ? obs : &quiet_) {
-    // Newton's relative tolerance refers to the full load (ramp steps with small loads are
-    // not held to a tighter absolute standard than the rest).
-    full_load_ = scene.loading.pressure * model_.unit->norm2();
-  }
-  SlidingResult run();
-
- private:
-  StepPoint point_at(double t_to, double dt) const;
-  std::string attempt(const stepping::SubStep& sub, double t_target, double dt_nominal);
-  void predict(const StepPoint& p);
-  void accept(const StepPoint& p, const contact::EnforcementResult& e, const Vector& u_pred,
-              int cutbacks);
-  void thermal_phase(const StepPoint& p, homogenization::SlidingStep& st);
-  std::string where(int k, double t) const;
-  io::RunHeader header() const;
-  void finish(SlidingResult& out) const;
-
-  const io::Scene& scene_;
-  SlidingModel model_;
-  stepping::TimeLine line_;
-  LoopState state_;
-  io::SlidingObserver quiet_;
-  io::SlidingObserver* obs_;
-  double full_load_ = 0.0;
-  SlidingResult out_;
-};
+namespace detail {
 
 /// The time line and the step loop: every nominal step advanced by the step controller, each
 /// attempt one predictor + contact enforcement, each accepted step measured, averaged at the end.
 SlidingResult SlidingTest::run() {
   const auto wall0 = std::chrono::steady_clock::now();
+  const double wall_before = control_.restart ? control_.restart->wall_seconds : 0.0;
   auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   out_.num_dofs = model_.disc.num_dofs();
   obs_->started(header());
+  int k = 1;
+  if (control_.restart) {
+    restore(*control_.restart);
+    k = static_cast<int>(control_.restart->next_step);
+    obs_->note("restarted from " + control_.checkpoint + " after step " + std::to_string(k - 1) +
+               " (t/T0 = " + std::to_string(state_.t_done / scene_.T0) + ")");
+  }
   stepping::StepController control(scene_.fallbacks.max_cutbacks);
-  int k = 0;
   control.on_cutback([&](const std::string& why) {
     obs_->note("step " + std::to_string(k) + ": " + why + "; halving the step");
   });
-  for (k = 1; k <= line_.num_steps(); ++k) {
-    const double t_target = line_.time_of(k), dt_nominal = t_target - line_.time_of(k - 1);
-    auto unfinished = [&] { return state_.t_done < t_target - line_.tolerance(); };
-    auto attempt = [&](const stepping::SubStep& s) {
-      return this->attempt(s, t_target, dt_nominal);
-    };
-    stepping::StepOutcome outcome;
-    try {
-      outcome = control.advance(line_.base_level(k), unfinished, attempt);
-    } catch (const RunStop& e) {
-      outcome = {false, 0, ""};
-      out_.message = where(k, state_.t_attempt) + ": " + e.what();
+  for (; k <= line_.num_steps(); ++k) {
+    if (!advance(control, k)) {
+      out_.wall_seconds = wall();
+      obs_->note("slipscale: " + out_.message);
+      return out_;
     }
-    if (!outcome.ok) {
-      if (out_.message.empty())
-        out_.message = where(k, state_.t_attempt) + ": no convergence after " +
-                       std::to_string(control.max_cutbacks()) +
-                       " step cutbacks: " + outcome.failure;
+    const int due = checkpoint_due(k, wall());
+    if (due > 0) checkpoint(k + 1, wall());
+    if (due == 2) {
+      out_.interrupted = true;
+      out_.message = where(k, state_.t_done) + ": stopped by " +
+                     util::signal_name(util::stop_signal()) + " after writing " +
+                     control_.checkpoint + "; continue with --restart";
       out_.wall_seconds = wall();
       obs_->note("slipscale: " + out_.message);
       return out_;
     }
   }
+  if (!control_.checkpoint.empty()) checkpoint(k, wall());
   out_.converged = true;
   finish(out_);
   out_.wall_seconds = wall();
   obs_->finished(out_);
   return out_;
+}
+
+/// Nominal step k by the step controller; false (the reason in out_.message) when it fails.
+bool SlidingTest::advance(const stepping::StepController& control, int k) {
+  const double t_target = line_.time_of(k), dt_nominal = t_target - line_.time_of(k - 1);
+  auto unfinished = [&] { return state_.t_done < t_target - line_.tolerance(); };
+  auto attempt = [&](const stepping::SubStep& s) { return this->attempt(s, t_target, dt_nominal); };
+  stepping::StepOutcome outcome;
+  try {
+    outcome = control.advance(line_.base_level(k), unfinished, attempt);
+  } catch (const RunStop& e) {
+    outcome = {false, 0, ""};
+    out_.message = where(k, state_.t_attempt) + ": " + e.what();
+  }
+  if (outcome.ok) return true;
+  if (out_.message.empty())
+    out_.message = where(k, state_.t_attempt) + ": no convergence after " +
+                   std::to_string(control.max_cutbacks()) + " step cutbacks: " + outcome.failure;
+  return false;
 }
 
 std::string SlidingTest::where(int k, double t) const {
@@ -259,7 +149,14 @@ void SlidingTest::accept(const StepPoint& p, const contact::EnforcementResult& e
     homogenization::measure_stabilization(state_.u, u_pred, state_.u_committed,
                                           e.stabilization_stiffness, full_load_, p.dt, model_.L,
                                           st.measures);
+  FieldFrames* fields = control_.fields && control_.fields->due(p.t) ? control_.fields : nullptr;
+  if (fields) fields->collect(model_, state_.u, p.dt);
   thermal_phase(p, st);
+  if (fields) {
+    homogenization::StepPoint at = p;
+    at.step = state_.steps + 1;
+    fields->write(model_, state_.u, at);
+  }
   model_.prob.commit(state_.u);
   state_.predictor.accept(state_.u_committed, p.dt, p.dragging, state_.first);
   state_.previous_stabilized = e.stabilization > 0.0;
@@ -323,11 +220,11 @@ void SlidingTest::finish(SlidingResult& out) const {
   out.timings = util::phase_timings(phases);
 }
 
-}  // namespace
+}  // namespace detail
 
 SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
-                          io::SlidingObserver* observer) {
-  SlidingTest test(scene, comm, observer);
+                          io::SlidingObserver* observer, const RunControl& control) {
+  detail::SlidingTest test(scene, comm, observer, control);
   return test.run();
 }
 

@@ -8,12 +8,14 @@
 #include <Teuchos_CommHelpers.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "homogenization/averages.hpp"
+#include "io/checkpoint.hpp"
 #include "io/output_dir.hpp"
 #include "io/resolved_scene.hpp"
 #include "io/results_table.hpp"
@@ -21,7 +23,10 @@
 #include "io/step_writers.hpp"
 #include "io/summary.hpp"
 #include "problems/compression.hpp"
+#include "problems/field_frames.hpp"
 #include "problems/sliding.hpp"
+#include "util/raw_mpi.hpp"
+#include "util/stop_signal.hpp"
 
 namespace slipscale::runner {
 
@@ -51,8 +56,8 @@ bool start_outputs(const Scene& scene, const RunOptions& opt, const io::RunStatu
 
 /// How a run ended (rank 0): the status for its final summary; the reason printed if it failed.
 io::RunStatus ended(io::RunStatus status, bool converged, const std::string& message,
-                    bool console) {
-  status.status = converged ? "finished" : "failed";
+                    bool console, bool interrupted = false) {
+  status.status = converged ? "finished" : interrupted ? "interrupted" : "failed";
   status.failure = message;
   if (!converged && console) std::cerr << "slipscale: " << message << "\n";
   return status;
@@ -100,23 +105,34 @@ int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io:
 }
 
 /// One run of the sliding test; the step writers follow the loop on rank 0: series.csv and
-/// newton.log flushed step by step, so a run that stops keeps what it did.
-homogenization::SlidingResult sliding_once(const Scene& scene, CommPtr comm,
-                                           const RunOptions& opt) {
+/// newton.log flushed step by step, so a run that stops keeps what it did. Checkpoints go to
+/// OUT/checkpoint.h5, fields to OUT/fields.h5 when the scene asks for them.
+homogenization::SlidingResult sliding_once(const Scene& scene, CommPtr comm, const RunOptions& opt,
+                                           const io::CheckpointData* restart = nullptr) {
   io::Observers observers;
   std::unique_ptr<io::SeriesCsv> csv;
   std::unique_ptr<io::NewtonLog> newton_log;
   io::ProgressLine progress;
+  const bool append = restart != nullptr;
   if (comm->getRank() == 0) {
     const homogenization::AveragingSetup setup{scene.loading.pressure, scene.loading.velocity,
                                                scene.T0, 0.0, 0.0};
-    csv = std::make_unique<io::SeriesCsv>(opt.out, setup, scene.outputs.temperature_jump);
-    newton_log = std::make_unique<io::NewtonLog>(opt.out + "/newton.log", scene.T0);
+    csv = std::make_unique<io::SeriesCsv>(opt.out, setup, scene.outputs.temperature_jump, append);
+    newton_log = std::make_unique<io::NewtonLog>(opt.out + "/newton.log", scene.T0, append);
     observers.add(*csv);
     observers.add(*newton_log);
     if (opt.console) observers.add(progress);
   }
-  return problems::run_sliding(scene, comm, &observers);
+  problems::RunControl control;
+  control.checkpoint = io::checkpoint_path(opt.out);
+  control.scene_content = io::scene_content(scene);
+  control.restart = restart;
+  std::unique_ptr<problems::FieldFrames> fields;
+  if (scene.fields.interval > 0.0) {
+    fields = std::make_unique<problems::FieldFrames>(scene, comm, opt.out, restart);
+    control.fields = fields.get();
+  }
+  return problems::run_sliding(scene, comm, &observers, control);
 }
 
 /// The self-consistent temperature jump (paper §4.3): with h̄ᶜ given, θ̄⁽¹⁾ = θ̄⁽²⁾ + ϑ̄_c
@@ -160,17 +176,21 @@ homogenization::SlidingResult self_consistent(const Scene& scene, CommPtr comm,
   return r;
 }
 
-int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status) {
+int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::RunStatus status,
+                const io::CheckpointData* restart) {
   const bool root = comm->getRank() == 0;
   if (root && opt.console) std::cout << io::modeled_lines(scene);
+  util::catch_stop_signals();
   const auto r = scene.thermal.self_consistent_tolerance > 0.0
                      ? self_consistent(scene, comm, opt, status)
-                     : sliding_once(scene, comm, opt);
+                     : sliding_once(scene, comm, opt, restart);
   io::write_timings(*comm, opt.out);
-  if (!root) return r.converged ? 0 : 1;
-  io::write_sliding_summary(scene, ended(status, r.converged, r.message, opt.console), &r,
+  const int failed = r.interrupted ? 128 + util::stop_signal() : 1;
+  if (!root) return r.converged ? 0 : failed;
+  io::write_sliding_summary(scene,
+                            ended(status, r.converged, r.message, opt.console, r.interrupted), &r,
                             opt.out + "/summary.json");
-  if (!r.converged) return 1;
+  if (!r.converged) return failed;
   ResultsStream results(opt);
   if (!status.self_consistent_jumps.empty()) {
     results.get() << "self-consistent theta_c: " << status.self_consistent_jumps.size()
@@ -183,6 +203,35 @@ int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::Run
   return shown(opt, "plot_sliding.py", "sliding.png");
 }
 
+/// A restart's checkpoint, read and checked (collective), and the step files cut back to it
+/// (rank 0); null, with the reason on stderr, when it cannot be used: nothing is written then.
+std::unique_ptr<io::CheckpointData> restart_point(const Scene& scene, const RunOptions& opt,
+                                                  const Teuchos::Comm<int>& comm) {
+  std::string refused;
+  if (scene.problem != "sliding")
+    refused = "--restart: only the sliding test writes checkpoints (this scene: " +
+              scene.problem + ")";
+  else if (scene.thermal.self_consistent_tolerance > 0.0)
+    refused = "--restart: not with the self-consistent iteration (whole runs; rerun it)";
+  std::unique_ptr<io::CheckpointData> c;
+  if (refused.empty()) {
+    try {
+      c = std::make_unique<io::CheckpointData>(io::read_checkpoint(
+          util::raw_mpi(comm), io::checkpoint_path(opt.out), io::scene_content(scene)));
+    } catch (const std::exception& e) {
+      refused = e.what();
+    }
+  }
+  if (!refused.empty()) {
+    if (comm.getRank() == 0) std::cerr << "slipscale: " << refused << "\n";
+    return nullptr;
+  }
+  if (comm.getRank() == 0)
+    for (const auto& [name, size] : c->file_sizes)
+      std::filesystem::resize_file(opt.out + "/" + name, static_cast<std::uintmax_t>(size));
+  return c;
+}
+
 }  // namespace
 
 int run_scene(const Scene& scene, CommPtr comm, const RunOptions& opt) {
@@ -190,13 +239,21 @@ int run_scene(const Scene& scene, CommPtr comm, const RunOptions& opt) {
   io::RunStatus status;
   status.ranks = comm->getSize();
   status.started_utc = io::utc_now();
-  if (!start_outputs(scene, opt, status, *comm)) return 1;
+  std::unique_ptr<io::CheckpointData> restart;
+  if (opt.restart) {
+    restart = restart_point(scene, opt, *comm);
+    if (!restart) return 1;
+    status.restarted_after_steps.push_back(restart->steps);
+    if (root) io::write_summary(scene, status, opt.out + "/summary.json");
+  } else if (!start_outputs(scene, opt, status, *comm)) {
+    return 1;
+  }
   if (root && opt.console)
     std::cout << "slipscale: scene '" << scene.name << "' (" << scene.problem << "), "
               << comm->getSize() << " rank(s), Kokkos " << ExecSpace::name() << " x"
               << ExecSpace().concurrency() << ", outputs in " << opt.out << "\n";
   try {
-    return scene.problem == "sliding" ? run_sliding(scene, comm, opt, status)
+    return scene.problem == "sliding" ? run_sliding(scene, comm, opt, status, restart.get())
                                       : run_compression(scene, comm, opt, status);
   } catch (const std::exception& e) {
     if (root) {

@@ -20,10 +20,15 @@ struct RunOptions {
   bool console = true;  ///< progress, results and warnings on stdout and the plot drawn; else
                         ///< the results table and warnings into OUT/results.txt, nothing shown
   std::string header;   ///< the first line of OUT/scene.yaml
+  /// Continue the sliding run in `out` from OUT/checkpoint.h5 (`run --restart OUT`): refused
+  /// unless it was written for this scene with as many ranks; series.csv and newton.log are cut
+  /// back to the checkpoint and continued.
+  bool restart = false;
 };
 
 /// \brief How a run ended: 0 finished, 1 failed (the reason in OUT/summary.json and, on the
-/// console, on stderr). Collective over comm; rank 0 writes.
+/// console, on stderr), 130 or 143 stopped by SIGINT or SIGTERM after writing a checkpoint
+/// (status "interrupted"). Collective over comm; rank 0 writes.
 int run_scene(const io::Scene& scene, Teuchos::RCP<const Teuchos::Comm<int>> comm,
               const RunOptions& opt);
 

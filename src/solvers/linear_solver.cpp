@@ -98,14 +98,27 @@ struct LinearSolver::Impl {
   int reuse = 0;
   bool stale = false;     // the factors are of an earlier matrix
   bool refactor = false;  // the last lagged solve was slow: factor the next matrix
-  void factor();
+  // With reuse: the values of the matrix the factors are of (a checkpoint keeps them, so that
+  // a restarted run reuses the same factors), and those of a restored checkpoint.
+  std::vector<double> factored_values, restored_values;
+  void factor(const CrsMatrix& M);
+  void factor_restored(CrsMatrix& M);
   bool solve_on_lagged_factors(const Vector& b, Vector& x, double tolerance,
                                LinearSolveResult& res);
   void solve_direct(const Vector& b, Vector& x);
   void solve_iterative(const Vector& b, Vector& x, LinearSolveResult& res);
 };
 
-void LinearSolver::Impl::factor() {
+namespace {
+
+Kokkos::View<double*, Kokkos::HostSpace> host_values(const CrsMatrix& M) {
+  auto v = M.getLocalMatrixHost().values;
+  return Kokkos::View<double*, Kokkos::HostSpace>(v.data(), v.extent(0));
+}
+
+}  // namespace
+
+void LinearSolver::Impl::factor(const CrsMatrix& M) {
   util::ScopedTimer timer(util::Phase::klu2_factorization);
   if (!symbolic_done) {
     direct->symbolicFactorization();
@@ -114,6 +127,25 @@ void LinearSolver::Impl::factor() {
   direct->numericFactorization();
   stale = false;
   refactor = false;
+  if (reuse > 0 && gather == nullptr) {
+    const auto v = host_values(M);
+    factored_values.assign(v.data(), v.data() + v.extent(0));
+  }
+}
+
+/// The factors of a restored checkpoint: M's values swapped for the saved ones while KLU2
+/// factors it, then put back.
+void LinearSolver::Impl::factor_restored(CrsMatrix& M) {
+  auto v = host_values(M);
+  if (restored_values.size() != v.extent(0))
+    throw std::runtime_error("checkpoint: the linear solver's saved matrix has " +
+                             std::to_string(restored_values.size()) + " values, this one " +
+                             std::to_string(v.extent(0)));
+  std::vector<double> current(v.data(), v.data() + v.extent(0));
+  std::copy(restored_values.begin(), restored_values.end(), v.data());
+  factor(M);
+  std::copy(current.begin(), current.end(), v.data());
+  restored_values.clear();
 }
 
 LinearSolver::LinearSolver(const Teuchos::ParameterList& params) : impl_(new Impl) {
@@ -157,15 +189,28 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
       M = s.gather->serial;  // null off rank 0
     }
     if (!M.is_null()) {
-      if (s.direct.is_null() || s.A.get() != A.get()) {
+      if (!s.restored_values.empty()) {
+        // A restarted run: the factors it had at its checkpoint, then as the run went on.
+        const bool refactor = s.refactor;
         s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
         s.symbolic_done = false;
-        s.factor();
+        s.factor_restored(*M);
+        s.refactor = refactor;
+        if (!refactor) {
+          s.stale = true;
+        } else {
+          s.direct->setA(M, Amesos2::SYMBFACT);
+          s.factor(*M);
+        }
+      } else if (s.direct.is_null() || s.A.get() != A.get()) {
+        s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
+        s.symbolic_done = false;
+        s.factor(*M);
       } else if (s.reuse > 0 && s.gather == nullptr && !s.refactor) {
         s.stale = true;  // the same matrix object with new values: factored only if needed
       } else {
         s.direct->setA(M, Amesos2::SYMBFACT);
-        s.factor();
+        s.factor(*M);
       }
     }
     s.A = A;
@@ -222,7 +267,7 @@ bool LinearSolver::Impl::solve_on_lagged_factors(const Vector& b, Vector& x, dou
   res.converged = lagged;
   if (!lagged) {
     direct->setA(A, Amesos2::SYMBFACT);
-    factor();
+    factor(*A);
     x.putScalar(0.0);
   } else if (2 * res.iterations > reuse) {
     refactor = true;  // the factors have aged: the next matrix is factored
@@ -284,6 +329,23 @@ void LinearSolver::Impl::solve_iterative(const Vector& b, Vector& x, LinearSolve
   if (!res.converged)
     res.message = "Belos " + method + " did not converge in " + std::to_string(res.iterations) +
                   " iterations";
+}
+
+std::vector<double> LinearSolver::save_state() const {
+  const Impl& s = *impl_;
+  if (s.factored_values.empty()) return {};
+  std::vector<double> v{s.refactor ? 1.0 : 0.0};
+  v.insert(v.end(), s.factored_values.begin(), s.factored_values.end());
+  return v;
+}
+
+void LinearSolver::restore_state(const std::vector<double>& v) {
+  Impl& s = *impl_;
+  if (v.empty()) return;
+  if (s.reuse == 0 || s.type != "KLU2")
+    throw std::runtime_error("checkpoint: saved factors, but this linear solver reuses none");
+  s.refactor = v[0] != 0.0;
+  s.restored_values.assign(v.begin() + 1, v.end());
 }
 
 LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double tolerance) {

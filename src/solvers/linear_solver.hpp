@@ -43,6 +43,13 @@ class LinearSolver {
   /// factorization"), which otherwise iterates to 1e-12 (a direct solve is exact anyway; Belos
   /// keeps its own "Convergence Tolerance").
   LinearSolveResult solve(const Vector& b, Vector& x, double tolerance = 0.0);
+  /// \brief What carries from one matrix to the next, for a checkpoint: with "reuse
+  /// factorization" (KLU2, one rank) the values of the matrix whose factors are reused and
+  /// whether the next matrix is to be factored; empty otherwise. After restore_state the next
+  /// set_matrix factors the saved values first, so a restarted run reuses the same factors.
+  /// (MueLu's "reuse preconditioner" keeps a hierarchy that is not saved: a restart rebuilds it.)
+  std::vector<double> save_state() const;
+  void restore_state(const std::vector<double>& state);
   const std::string& type() const;
 
  private:

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "assembly/vector_values.hpp"
+#include "util/flat_state.hpp"
+
 namespace slipscale::stepping {
 
 namespace {
@@ -54,6 +57,30 @@ void Predictor::accept(const Vector& u_before, double dt, bool dragging, bool fi
     history_.insert(history_.begin(), {Vector(u_before, Teuchos::Copy), dt});
   }
   previous_dragging_ = dragging;
+}
+
+std::vector<double> Predictor::save() const {
+  util::FlatWriter w;
+  w.put(previous_dragging_ ? 1.0 : 0.0);
+  w.put(static_cast<double>(history_.size()));
+  for (const PastState& p : history_) {
+    w.put(p.dt);
+    w.put(assembly::local_values(p.u));
+  }
+  return std::move(w.values());
+}
+
+void Predictor::restore(const std::vector<double>& flat, Teuchos::RCP<const Map> map) {
+  util::FlatReader r(flat, "predictor");
+  previous_dragging_ = r.get() != 0.0;
+  const int n = r.get_int();
+  history_.clear();
+  for (int j = 0; j < n; ++j) {
+    PastState p{Vector(map), r.get()};
+    assembly::set_local_values(p.u, r.get_vector(), "predictor");
+    history_.push_back(std::move(p));
+  }
+  r.done();
 }
 
 }  // namespace slipscale::stepping

@@ -28,6 +28,10 @@ class Predictor {
   /// the run (a rigid approach of the slave, no trend) and a change of phase clear the history.
   void accept(const Vector& u_before, double dt, bool dragging, bool first);
   void clear() { history_.clear(); }
+  /// \brief The history as doubles (this rank's values), for a checkpoint.
+  std::vector<double> save() const;
+  /// \brief Back from save(); `map` is the displacement map of the run.
+  void restore(const std::vector<double>& flat, Teuchos::RCP<const Map> map);
 
  private:
   struct PastState {

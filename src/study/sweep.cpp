@@ -5,7 +5,6 @@
 #include <mpi.h>
 #include <yaml-cpp/yaml.h>
 #include <Teuchos_CommHelpers.hpp>
-#include <Teuchos_DefaultMpiComm.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -14,6 +13,7 @@
 
 #include "io/output_dir.hpp"
 #include "io/resolved_scene.hpp"
+#include "util/raw_mpi.hpp"
 #include "io/run_files.hpp"
 #include "io/scene.hpp"
 #include "runner/run_scene.hpp"
@@ -63,16 +63,6 @@ class SharedCounters {
   long* base_ = nullptr;
   MPI_Win win_;
 };
-
-MPI_Comm raw(const CommPtr& comm) {
-  auto mpi = Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm, true);
-  return (*mpi->getRawMpiComm())();
-}
-
-/// The scene's content without comments, to compare with a case directory's scene.yaml.
-std::string content(const std::string& yaml) {
-  return YAML::Dump(YAML::Load(yaml));
-}
 
 /// Whether dir holds a finished run of this resolved scene.
 bool finished_earlier(const std::string& dir, const std::string& scene_content) {
@@ -128,7 +118,7 @@ struct Progress {
 int one_case(const Study& s, const Case& c, const io::Scene& scene, const std::string& dir,
              const CommPtr& group, SharedCounters& counters, const Progress& p) {
   const bool leader = group->getRank() == 0;
-  const std::string scene_now = content(io::resolved_scene_yaml(scene));
+  const std::string scene_now = io::scene_content(scene);
   int skip = leader && finished_earlier(dir, scene_now) ? 1 : 0;
   Teuchos::broadcast(*group, 0, Teuchos::outArg(skip));
   int rc = 0;
@@ -192,7 +182,7 @@ std::vector<int> run_cases(const Loaded& l, const std::string& out, const CommPt
   const CommPtr group = comm->split(comm->getRank() / s.ranks_per_case, comm->getRank());
   std::vector<int> outcome(l.cases.size(), 0);
   {
-    SharedCounters counters(raw(comm));
+    SharedCounters counters(util::raw_mpi(*comm));
     Progress progress;
     progress.total = static_cast<int>(l.cases.size());
     for (;;) {

@@ -5,10 +5,12 @@
 #include <stdexcept>
 
 #include "assembly/face_loads.hpp"
+#include "assembly/vector_values.hpp"
 #include "assembly/fe_system.hpp"
 #include "contact/mortar_contact.hpp"
 #include "solvers/linear_solver.hpp"
 #include "thermal/thermal_system.hpp"
+#include "util/flat_state.hpp"
 #include "util/timers.hpp"
 
 namespace slipscale::thermal {
@@ -154,6 +156,24 @@ ThermalStep ThermalPhase::solve_coupled(const Vector& u, const contact::MortarCo
                                         double dt, double gamma1) {
   if (!(dt > 0.0)) throw std::invalid_argument("ThermalPhase::solve_coupled: dt must be positive");
   return solve_step(u, contact, dt, gamma1, true);
+}
+
+std::vector<double> ThermalPhase::save_state() const {
+  util::FlatWriter w;
+  w.put(impl_->started ? 1.0 : 0.0);
+  w.put(impl_->solved ? 1.0 : 0.0);
+  w.put(assembly::local_values(*impl_->theta));
+  w.put(assembly::local_values(*impl_->theta_old));
+  return std::move(w.values());
+}
+
+void ThermalPhase::restore_state(const std::vector<double>& flat) {
+  util::FlatReader r(flat, "thermal");
+  impl_->started = r.get() != 0.0;
+  impl_->solved = r.get() != 0.0;
+  assembly::set_local_values(*impl_->theta, r.get_vector(), "thermal");
+  assembly::set_local_values(*impl_->theta_old, r.get_vector(), "thermal");
+  r.done();
 }
 
 Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {

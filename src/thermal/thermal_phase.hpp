@@ -61,6 +61,10 @@ class ThermalPhase {
   Kokkos::View<double**> point_temperatures(int b);
   /// \brief Temperatures of the last OHP (owned nodes, K).
   const Vector& temperature() const;
+  /// \brief The fields a transient or coupled phase continues from (this rank's values), for a
+  /// checkpoint; restore_state takes them back.
+  std::vector<double> save_state() const;
+  void restore_state(const std::vector<double>& flat);
   /// \brief The owned node map of the temperature.
   Teuchos::RCP<const Map> node_map() const;
 

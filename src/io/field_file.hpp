@@ -1,0 +1,62 @@
+#pragma once
+/// \file field_file.hpp
+/// \brief OUT/fields.h5 and OUT/fields.xdmf (docs/fields.md): frames of fields on structured
+/// grids written collectively from every rank (parallel HDF5), and the XDMF that lets ParaView
+/// open the whole time series with no plug-in. The XDMF is rewritten (atomically, rank 0)
+/// after every frame, so it always describes the frames the HDF5 file holds.
+
+#include <mpi.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace slipscale::io {
+
+class H5File;
+
+/// \brief One field on a grid: `components` values per point, this rank's points.
+struct FieldArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;  ///< point by point
+};
+
+/// \brief A grid of one frame: ny × nx points in a structured (2DSMesh) layout, the points this
+/// rank holds (row-major indices) with their deformed position "x" (2 components) among the
+/// arrays; or plain data (nx points, ny = 0) that the XDMF does not show (control points).
+struct FieldGrid {
+  std::string name;
+  long long nx = 0, ny = 0;
+  std::vector<long long> my_points;
+  std::vector<FieldArray> arrays;
+};
+
+class FieldFile {
+ public:
+  /// \param append continue a restarted run's file: frames after `keep_steps` accepted steps
+  /// are dropped. Collective.
+  FieldFile(const std::string& dir, MPI_Comm comm, const std::string& scene_yaml,
+            const std::string& code_version, bool append, long long keep_steps);
+  ~FieldFile();
+  /// \brief Collective: a frame at an accepted step (time in µs and in T₀).
+  void write_frame(long long step, double time_us, double t_over_T0,
+                   const std::vector<FieldGrid>& grids);
+  int frames() const { return static_cast<int>(frames_.size()); }
+
+ private:
+  struct Frame {
+    std::string group;
+    double time;
+  };
+  void write_xdmf() const;
+  std::string dir_;
+  MPI_Comm comm_;
+  int rank_ = 0;
+  std::unique_ptr<H5File> file_;
+  std::vector<Frame> frames_;
+  std::vector<FieldGrid> layout_;  // names, sizes and arrays of the grids (values dropped)
+};
+
+}  // namespace slipscale::io
