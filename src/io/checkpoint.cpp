@@ -174,4 +174,15 @@ CheckpointData read_checkpoint(MPI_Comm comm, const std::string& path,
   return d;
 }
 
+bool checkpoint_matches(const std::string& path, const std::string& scene_content, int ranks) {
+  if (::access(path.c_str(), R_OK) != 0) return false;
+  try {
+    H5File f(path, H5File::Mode::read, MPI_COMM_SELF);
+    check_header(f, path, scene_content, ranks);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace slipscale::io

@@ -48,4 +48,8 @@ void write_checkpoint(MPI_Comm comm, const std::string& path, const CheckpointDa
 CheckpointData read_checkpoint(MPI_Comm comm, const std::string& path,
                                const std::string& scene_content);
 
+/// \brief Whether `path` holds a readable checkpoint of this scene written by `ranks` ranks
+/// (this process alone reads it: a sweep's leader deciding whether a case resumes).
+bool checkpoint_matches(const std::string& path, const std::string& scene_content, int ranks);
+
 }  // namespace slipscale::io

@@ -60,7 +60,7 @@ void FieldFile::write_frame(long long step, double time_us, double t_over_T0,
     const std::string gg = g + "/" + grid.name;
     file_->create_group(gg);
     const long long n = grid.ny > 0 ? grid.nx * grid.ny : grid.nx;
-    FieldGrid layout{grid.name, grid.nx, grid.ny, {}, {}};
+    FieldGrid layout{grid.name, grid.nx, grid.ny, grid.own_xdmf, {}, {}};
     for (const FieldArray& a : grid.arrays) {
       file_->write_rows(gg + "/" + a.name, n, a.components, grid.my_points, a.values);
       layout.arrays.push_back({a.name, a.components, {}});
@@ -72,8 +72,8 @@ void FieldFile::write_frame(long long step, double time_us, double t_over_T0,
   write_xdmf();
 }
 
-void FieldFile::write_xdmf() const {
-  if (rank_ != 0) return;
+/// The XDMF of the grids in fields.xdmf (own false) or of the grid `name` (own true).
+std::string FieldFile::xdmf_text(bool own, const std::string& name) const {
   std::ostringstream x;
   x.precision(12);
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n<Domain>\n"
@@ -82,8 +82,8 @@ void FieldFile::write_xdmf() const {
     x << "<Grid Name=\"frame\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
       << "<Time Value=\"" << f.time << "\"/>\n";
     for (const FieldGrid& grid : layout_) {
-      if (grid.ny == 0) continue;  // plain data
-      const std::string dims = std::to_string(grid.ny) + " " + std::to_string(grid.nx);
+      if (grid.ny == 0 || grid.own_xdmf != own || (own && grid.name != name)) continue;
+      const std::string dims = "1 " + std::to_string(grid.ny) + " " + std::to_string(grid.nx);
       auto item = [&](const FieldArray& a) {
         std::ostringstream d;
         d << "<DataItem Dimensions=\"" << grid.nx * grid.ny
@@ -93,9 +93,9 @@ void FieldFile::write_xdmf() const {
         return d.str();
       };
       x << "<Grid Name=\"" << grid.name << "\" GridType=\"Uniform\">\n"
-        << "<Topology TopologyType=\"2DSMesh\" Dimensions=\"" << dims << "\"/>\n";
+        << "<Topology TopologyType=\"3DSMesh\" Dimensions=\"" << dims << "\"/>\n";
       for (const FieldArray& a : grid.arrays)
-        if (a.name == "x") x << "<Geometry GeometryType=\"XY\">\n" << item(a) << "</Geometry>\n";
+        if (a.name == "x") x << "<Geometry GeometryType=\"XYZ\">\n" << item(a) << "</Geometry>\n";
       for (const FieldArray& a : grid.arrays) {
         if (a.name == "x") continue;
         x << "<Attribute Name=\"" << a.name << "\" AttributeType=\""
@@ -107,7 +107,15 @@ void FieldFile::write_xdmf() const {
     x << "</Grid>\n";
   }
   x << "</Grid>\n</Domain>\n</Xdmf>\n";
-  write_atomically(dir_ + "/fields.xdmf", x.str());
+  return x.str();
+}
+
+void FieldFile::write_xdmf() const {
+  if (rank_ != 0) return;
+  write_atomically(dir_ + "/fields.xdmf", xdmf_text(false, ""));
+  for (const FieldGrid& grid : layout_)
+    if (grid.own_xdmf && grid.ny > 0)
+      write_atomically(dir_ + "/fields-" + grid.name + ".xdmf", xdmf_text(true, grid.name));
 }
 
 }  // namespace slipscale::io

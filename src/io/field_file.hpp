@@ -2,7 +2,8 @@
 /// \file field_file.hpp
 /// \brief OUT/fields.h5 and OUT/fields.xdmf (docs/fields.md): frames of fields on structured
 /// grids written collectively from every rank (parallel HDF5), and the XDMF that lets ParaView
-/// open the whole time series with no plug-in. The XDMF is rewritten (atomically, rank 0)
+/// open the whole time series with no plug-in (fields.xdmf the bodies, fields-slave_face.xdmf the
+/// contact face; ParaView's "XDMF Reader (Xdmf3ReaderS)"). The XDMF is rewritten (atomically, rank 0)
 /// after every frame, so it always describes the frames the HDF5 file holds.
 
 #include <mpi.h>
@@ -23,12 +24,15 @@ struct FieldArray {
   std::vector<double> values;  ///< point by point
 };
 
-/// \brief A grid of one frame: ny × nx points in a structured (2DSMesh) layout, the points this
-/// rank holds (row-major indices) with their deformed position "x" (2 components) among the
-/// arrays; or plain data (nx points, ny = 0) that the XDMF does not show (control points).
+/// \brief A grid of one frame: ny × nx points in a structured layout (an XDMF 3DSMesh one
+/// point thick), the points this rank holds (row-major indices) with their deformed position
+/// "x" (3 components, z = 0) among the arrays; or plain data (nx points, ny = 0) that the XDMF does not show (control points).
 struct FieldGrid {
   std::string name;
   long long nx = 0, ny = 0;
+  /// In an XDMF file of its own, OUT/fields-<name>.xdmf (ParaView colours a collection only by
+  /// an array that every grid in it has: the slave face's contact fields go there).
+  bool own_xdmf = false;
   std::vector<long long> my_points;
   std::vector<FieldArray> arrays;
 };
@@ -51,6 +55,7 @@ class FieldFile {
     double time;
   };
   void write_xdmf() const;
+  std::string xdmf_text(bool own, const std::string& name) const;
   std::string dir_;
   MPI_Comm comm_;
   int rank_ = 0;

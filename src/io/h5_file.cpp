@@ -183,6 +183,7 @@ void write_selection(hid_t file, const std::string& path, const std::string& nam
                         H5P_DEFAULT),
              H5Dclose);
   if (set < 0) throw H5Error("'" + path + "': cannot create dataset '" + name + "'");
+  if (rows == 0) return;  // an empty dataset (the same on every rank): nothing to write
   const hsize_t mdim = count > 0 ? count : 1;
   Handle mem(H5Screate_simple(1, &mdim, nullptr), H5Sclose);
   if (count > 0) {

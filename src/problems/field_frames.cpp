@@ -57,14 +57,14 @@ void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
     const auto& q = m.sys.quadrature()[b];
     const int ppd = static_cast<int>(std::lround(std::sqrt(q.points)));
     const geometry::Patch& patch = m.sample.bodies[b];
-    io::FieldGrid g{body_name(b), patch.nx() * ppd, patch.ny() * ppd, {}, {}};
+    io::FieldGrid g{body_name(b), patch.nx() * ppd, patch.ny() * ppd, false, {}, {}};
     const auto pf = m.sys.point_fields(m.prob.materials(), dt, u, b);
     auto host = [](const auto& v) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v); };
     const auto x = host(pf.x), uu = host(pf.u), s = host(pf.stress), dmg = host(pf.damage);
     const auto ve = host(pf.viscous_strain), dis = host(pf.dissipation);
     const auto elements = host(q.elements);
     const bool damage = m.prob.materials()[b].law.damage;
-    g.arrays = {{"x", 2, {}},         {"displacement", 3, {}}, {"sigma_xx", 1, {}},
+    g.arrays = {{"x", 3, {}},         {"displacement", 3, {}}, {"sigma_xx", 1, {}},
                 {"sigma_yy", 1, {}},  {"sigma_xy", 1, {}},     {"von_mises_inplane", 1, {}},
                 {"viscous_strain", 1, {}}, {"dissipation", 1, {}}};
     if (damage) g.arrays.insert(g.arrays.end(), {{"Xi_e", 1, {}}, {"Xi_v", 1, {}}});
@@ -77,6 +77,7 @@ void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
         g.my_points.push_back(row * g.nx + col);
         put(x, l, iq, {&A[0], &A[0]});
         put(uu, l, iq, {&A[1], &A[1]});
+        A[0].values.push_back(0.0);
         A[1].values.push_back(0.0);
         put(s, l, iq, {&A[2], &A[3], &A[4], &A[5]});
         A[6].values.push_back(ve(l, iq));
@@ -100,8 +101,8 @@ void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
   for (int i = 0; i < n; ++i) ux[i] = fu[2 * i], uy[i] = fu[2 * i + 1];
   const contact::SurfaceCurve curve(patch, geometry::contact_face(geometry::slave), ux, uy);
   const int ns = patch.nx() * (P + 1);
-  g = {"slave_face", ns, 1, {}, {}};
-  g.arrays = {{"x", 2, {}},         {"pressure", 1, {}}, {"traction", 1, {}},
+  g = {"slave_face", ns, 1, true, {}, {}};
+  g.arrays = {{"x", 3, {}},         {"pressure", 1, {}}, {"traction", 1, {}},
               {"slip_rate", 1, {}}, {"active", 1, {}}};
   const bool thermal = m.thermal != nullptr;
   if (thermal) g.arrays.push_back({"conductance", 1, {}});
@@ -127,7 +128,7 @@ void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
       v[4] += N[k] * (state[a] > 0 ? th.k_c * std::pow(p[a], th.exponent) : 0.0);
     }
     g.my_points.push_back(j);
-    g.arrays[0].values.insert(g.arrays[0].values.end(), {c.x, c.y});
+    g.arrays[0].values.insert(g.arrays[0].values.end(), {c.x, c.y, 0.0});
     for (int k = 0; k < 4; ++k) g.arrays[1 + k].values.push_back(v[k]);
     if (thermal) g.arrays[5].values.push_back(v[4]);
   }
@@ -136,7 +137,7 @@ void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
 void FieldFrames::write(detail::SlidingModel& m, const Vector& u,
                         const homogenization::StepPoint& p) {
   // Control points: displacement per dof, temperature per node (owned rows).
-  io::FieldGrid dofs{"control_point_dofs", m.disc.num_dofs(), 0, {}, {{"u", 1, {}}}};
+  io::FieldGrid dofs{"control_point_dofs", m.disc.num_dofs(), 0, false, {}, {{"u", 1, {}}}};
   const auto map = u.getMap();
   const auto h = u.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
@@ -145,7 +146,8 @@ void FieldFrames::write(detail::SlidingModel& m, const Vector& u,
   }
   grids_.push_back(std::move(dofs));
   if (m.thermal) {
-    io::FieldGrid nodes{"control_point_nodes", m.disc.num_nodes(), 0, {}, {{"temperature", 1, {}}}};
+    io::FieldGrid nodes{"control_point_nodes", m.disc.num_nodes(), 0, false, {},
+                        {{"temperature", 1, {}}}};
     const Vector& theta = m.thermal->temperature();
     const auto tmap = theta.getMap();
     const auto th = theta.getLocalViewHost(Tpetra::Access::ReadOnly);

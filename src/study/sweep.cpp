@@ -13,7 +13,9 @@
 
 #include "io/output_dir.hpp"
 #include "io/resolved_scene.hpp"
+#include "io/checkpoint.hpp"
 #include "util/raw_mpi.hpp"
+#include "util/stop_signal.hpp"
 #include "io/run_files.hpp"
 #include "io/scene.hpp"
 #include "runner/run_scene.hpp"
@@ -121,11 +123,16 @@ int one_case(const Study& s, const Case& c, const io::Scene& scene, const std::s
   const std::string scene_now = io::scene_content(scene);
   int skip = leader && finished_earlier(dir, scene_now) ? 1 : 0;
   Teuchos::broadcast(*group, 0, Teuchos::outArg(skip));
+  // A case stopped half-way (a signal, a kill) continues from its checkpoint.
+  int resume = !skip && leader &&
+               io::checkpoint_matches(io::checkpoint_path(dir), scene_now, group->getSize());
+  Teuchos::broadcast(*group, 0, Teuchos::outArg(resume));
   int rc = 0;
   if (!skip) {
     runner::RunOptions opt;
     opt.out = dir;
-    opt.force = true;
+    opt.force = !resume;
+    opt.restart = resume;
     opt.console = false;
     opt.header = "case " + c.id + " of study '" + s.name + "' (" + io::version_text() + ")";
     rc = runner::run_scene(scene, group, opt);
@@ -141,8 +148,8 @@ int one_case(const Study& s, const Case& c, const io::Scene& scene, const std::s
   if (skip)
     line += "finished earlier, skipped";
   else
-    line += row.status + " in " + duration(row.wall_seconds) +
-            (row.status == "finished" ? "" : " (" + row.failure + ")");
+    line += row.status + (resume ? " (resumed from its checkpoint)" : "") + " in " +
+            duration(row.wall_seconds) + (row.status == "finished" ? "" : " (" + row.failure + ")");
   if (ran > 0 && done < p.total) line += "; ETA " + duration(elapsed / ran * (p.total - done));
   std::cout << line << std::endl;
   return skip ? 2 : (rc == 0 ? 1 : 3);
@@ -186,6 +193,10 @@ std::vector<int> run_cases(const Loaded& l, const std::string& out, const CommPt
     Progress progress;
     progress.total = static_cast<int>(l.cases.size());
     for (;;) {
+      // SIGINT/SIGTERM: the running cases stop after a checkpoint, no new case starts.
+      int stop = util::stop_signal();
+      Teuchos::broadcast(*group, 0, Teuchos::outArg(stop));
+      if (stop) break;
       long next = group->getRank() == 0 ? counters.take(0) : 0;
       Teuchos::broadcast(*group, 0, Teuchos::outArg(next));
       if (next >= static_cast<long>(l.cases.size())) break;
@@ -227,6 +238,7 @@ int sweep_main(const io::CommandLine& cl, CommPtr comm) {
     std::cout << "slipscale: study '" << s.name << "': " << l.cases.size() << " cases of '"
               << s.scene << "', " << comm->getSize() / s.ranks_per_case << " at a time ("
               << s.ranks_per_case << " rank(s) each), outputs in " << out << std::endl;
+  util::catch_stop_signals();
   const std::vector<int> outcome = run_cases(l, out, comm);
   int failed = 0;
   if (root) {
@@ -238,6 +250,13 @@ int sweep_main(const io::CommandLine& cl, CommPtr comm) {
     io::plot("plot_study.py", out, "study.png");
   }
   Teuchos::broadcast(*comm, 0, Teuchos::outArg(failed));
+  if (util::stop_signal()) {
+    if (root)
+      std::cout << "slipscale: study stopped by " << util::signal_name(util::stop_signal())
+                << "; rerun the same command to resume (stopped cases continue from their "
+                   "checkpoints)\n";
+    return 128 + util::stop_signal();
+  }
   return failed > 0 ? 1 : 0;
 }
 
