@@ -51,6 +51,37 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(test_sweep_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   endforeach()
+  # Checkpoint and restart: stop/SIGTERM/kill -9 and restart equal the uninterrupted run, bad
+  # checkpoints refused (tests/io/test_restart.py; h5py, hence the Python with numpy).
+  if(SLIPSCALE_PLOT_PYTHON)
+    foreach(np 1 2)
+      add_test(NAME test_restart_np${np}
+               COMMAND ${SLIPSCALE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/test_restart.py
+                       $<TARGET_FILE:slipscale_exe> ${MPIEXEC_EXECUTABLE} ${np}
+                       ${CMAKE_CURRENT_BINARY_DIR}/restart_np${np} ${SLIPSCALE_MPIEXEC_EXTRA})
+      set(labels unit)
+      if(np GREATER 1)
+        list(APPEND labels mpi)
+      endif()
+      set_tests_properties(test_restart_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
+    endforeach()
+  endif()
+  # The field output as a user opens it: h5py checks and a ParaView rendering (label client;
+  # tests/io/test_fields_client.py). Needs pvpython and xvfb-run (cmake/install-debian-deps.sh).
+  find_program(SLIPSCALE_PVPYTHON pvpython)
+  find_program(SLIPSCALE_XVFB_RUN xvfb-run)
+  if(SLIPSCALE_PLOT_PYTHON AND SLIPSCALE_PVPYTHON AND SLIPSCALE_XVFB_RUN)
+    add_test(NAME test_fields_client
+             COMMAND ${SLIPSCALE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/test_fields_client.py
+                     $<TARGET_FILE:slipscale_exe> ${SLIPSCALE_PVPYTHON} ${SLIPSCALE_XVFB_RUN}
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fields_client)
+    set_tests_properties(test_fields_client PROPERTIES LABELS client
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
+  else()
+    message(WARNING "slipscale: pvpython or xvfb-run not found: test_fields_client not registered "
+                    "(apt-get install paraview python3-paraview xvfb)")
+  endif()
   # The self-consistent temperature jump (tests/thermal/test_self_consistent.py).
   add_test(NAME test_self_consistent
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/thermal/test_self_consistent.py

@@ -154,6 +154,8 @@ CheckpointData read_checkpoint(MPI_Comm comm, const std::string& path,
                                const std::string& scene_content) {
   CheckpointData d;
   MPI_Comm_size(comm, &d.ranks);
+  if (::access(path.c_str(), R_OK) != 0)
+    throw CheckpointError("no checkpoint '" + path + "' to continue from (missing or unreadable)");
   try {
     H5File f(path, H5File::Mode::read, comm);
     check_header(f, path, scene_content, d.ranks);

@@ -1,0 +1,214 @@
+"""Checkpoint and restart of the sliding test, end to end (issue 16), on NP ranks.
+
+The scene: the coarse unilateral pair (cubic, 8 x 5 elements per body) with the thermal phase
+and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. Asserted:
+- stopped after nominal step K (SLIPSCALE_STOP_AFTER_STEP, the same path as a signal) the run
+  exits 128 with status 'interrupted'; `run --restart` then finishes, and every summary average
+  and identity, every series.csv row and newton.log equal the uninterrupted run's to 1e-12
+  (relative, with 1e-12 absolute for values that are round-off themselves, such as the heat
+  balance); the field frames in fields.h5 too. Measured: bitwise equal (0) at np 1 and 2;
+- a real SIGTERM at a random moment: exit 143 (one rank; mpiexec's own non-zero status on
+  several), status 'interrupted', restart equal as above;
+- kill -9 at random moments (TRIES of them, checkpoint every step): a readable checkpoint.h5 is
+  always there (the last one written completely: temporary file, fsync, rename) and the restart
+  from it equals the uninterrupted run;
+- refused, with the reason and nothing in the directory changed: another scene (a --set), a
+  truncated checkpoint, a file that is not one, another number of ranks (np 1 only: restarts on
+  2 ranks), no checkpoint at all.
+
+usage: python3 test_restart.py SLIPSCALE MPIEXEC NP WORKDIR [MPIEXEC_EXTRA ...]
+"""
+import csv
+import filecmp
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+exe, mpiexec, np_, work = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+extra = sys.argv[5:]
+TRIES = 5
+RTOL, ATOL = 1e-12, 1e-12
+failures = []
+
+
+def check(cond, what):
+    print(("ok    " if cond else "FAIL  ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def launcher(n=None):
+    n = np_ if n is None else n
+    return [mpiexec, "-n", str(n), *extra] if n > 1 else []
+
+
+def run(*args, n=None, env=None, **kw):
+    e = dict(os.environ, **(env or {}))
+    cmd = launcher(n) + [exe, "run", "coarse.yaml", *args]
+    if env and n is not None and n > 1 or env and np_ > 1 and n is None:
+        cmd = cmd[:3] + [a for k in env for a in ("-x", k)] + cmd[3:]
+    return subprocess.run(cmd, env=e, capture_output=True, text=True, **kw)
+
+
+def status(d):
+    return json.load(open(os.path.join(d, "summary.json")))["status"]
+
+
+def close(a, b):
+    return abs(a - b) <= ATOL + RTOL * abs(a)
+
+
+def same_summary(a, b):
+    sa, sb = json.load(open(a + "/summary.json")), json.load(open(b + "/summary.json"))
+    bad = [k for part in ("averages", "identities") for k in sa[part]
+           if not close(sa[part][k], sb[part][k])]
+    return bad
+
+
+def same_series(a, b):
+    ra, rb = list(csv.reader(open(a + "/series.csv"))), list(csv.reader(open(b + "/series.csv")))
+    if len(ra) != len(rb) or ra[0] != rb[0]:
+        return f"{len(ra)} rows against {len(rb)}"
+    for i, (x, y) in enumerate(zip(ra[1:], rb[1:]), 1):
+        for h, u, v in zip(ra[0], x, y):
+            if (u == "") != (v == "") or (u and not close(float(u), float(v))):
+                return f"row {i} column {h}: {u} vs {v}"
+    return ""
+
+
+def same_fields(a, b):
+    fa, fb = h5py.File(a + "/fields.h5", "r"), h5py.File(b + "/fields.h5", "r")
+    if sorted(fa["frames"]) != sorted(fb["frames"]):
+        return "frames " + str(sorted(fa["frames"])) + " vs " + str(sorted(fb["frames"]))
+    for f in fa["frames"]:
+        for g in fa["frames"][f]:
+            for d in fa["frames"][f][g]:
+                x, y = fa["frames"][f][g][d][()], fb["frames"][f][g][d][()]
+                if x.shape != y.shape or not np.allclose(x, y, rtol=RTOL, atol=ATOL):
+                    return f"{f}/{g}/{d}"
+    return ""
+
+
+def equal_to_full(d, what):
+    bad = same_summary("full", d)
+    check(not bad, f"{what}: summary averages and identities equal the uninterrupted run {bad}")
+    s = same_series("full", d)
+    check(not s, f"{what}: series.csv equals the uninterrupted run's {s}")
+    check(filecmp.cmp("full/newton.log", d + "/newton.log", shallow=False),
+          f"{what}: newton.log equals the uninterrupted run's")
+    f = same_fields("full", d)
+    check(not f, f"{what}: fields.h5 frames equal the uninterrupted run's {f}")
+
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+os.chdir(work)
+open("coarse.yaml", "w").write("""name: coarse
+roughness: {type: unilateral}
+sample:
+  slave:  {degree: 3, elements: [8, 5]}
+  master: {degree: 3, elements: [8, 5]}
+loading: {ramp_steps: 10, drag_time: 0.3, time_step: 0.02}
+averaging: {start: 0.1, duration: 0.2}
+contact: {friction: 0.2}
+outputs: {temperature_jump: true}
+fields: {interval: 0.1}
+checkpoint: {interval_steps: 4}
+solver: {newton: {relative_tolerance: 1.0e-8}}
+""")
+
+t0 = time.time()
+r = run("--out", "full")
+full_wall = time.time() - t0
+check(r.returncode == 0 and status("full") == "finished", f"uninterrupted run ({full_wall:.1f} s)")
+
+# Stopped after nominal step K, restarted.
+for K in (6, 17):
+    d = f"stop{K}"
+    r = run("--out", d, env={"SLIPSCALE_STOP_AFTER_STEP": str(K)})
+    check(r.returncode == 128 and status(d) == "interrupted",
+          f"stopped after step {K}: exit {r.returncode}, status {status(d)}")
+    r = run("--restart", d)
+    check(r.returncode == 0 and status(d) == "finished", f"restart after step {K}: exit "
+          f"{r.returncode}, status {status(d)}")
+    check(json.load(open(d + "/summary.json")).get("restarted_after_steps") is not None,
+          "summary.json records the restart")
+    equal_to_full(d, f"stopped after step {K}")
+
+# A real SIGTERM at a random moment of the run.
+random.seed(16)
+p = subprocess.Popen(launcher() + [exe, "run", "coarse.yaml", "--out", "term"],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+time.sleep(random.uniform(0.4, 0.7) * full_wall)
+os.killpg(p.pid, signal.SIGTERM)
+rc = p.wait()
+if rc == 0:
+    check(status("term") == "finished", "SIGTERM came after the end: the run finished")
+else:
+    # One rank: the program's own status, 143. Several: mpiexec's, which is 1 whatever its
+    # ranks returned; the summary says what happened.
+    check((rc == 143 if np_ == 1 else rc != 0) and status("term") == "interrupted",
+          f"SIGTERM: exit {rc} ({143 if np_ == 1 else 'non-zero'} expected), status "
+          f"{status('term')}")
+    r = run("--restart", "term")
+    check(r.returncode == 0, f"restart after SIGTERM: exit {r.returncode} {r.stderr[-300:]}")
+    equal_to_full("term", "SIGTERM and restart")
+
+# kill -9 at random moments: the last complete checkpoint is always readable.
+for i in range(TRIES):
+    d = f"kill{i}"
+    p = subprocess.Popen(launcher() + [exe, "run", "coarse.yaml", "--out", d,
+                                       "--set", "checkpoint.interval_steps=1"],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                         start_new_session=True)
+    at = random.uniform(0.25, 0.95) * full_wall
+    time.sleep(at)
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    ck = d + "/checkpoint.h5"
+    if not os.path.exists(ck):
+        check(True, f"kill -9 at {at:.2f} s: before the first checkpoint (none to read)")
+        continue
+    with h5py.File(ck, "r") as f:
+        steps = int(f.attrs["steps"])
+        check(f.attrs["format"] == b"slipscale-checkpoint-1" or
+              f.attrs["format"] == "slipscale-checkpoint-1",
+              f"kill -9 at {at:.2f} s: checkpoint readable (after {steps} steps)")
+    r = run("--restart", d, "--set", "checkpoint.interval_steps=1")
+    check(r.returncode == 0, f"kill -9 at {at:.2f} s: restart exit {r.returncode}")
+    if r.returncode == 0:
+        equal_to_full(d, f"kill -9 at {at:.2f} s and restart")
+
+# Refused checkpoints: the reason, and nothing in the directory changed.
+def refused(d, args, needle, what, n=None):
+    before = {f: open(os.path.join(d, f), "rb").read() for f in sorted(os.listdir(d))}
+    r = run("--restart", d, *args, n=n)
+    after = {f: open(os.path.join(d, f), "rb").read() for f in sorted(os.listdir(d))}
+    check(r.returncode == 1 and needle in r.stderr and before == after,
+          f"{what}: refused ({r.returncode}, '{r.stderr.strip()[-150:]}'), directory unchanged")
+
+
+shutil.copytree("stop6", "bad")
+subprocess.run(["rm", "-f", "bad/checkpoint.h5"])
+shutil.copy("full/checkpoint.h5", "bad/checkpoint.h5")
+refused("bad", ["--set", "loading.velocity=11"], "another scene", "another scene")
+data = open("bad/checkpoint.h5", "rb").read()
+open("bad/checkpoint.h5", "wb").write(data[: len(data) // 2])
+refused("bad", [], "truncated", "a truncated checkpoint")
+open("bad/checkpoint.h5", "w").write("not a checkpoint\n")
+refused("bad", [], "not HDF5", "a file that is not a checkpoint")
+os.remove("bad/checkpoint.h5")
+refused("bad", [], "missing", "no checkpoint")
+if np_ == 1:
+    refused("stop6", [], "rank(s); this run has 2", "another number of ranks", n=2)
+
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
