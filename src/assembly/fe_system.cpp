@@ -55,8 +55,8 @@ void FESystem::restore_committed(const Vector& u, const std::vector<std::vector<
     const size_t ne = quad_[b].num_elements(), nq = quad_[b].points;
     if (history[b].size() != ne * nq * ns)
       throw std::runtime_error("checkpoint: body " + std::to_string(b) + " history holds " +
-                               std::to_string(history[b].size()) + " values on this rank, the run " +
-                               std::to_string(ne * nq * ns));
+                               std::to_string(history[b].size()) +
+                               " values on this rank, the run " + std::to_string(ne * nq * ns));
     if (ns == 0) {
       committed_[b] = trial_[b] = Kokkos::View<double***>();
       continue;

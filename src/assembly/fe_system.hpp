@@ -15,11 +15,11 @@ namespace slipscale::assembly {
 
 /// \brief The field output's values at a body's quadrature points, (l, q[, k]).
 struct PointFields {
-  Kokkos::View<double***> x, u;            ///< deformed position, displacement
-  Kokkos::View<double***> stress;          ///< Cauchy σ_xx, σ_yy, σ_xy, in-plane von Mises
-  Kokkos::View<double**> viscous_strain;   ///< ½‖ln C_v‖
-  Kokkos::View<double***> damage;          ///< Ξ_e, Ξ_v (0 without damage)
-  Kokkos::View<double**> dissipation;      ///< 𝒱 + 𝒟 per reference volume
+  Kokkos::View<double***> x, u;           ///< deformed position, displacement
+  Kokkos::View<double***> stress;         ///< Cauchy σ_xx, σ_yy, σ_xy, in-plane von Mises
+  Kokkos::View<double**> viscous_strain;  ///< ½‖ln C_v‖
+  Kokkos::View<double***> damage;         ///< Ξ_e, Ξ_v (0 without damage)
+  Kokkos::View<double**> dissipation;     ///< 𝒱 + 𝒟 per reference volume
 };
 
 /// \brief Distributed linear-algebra objects of the mechanical problem.

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <sstream>
 
-#include "io/h5_file.hpp"
 #include "io/command_line.hpp"
+#include "io/h5_file.hpp"
 
 namespace slipscale::io {
 

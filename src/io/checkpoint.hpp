@@ -25,12 +25,12 @@ class CheckpointError : public std::runtime_error {
 };
 
 struct CheckpointData {
-  std::string scene;           ///< the resolved scene's content (io::scene_content)
-  int ranks = 1;               ///< the communicator's size it was written with
-  long long next_step = 1;     ///< the nominal step to continue with
-  long long steps = 0;         ///< accepted steps so far
-  double time = 0.0;           ///< time reached (µs)
-  double wall_seconds = 0.0;   ///< wall time spent so far
+  std::string scene;          ///< the resolved scene's content (io::scene_content)
+  int ranks = 1;              ///< the communicator's size it was written with
+  long long next_step = 1;    ///< the nominal step to continue with
+  long long steps = 0;        ///< accepted steps so far
+  double time = 0.0;          ///< time reached (µs)
+  double wall_seconds = 0.0;  ///< wall time spent so far
   std::map<std::string, long long> file_sizes;  ///< output files (rank 0's) at this point
   /// This rank's state, by section name (the same names on every rank).
   std::map<std::string, std::vector<double>> sections;

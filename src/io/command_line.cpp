@@ -91,8 +91,9 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   if (!cl.restart.empty() && cl.command != "run")
     throw UsageError("'" + cl.command + "' takes no --restart (only run does)");
   if (!cl.restart.empty() && (cl.force || (!cl.out.empty() && cl.out != cl.restart)))
-    throw UsageError("--restart DIR continues the run in DIR: no --force, and no --out other "
-                     "than DIR");
+    throw UsageError(
+        "--restart DIR continues the run in DIR: no --force, and no --out other "
+        "than DIR");
   if (cl.command == "sweep" && cl.force)
     throw UsageError("'sweep' takes no --force: it resumes, skipping finished cases");
   if (cl.command == "keys" && !cl.sets.empty()) throw UsageError("'keys' takes no --set");

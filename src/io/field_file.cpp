@@ -28,8 +28,8 @@ FieldFile::FieldFile(const std::string& dir, MPI_Comm comm, const std::string& s
     : dir_(dir), comm_(comm) {
   MPI_Comm_rank(comm, &rank_);
   const std::string path = dir + "/fields.h5";
-  file_ = std::make_unique<H5File>(path, append ? H5File::Mode::append : H5File::Mode::create,
-                                   comm);
+  file_ =
+      std::make_unique<H5File>(path, append ? H5File::Mode::append : H5File::Mode::create, comm);
   if (!append) {
     file_->set_attribute("/", "scene", scene_yaml);
     file_->set_attribute("/", "code_version", code_version);

@@ -3,8 +3,8 @@
 /// \brief OUT/fields.h5 and OUT/fields.xdmf (docs/fields.md): frames of fields on structured
 /// grids written collectively from every rank (parallel HDF5), and the XDMF that lets ParaView
 /// open the whole time series with no plug-in (fields.xdmf the bodies, fields-slave_face.xdmf the
-/// contact face; ParaView's "XDMF Reader (Xdmf3ReaderS)"). The XDMF is rewritten (atomically, rank 0)
-/// after every frame, so it always describes the frames the HDF5 file holds.
+/// contact face; ParaView's "XDMF Reader (Xdmf3ReaderS)"). The XDMF is rewritten (atomically, rank
+/// 0) after every frame, so it always describes the frames the HDF5 file holds.
 
 #include <mpi.h>
 
@@ -26,7 +26,8 @@ struct FieldArray {
 
 /// \brief A grid of one frame: ny × nx points in a structured layout (an XDMF 3DSMesh one
 /// point thick), the points this rank holds (row-major indices) with their deformed position
-/// "x" (3 components, z = 0) among the arrays; or plain data (nx points, ny = 0) that the XDMF does not show (control points).
+/// "x" (3 components, z = 0) among the arrays; or plain data (nx points, ny = 0) that the XDMF does
+/// not show (control points).
 struct FieldGrid {
   std::string name;
   long long nx = 0, ny = 0;

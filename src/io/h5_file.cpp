@@ -21,7 +21,9 @@ struct Handle {
   operator hid_t() const { return id; }
 };
 
-hid_t file_id(std::int64_t f) { return static_cast<hid_t>(f); }
+hid_t file_id(std::int64_t f) {
+  return static_cast<hid_t>(f);
+}
 
 /// A collective transfer property list.
 hid_t collective() {

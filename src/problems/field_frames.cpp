@@ -9,6 +9,7 @@
 #include "problems/sliding_test.hpp"
 #include "util/flat_state.hpp"
 #include "util/raw_mpi.hpp"
+#include "util/timers.hpp"
 
 namespace slipscale::problems {
 
@@ -51,6 +52,7 @@ void FieldFrames::restore(const std::vector<double>& flat) {
 }
 
 void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
+  util::ScopedTimer timer(util::Phase::field_output);
   grids_.clear();
   const auto& d = m.disc;
   for (int b = 0; b < 2; ++b) {
@@ -59,14 +61,21 @@ void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
     const geometry::Patch& patch = m.sample.bodies[b];
     io::FieldGrid g{body_name(b), patch.nx() * ppd, patch.ny() * ppd, false, {}, {}};
     const auto pf = m.sys.point_fields(m.prob.materials(), dt, u, b);
-    auto host = [](const auto& v) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v); };
+    auto host = [](const auto& v) {
+      return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+    };
     const auto x = host(pf.x), uu = host(pf.u), s = host(pf.stress), dmg = host(pf.damage);
     const auto ve = host(pf.viscous_strain), dis = host(pf.dissipation);
     const auto elements = host(q.elements);
     const bool damage = m.prob.materials()[b].law.damage;
-    g.arrays = {{"x", 3, {}},         {"displacement", 3, {}}, {"sigma_xx", 1, {}},
-                {"sigma_yy", 1, {}},  {"sigma_xy", 1, {}},     {"von_mises_inplane", 1, {}},
-                {"viscous_strain", 1, {}}, {"dissipation", 1, {}}};
+    g.arrays = {{"x", 3, {}},
+                {"displacement", 3, {}},
+                {"sigma_xx", 1, {}},
+                {"sigma_yy", 1, {}},
+                {"sigma_xy", 1, {}},
+                {"von_mises_inplane", 1, {}},
+                {"viscous_strain", 1, {}},
+                {"dissipation", 1, {}}};
     if (damage) g.arrays.insert(g.arrays.end(), {{"Xi_e", 1, {}}, {"Xi_v", 1, {}}});
     auto& A = g.arrays;
     for (int l = 0; l < q.num_elements(); ++l) {
@@ -102,8 +111,11 @@ void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
   const contact::SurfaceCurve curve(patch, geometry::contact_face(geometry::slave), ux, uy);
   const int ns = patch.nx() * (P + 1);
   g = {"slave_face", ns, 1, true, {}, {}};
-  g.arrays = {{"x", 3, {}},         {"pressure", 1, {}}, {"traction", 1, {}},
-              {"slip_rate", 1, {}}, {"active", 1, {}}};
+  g.arrays = {{"x", 3, {}},
+              {"pressure", 1, {}},
+              {"traction", 1, {}},
+              {"slip_rate", 1, {}},
+              {"active", 1, {}}};
   const bool thermal = m.thermal != nullptr;
   if (thermal) g.arrays.push_back({"conductance", 1, {}});
   if (comm_->getRank() != 0) return;  // the face is replicated: rank 0 writes it
@@ -136,6 +148,7 @@ void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
 
 void FieldFrames::write(detail::SlidingModel& m, const Vector& u,
                         const homogenization::StepPoint& p) {
+  util::ScopedTimer timer(util::Phase::field_output);
   // Control points: displacement per dof, temperature per node (owned rows).
   io::FieldGrid dofs{"control_point_dofs", m.disc.num_dofs(), 0, false, {}, {{"u", 1, {}}}};
   const auto map = u.getMap();
@@ -146,7 +159,7 @@ void FieldFrames::write(detail::SlidingModel& m, const Vector& u,
   }
   grids_.push_back(std::move(dofs));
   if (m.thermal) {
-    io::FieldGrid nodes{"control_point_nodes", m.disc.num_nodes(), 0, false, {},
+    io::FieldGrid nodes{"control_point_nodes",   m.disc.num_nodes(), 0, false, {},
                         {{"temperature", 1, {}}}};
     const Vector& theta = m.thermal->temperature();
     const auto tmap = theta.getMap();

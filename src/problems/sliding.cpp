@@ -217,6 +217,8 @@ void SlidingTest::finish(SlidingResult& out) const {
   if (model_.thermal)
     phases.insert(phases.end(),
                   {Phase::thermal_assembly, Phase::thermal_contact, Phase::thermal_solve});
+  if (control_.fields) phases.push_back(Phase::field_output);
+  if (!control_.checkpoint.empty()) phases.push_back(Phase::checkpoint);
   out.timings = util::phase_timings(phases);
 }
 

@@ -24,8 +24,8 @@ class FieldFrames;
 /// (scene.checkpoint says when; always at the end and at SIGINT/SIGTERM once
 /// util::catch_stop_signals is in effect) and field frames (scene.fields).
 struct RunControl {
-  std::string checkpoint;     ///< the checkpoint file; "" none
-  std::string scene_content;  ///< the scene it records (io::scene_content)
+  std::string checkpoint;                       ///< the checkpoint file; "" none
+  std::string scene_content;                    ///< the scene it records (io::scene_content)
   const io::CheckpointData* restart = nullptr;  ///< continue from this checkpoint
   FieldFrames* fields = nullptr;                ///< field output; none when null
 };
@@ -35,7 +35,6 @@ struct RunControl {
 /// with the reason in `message`, the steps done kept. The observer (if any) sees the run start,
 /// every accepted step, the loop's notes and the result.
 SlidingResult run_sliding(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
-                          io::SlidingObserver* observer = nullptr,
-                          const RunControl& control = {});
+                          io::SlidingObserver* observer = nullptr, const RunControl& control = {});
 
 }  // namespace slipscale::problems

@@ -13,6 +13,7 @@
 #include "util/flat_state.hpp"
 #include "util/raw_mpi.hpp"
 #include "util/stop_signal.hpp"
+#include "util/timers.hpp"
 
 namespace slipscale::problems::detail {
 
@@ -45,6 +46,7 @@ int SlidingTest::checkpoint_due(int k, double wall_seconds) {
 }
 
 void SlidingTest::checkpoint(int next_step, double wall_seconds) {
+  util::ScopedTimer timer(util::Phase::checkpoint);
   io::CheckpointData d;
   d.scene = control_.scene_content;
   d.ranks = model_.sys.comm()->getSize();
@@ -84,8 +86,8 @@ void SlidingTest::restore(const io::CheckpointData& c) {
   assembly::set_local_values(state_.u, section(c, "u"), "u");
   assembly::set_local_values(state_.u_committed, section(c, "u_committed"), "u_committed");
   state_.predictor.restore(section(c, "predictor"), model_.sys.owned_map());
-  model_.sys.restore_committed(state_.u_committed, {section(c, history_name(0)),
-                                                    section(c, history_name(1))},
+  model_.sys.restore_committed(state_.u_committed,
+                               {section(c, history_name(0)), section(c, history_name(1))},
                                model_.prob.materials());
   util::FlatReader contact(section(c, "contact"), "contact");
   contact::MortarContact::Multipliers m;

@@ -55,8 +55,8 @@ bool start_outputs(const Scene& scene, const RunOptions& opt, const io::RunStatu
 }
 
 /// How a run ended (rank 0): the status for its final summary; the reason printed if it failed.
-io::RunStatus ended(io::RunStatus status, bool converged, const std::string& message,
-                    bool console, bool interrupted = false) {
+io::RunStatus ended(io::RunStatus status, bool converged, const std::string& message, bool console,
+                    bool interrupted = false) {
   status.status = converged ? "finished" : interrupted ? "interrupted" : "failed";
   status.failure = message;
   if (!converged && console) std::cerr << "slipscale: " << message << "\n";
@@ -209,8 +209,8 @@ std::unique_ptr<io::CheckpointData> restart_point(const Scene& scene, const RunO
                                                   const Teuchos::Comm<int>& comm) {
   std::string refused;
   if (scene.problem != "sliding")
-    refused = "--restart: only the sliding test writes checkpoints (this scene: " +
-              scene.problem + ")";
+    refused =
+        "--restart: only the sliding test writes checkpoints (this scene: " + scene.problem + ")";
   else if (scene.thermal.self_consistent_tolerance > 0.0)
     refused = "--restart: not with the self-consistent iteration (whole runs; rerun it)";
   std::unique_ptr<io::CheckpointData> c;

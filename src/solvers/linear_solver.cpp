@@ -103,6 +103,8 @@ struct LinearSolver::Impl {
   std::vector<double> factored_values, restored_values;
   void factor(const CrsMatrix& M);
   void factor_restored(CrsMatrix& M);
+  void set_klu2(RCP<CrsMatrix> A);
+  void set_muelu(RCP<CrsMatrix> A);
   bool solve_on_lagged_factors(const Vector& b, Vector& x, double tolerance,
                                LinearSolveResult& res);
   void solve_direct(const Vector& b, Vector& x);
@@ -176,54 +178,68 @@ void LinearSolver::set_near_nullspace(RCP<MultiVector> ns, RCP<MultiVector> coor
 void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   util::ScopedTimer timer(util::Phase::linear_setup);
   util::ProfilingRegion region("slipscale::solvers::linear_setup");
-  Impl& s = *impl_;
-  if (s.type == "KLU2") {
-    RCP<CrsMatrix> M = A;
-    if (A->getComm()->getSize() > 1) {
-      if (s.gather == nullptr || s.A.get() != A.get()) {
-        s.gather.reset(new RootGather);
-        s.gather->build(*A);
-        s.direct = Teuchos::null;
-      }
-      s.gather->gather(*A);
-      M = s.gather->serial;  // null off rank 0
+  if (impl_->type == "KLU2")
+    impl_->set_klu2(A);
+  else
+    impl_->set_muelu(A);
+}
+
+/// KLU2: the matrix gathered to rank 0 on several ranks; factored, or (reuse) kept as the
+/// operator that GMRES on the earlier factors solves.
+void LinearSolver::Impl::set_klu2(RCP<CrsMatrix> Anew) {
+  RCP<CrsMatrix> M = Anew;
+  if (Anew->getComm()->getSize() > 1) {
+    if (gather == nullptr || A.get() != Anew.get()) {
+      gather.reset(new RootGather);
+      gather->build(*Anew);
+      direct = Teuchos::null;
     }
-    if (!M.is_null()) {
-      if (!s.restored_values.empty()) {
-        // A restarted run: the factors it had at its checkpoint, then as the run went on.
-        const bool refactor = s.refactor;
-        s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
-        s.symbolic_done = false;
-        s.factor_restored(*M);
-        s.refactor = refactor;
-        if (!refactor) {
-          s.stale = true;
-        } else {
-          s.direct->setA(M, Amesos2::SYMBFACT);
-          s.factor(*M);
-        }
-      } else if (s.direct.is_null() || s.A.get() != A.get()) {
-        s.direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
-        s.symbolic_done = false;
-        s.factor(*M);
-      } else if (s.reuse > 0 && s.gather == nullptr && !s.refactor) {
-        s.stale = true;  // the same matrix object with new values: factored only if needed
-      } else {
-        s.direct->setA(M, Amesos2::SYMBFACT);
-        s.factor(*M);
-      }
-    }
-    s.A = A;
+    gather->gather(*Anew);
+    M = gather->serial;  // null off rank 0
+  }
+  if (M.is_null()) {
+    A = Anew;
     return;
   }
-  const bool reuse = s.params.get<bool>("reuse preconditioner", false);
-  if (!s.prec.is_null() && reuse && s.A.get() == A.get()) {
-    MueLu::ReuseTpetraPreconditioner(A, *s.prec);
+  auto refactor_now = [&] {
+    direct->setA(M, Amesos2::SYMBFACT);
+    factor(*M);
+  };
+  auto fresh = [&] {
+    direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
+    symbolic_done = false;
+  };
+  if (!restored_values.empty()) {
+    // A restarted run: the factors it had at its checkpoint, then as the run went on.
+    const bool saved_refactor = refactor;
+    fresh();
+    factor_restored(*M);
+    refactor = saved_refactor;
+    if (!refactor)
+      stale = true;
+    else
+      refactor_now();
+  } else if (direct.is_null() || A.get() != Anew.get()) {
+    fresh();
+    factor(*M);
+  } else if (reuse > 0 && gather == nullptr && !refactor) {
+    stale = true;  // the same matrix object with new values: factored only if needed
+  } else {
+    refactor_now();
+  }
+  A = Anew;
+}
+
+/// Belos + MueLu: the preconditioner built (or reused) for the matrix.
+void LinearSolver::Impl::set_muelu(RCP<CrsMatrix> Anew) {
+  const bool keep = params.get<bool>("reuse preconditioner", false);
+  if (!prec.is_null() && keep && A.get() == Anew.get()) {
+    MueLu::ReuseTpetraPreconditioner(Anew, *prec);
     return;
   }
-  s.A = A;
-  Teuchos::ParameterList mp = s.params.sublist("MueLu");
-  mp.set("number of equations", s.block);
+  A = Anew;
+  Teuchos::ParameterList mp = params.sublist("MueLu");
+  mp.set("number of equations", block);
   if (A->getComm()->getSize() > 1 && !mp.isParameter("coarse: type")) {
     // MueLu's default coarse solver is Amesos2 KLU2, wrong on several ranks in 13.2 (see
     // RootGather): a symmetric Gauss–Seidel coarse smoother keeps the preconditioner SPD.
@@ -231,10 +247,10 @@ void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
     mp.sublist("coarse: params").set("relaxation: type", "Symmetric Gauss-Seidel");
     mp.sublist("coarse: params").set("relaxation: sweeps", 4);
   }
-  if (!s.nullspace.is_null()) mp.sublist("user data").set("Nullspace", s.nullspace);
-  if (!s.coords.is_null()) mp.sublist("user data").set("Coordinates", s.coords);
+  if (!nullspace.is_null()) mp.sublist("user data").set("Nullspace", nullspace);
+  if (!coords.is_null()) mp.sublist("user data").set("Coordinates", coords);
   RCP<Operator> op = A;
-  s.prec = MueLu::CreateTpetraPreconditioner(op, mp);
+  prec = MueLu::CreateTpetraPreconditioner(op, mp);
 }
 
 /// GMRES on the current matrix, right-preconditioned by the factors of an earlier one; if it

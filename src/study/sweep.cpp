@@ -11,16 +11,16 @@
 #include <filesystem>
 #include <iostream>
 
+#include "io/checkpoint.hpp"
 #include "io/output_dir.hpp"
 #include "io/resolved_scene.hpp"
-#include "io/checkpoint.hpp"
-#include "util/raw_mpi.hpp"
-#include "util/stop_signal.hpp"
 #include "io/run_files.hpp"
 #include "io/scene.hpp"
 #include "runner/run_scene.hpp"
 #include "study/study.hpp"
 #include "study/study_table.hpp"
+#include "util/raw_mpi.hpp"
+#include "util/stop_signal.hpp"
 
 namespace slipscale::study {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "assembly/face_loads.hpp"
-#include "assembly/vector_values.hpp"
 #include "assembly/fe_system.hpp"
+#include "assembly/vector_values.hpp"
 #include "contact/mortar_contact.hpp"
 #include "solvers/linear_solver.hpp"
 #include "thermal/thermal_system.hpp"

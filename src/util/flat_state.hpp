@@ -33,7 +33,8 @@ class FlatReader {
   std::vector<double> get_vector() {
     const size_t n = static_cast<size_t>(get());
     if (i_ + n > v_.size()) fail();
-    std::vector<double> x(v_.begin() + static_cast<long>(i_), v_.begin() + static_cast<long>(i_ + n));
+    std::vector<double> x(v_.begin() + static_cast<long>(i_),
+                          v_.begin() + static_cast<long>(i_ + n));
     i_ += n;
     return x;
   }

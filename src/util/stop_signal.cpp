@@ -1,18 +1,26 @@
 #include "util/stop_signal.hpp"
 
+#include <unistd.h>
 #include <csignal>
 #include <cstdlib>
-#include <unistd.h>
+#include <ctime>
 
 namespace slipscale::util {
 
 namespace {
 
 volatile std::sig_atomic_t received = 0;
+volatile std::time_t received_at = 0;
 
 extern "C" void on_stop(int sig) {
-  if (received != 0) _exit(128 + sig);  // asked twice: stop now
+  // Asked again more than a second later: stop now. (Under mpiexec a signal to the process
+  // group reaches each rank twice at once, directly and forwarded: that is one request.)
+  if (received != 0) {
+    if (std::time(nullptr) > received_at + 1) _exit(128 + sig);
+    return;
+  }
   received = sig;
+  received_at = std::time(nullptr);
 }
 
 }  // namespace

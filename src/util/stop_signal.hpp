@@ -5,7 +5,8 @@
 
 namespace slipscale::util {
 
-/// \brief Install the handlers (idempotent). A second signal of either kind exits at once.
+/// \brief Install the handlers (idempotent). A second signal of either kind, more than a second
+/// after the first, exits at once.
 void catch_stop_signals();
 /// \brief The signal received since the handlers were installed (0: none).
 int stop_signal();

@@ -29,6 +29,10 @@ PhaseName name_of(Phase p) {
       return {"slipscale: thermal contact", "thermal contact"};
     case Phase::thermal_solve:
       return {"slipscale: thermal solve", "thermal solve"};
+    case Phase::field_output:
+      return {"slipscale: field output", "field output"};
+    case Phase::checkpoint:
+      return {"slipscale: checkpoint", "checkpoint"};
   }
   return {"slipscale: unknown", "unknown"};
 }

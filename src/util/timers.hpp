@@ -18,6 +18,8 @@ enum class Phase {
   thermal_assembly,    ///< conduction matrix and loads
   thermal_contact,     ///< mortar matrices of the thermal contact
   thermal_solve,       ///< the thermal linear solve
+  field_output,        ///< field frames: point fields and the HDF5/XDMF writes
+  checkpoint,          ///< checkpoints written
 };
 
 /// \brief The Teuchos timer name of a phase ("slipscale: ...").

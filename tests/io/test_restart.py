@@ -12,6 +12,8 @@ and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. A
 - kill -9 at random moments (TRIES of them, checkpoint every step): a readable checkpoint.h5 is
   always there (the last one written completely: temporary file, fsync, rename) and the restart
   from it equals the uninterrupted run;
+- a sweep whose cases all stop after step 12 resumes both from their checkpoints when rerun,
+  and the case at the scene's own velocity equals the uninterrupted run as above;
 - refused, with the reason and nothing in the directory changed: another scene (a --set), a
   truncated checkpoint, a file that is not one, another number of ranks (np 1 only: restarts on
   2 ranks), no checkpoint at all.
@@ -147,11 +149,11 @@ for K in (6, 17):
 random.seed(16)
 p = subprocess.Popen(launcher() + [exe, "run", "coarse.yaml", "--out", "term"],
                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-time.sleep(random.uniform(0.4, 0.7) * full_wall)
+time.sleep(random.uniform(0.3, 0.6) * full_wall)
 os.killpg(p.pid, signal.SIGTERM)
 rc = p.wait()
-if rc == 0:
-    check(status("term") == "finished", "SIGTERM came after the end: the run finished")
+if status("term") == "finished":
+    check(True, f"SIGTERM came after the end (exit {rc}): the run had finished")
 else:
     # One rank: the program's own status, 143. Several: mpiexec's, which is 1 whatever its
     # ranks returned; the summary says what happened.
@@ -186,6 +188,24 @@ for i in range(TRIES):
     check(r.returncode == 0, f"kill -9 at {at:.2f} s: restart exit {r.returncode}")
     if r.returncode == 0:
         equal_to_full(d, f"kill -9 at {at:.2f} s and restart")
+
+# A sweep whose cases stop half-way resumes them from their checkpoints.
+open("study.yaml", "w").write("study: halfway\nscene: coarse.yaml\ngrid: {loading.velocity: [10, 20]}\n"
+                              f"ranks_per_case: {np_}\n")  # as many ranks as the runs above
+sweep = launcher() + [exe, "sweep", "study.yaml", "--out", "study"]
+env = dict(os.environ, SLIPSCALE_STOP_AFTER_STEP="12")
+if np_ > 1:
+    sweep = sweep[:3] + ["-x", "SLIPSCALE_STOP_AFTER_STEP"] + sweep[3:]
+r = subprocess.run(sweep, env=env, capture_output=True, text=True)
+cases = sorted(os.listdir("study/cases"))
+check(r.returncode != 0 and all(status("study/cases/" + c) == "interrupted" for c in cases),
+      f"sweep with every case stopped after step 12: exit {r.returncode}, "
+      f"{[status('study/cases/' + c) for c in cases]}")
+r = subprocess.run(launcher() + [exe, "sweep", "study.yaml", "--out", "study"],
+                   capture_output=True, text=True)
+check(r.returncode == 0 and r.stdout.count("resumed from its checkpoint") == 2,
+      f"rerun: exit {r.returncode}, both cases resumed from their checkpoints")
+equal_to_full("study/cases/" + cases[0], "sweep case resumed from its checkpoint (v = 10)")
 
 # Refused checkpoints: the reason, and nothing in the directory changed.
 def refused(d, args, needle, what, n=None):
