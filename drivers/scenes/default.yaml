@@ -43,5 +43,5 @@ solver:
   linear:
     type: KLU2          # or Belos (GMRES + MueLu smoothed aggregation), see default-amg.yaml
   newton: {max_iterations: 25, relative_tolerance: 1.0e-8}
-fields: {interval: 0.5}  # a frame every 0.5 T0 in fields.h5 + fields.xdmf (ParaView; docs/fields.md)
+fields: {interval: 0.5}  # a frame every 0.5 T0 in fields/ + fields.xdmf (ParaView; docs/fields.md)
 checkpoint: {interval_seconds: 60}  # continue a stopped run with --restart (also at the end, SIGINT/SIGTERM)

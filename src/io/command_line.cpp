@@ -117,7 +117,7 @@ first), summary.json (status running/finished/failed; averages, identities, inpu
 series.csv and series_columns.csv (one row per step; name, unit and meaning of each column),
 newton.log, timings.txt, and a plot (sliding.png or compression.png); the sliding test also
 checkpoint.h5 (keys checkpoint.*: at an interval, at the end, and at SIGINT/SIGTERM, after
-which it stops) and, with fields.interval > 0, fields.h5 + fields.xdmf (open in ParaView).
+which it stops) and, with fields.interval > 0, fields/*.h5 + fields.xdmf (open in ParaView).
 Exit status: 0 finished, 1 failed (the reason is printed and in summary.json), 2 usage error,
 130/143 stopped by SIGINT/SIGTERM after a checkpoint (status interrupted).
 Options may come before or after the scene.

@@ -1,21 +1,19 @@
 #pragma once
 /// \file field_file.hpp
-/// \brief OUT/fields.h5 and OUT/fields.xdmf (docs/fields.md): frames of fields on structured
-/// grids written collectively from every rank (parallel HDF5), and the XDMF that lets ParaView
-/// open the whole time series with no plug-in (fields.xdmf the bodies, fields-slave_face.xdmf the
-/// contact face; ParaView's "XDMF Reader (Xdmf3ReaderS)"). The XDMF is rewritten (atomically, rank
-/// 0) after every frame, so it always describes the frames the HDF5 file holds.
+/// \brief OUT/fields/<step>.h5 and OUT/fields.xdmf (docs/fields.md): frames of fields on
+/// structured grids, one HDF5 file per frame written collectively from every rank (parallel
+/// HDF5) under a temporary name and renamed when complete, so that a kill leaves every earlier
+/// frame readable; and the XDMF that lets ParaView open the whole time series with no plug-in
+/// (fields.xdmf the bodies, fields-slave_face.xdmf the contact face; ParaView's Xdmf3ReaderS).
+/// The XDMF is rewritten (atomically, rank 0) after every frame.
 
 #include <mpi.h>
 
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
 namespace slipscale::io {
-
-class H5File;
 
 /// \brief One field on a grid: `components` values per point, this rank's points.
 struct FieldArray {
@@ -40,8 +38,8 @@ struct FieldGrid {
 
 class FieldFile {
  public:
-  /// \param append continue a restarted run's file: frames after `keep_steps` accepted steps
-  /// are dropped. Collective.
+  /// \param append continue a restarted run's frames: those after `keep_steps` accepted steps
+  /// are removed (a new run removes them all). Collective.
   FieldFile(const std::string& dir, MPI_Comm comm, const std::string& scene_yaml,
             const std::string& code_version, bool append, long long keep_steps);
   ~FieldFile();
@@ -52,7 +50,7 @@ class FieldFile {
 
  private:
   struct Frame {
-    std::string group;
+    std::string file;  ///< relative to the output directory
     double time;
   };
   void write_xdmf() const;
@@ -60,7 +58,7 @@ class FieldFile {
   std::string dir_;
   MPI_Comm comm_;
   int rank_ = 0;
-  std::unique_ptr<H5File> file_;
+  std::string scene_, version_;
   std::vector<Frame> frames_;
   std::vector<FieldGrid> layout_;  // names, sizes and arrays of the grids (values dropped)
 };

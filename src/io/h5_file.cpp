@@ -44,7 +44,7 @@ H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm) : path_(path),
   if (mode == Mode::create)
     f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   else
-    f = H5Fopen(path.c_str(), mode == Mode::read ? H5F_ACC_RDONLY : H5F_ACC_RDWR, fapl);
+    f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
   if (f < 0)
     throw H5Error("cannot " + std::string(mode == Mode::create ? "create" : "open") + " '" + path +
                   "' as HDF5" + (mode == Mode::create ? "" : " (missing, truncated or not HDF5)"));
@@ -69,43 +69,10 @@ void H5File::flush() {
   if (H5Fflush(file_id(file_), H5F_SCOPE_GLOBAL) < 0) throw H5Error("cannot flush '" + path_ + "'");
 }
 
-bool H5File::exists(const std::string& object) const {
-  if (object == "/") return true;
-  // Every parent must exist for H5Lexists to answer.
-  size_t pos = 1;
-  while ((pos = object.find('/', pos)) != std::string::npos) {
-    if (H5Lexists(file_id(file_), object.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
-    ++pos;
-  }
-  return H5Lexists(file_id(file_), object.c_str(), H5P_DEFAULT) > 0;
-}
-
 void H5File::create_group(const std::string& group) {
   Handle g(H5Gcreate2(file_id(file_), group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
            H5Gclose);
   if (g < 0) throw H5Error("'" + path_ + "': cannot create group '" + group + "'");
-}
-
-void H5File::remove(const std::string& object) {
-  if (H5Ldelete(file_id(file_), object.c_str(), H5P_DEFAULT) < 0)
-    throw H5Error("'" + path_ + "': cannot remove '" + object + "'");
-}
-
-std::vector<std::string> H5File::members(const std::string& group) const {
-  std::vector<std::string> names;
-  if (!exists(group)) return names;
-  Handle g(H5Gopen2(file_id(file_), group.c_str(), H5P_DEFAULT), H5Gclose);
-  H5G_info_t info;
-  H5Gget_info(g, &info);
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t n =
-        H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    std::string s(static_cast<size_t>(n) + 1, '\0');
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, s.data(), s.size(), H5P_DEFAULT);
-    s.resize(static_cast<size_t>(n));
-    names.push_back(s);
-  }
-  return names;
 }
 
 namespace {

@@ -22,8 +22,8 @@ class H5Error : public std::runtime_error {
 
 class H5File {
  public:
-  enum class Mode { create, read, append };
-  /// \brief Collective over comm: create (truncate), open read-only or open read-write.
+  enum class Mode { create, read };
+  /// \brief Collective over comm: create (truncate) or open read-only.
   H5File(const std::string& path, Mode mode, MPI_Comm comm);
   ~H5File();
   H5File(const H5File&) = delete;
@@ -34,12 +34,7 @@ class H5File {
   void flush();
   const std::string& path() const { return path_; }
 
-  bool exists(const std::string& object) const;
   void create_group(const std::string& group);
-  /// \brief Remove a link (a step group of a restarted run); its space is not reclaimed.
-  void remove(const std::string& object);
-  /// \brief Names of the members of a group, in HDF5's (alphabetical) order.
-  std::vector<std::string> members(const std::string& group) const;
 
   // Attributes of an object ("/" for the file): the same value given on every rank.
   void set_attribute(const std::string& object, const std::string& name, const std::string& v);

@@ -11,13 +11,19 @@ namespace slipscale::io {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& run_output_files() {
-  static const std::vector<std::string> files = {"scene.yaml",        "summary.json",
-                                                 "series.csv",        "series_columns.csv",
-                                                 "newton.log",        "timings.txt",
-                                                 "sliding.png",       "compression.png",
-                                                 "results.txt",       "checkpoint.h5",
-                                                 "checkpoint.h5.tmp", "fields.h5",
-                                                 "fields.xdmf",       "fields-slave_face.xdmf",
+  static const std::vector<std::string> files = {"scene.yaml",
+                                                 "summary.json",
+                                                 "series.csv",
+                                                 "series_columns.csv",
+                                                 "newton.log",
+                                                 "timings.txt",
+                                                 "sliding.png",
+                                                 "compression.png",
+                                                 "results.txt",
+                                                 "checkpoint.h5",
+                                                 "checkpoint.h5.tmp",
+                                                 "fields.xdmf",
+                                                 "fields-slave_face.xdmf",
                                                  "fields.png"};
   return files;
 }
@@ -51,11 +57,14 @@ void prepare_output_dir(const std::string& dir, bool force) {
         where + " is not empty (it holds '" + found.front() + "'" +
         (found.size() > 1 ? " and " + std::to_string(found.size() - 1) + " more" : "") +
         "); give another --out, or --force to replace an earlier run's outputs");
-  if (force)
+  if (force) {
     for (const std::string& f : run_output_files()) {
       fs::remove(fs::path(dir) / f, ec);
       if (ec) throw OutputError(where + ": cannot remove '" + f + "' (" + ec.message() + ")");
     }
+    fs::remove_all(fs::path(dir) / "fields", ec);  // the field frames
+    if (ec) throw OutputError(where + ": cannot remove 'fields/' (" + ec.message() + ")");
+  }
   const fs::path probe = fs::path(dir) / ".slipscale-write-test";
   {
     std::ofstream out(probe);

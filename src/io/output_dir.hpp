@@ -26,7 +26,7 @@ std::string default_output_dir(const std::string& scene_name,
 
 /// \brief Create dir (and its parents) and check that a file can be written there. A directory
 /// that is not empty is refused unless `force`; then the earlier run's files (run_output_files)
-/// are removed. Throws OutputError.
+/// and its field frames (fields/) are removed. Throws OutputError.
 void prepare_output_dir(const std::string& dir, bool force);
 
 /// \brief Write text to path through a temporary file and a rename, so a reader sees the old

@@ -50,7 +50,7 @@ struct OutputRequest {
   bool temperature_jump = false;  ///< ϑ̄_c: the thermal phase and the ABP
 };
 
-/// \brief Field output (OUT/fields.h5, OUT/fields.xdmf).
+/// \brief Field output (OUT/fields/<step>.h5, OUT/fields.xdmf).
 struct FieldOptions {
   double interval = 0.0;  ///< T₀ between frames; 0: none
 };

@@ -238,7 +238,8 @@ void solver_keys(Schema& s) {
 }
 
 void output_keys(Schema& s) {
-  s.section("fields", "fields in OUT/fields.h5 + OUT/fields.xdmf for ParaView (docs/fields.md)");
+  s.section("fields",
+            "field frames in OUT/fields/ + OUT/fields.xdmf for ParaView (docs/fields.md)");
   s.real("fields.interval", field(&Scene::fields, &FieldOptions::interval), non_negative(),
          "time between field frames (T₀); a frame at the first accepted step at or after each "
          "multiple of it, and at the end; 0 = no fields");

@@ -51,7 +51,11 @@ void FieldFrames::restore(const std::vector<double>& flat) {
   r.done();
 }
 
-void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
+void FieldFrames::collect(detail::SlidingModel& m, const Vector& u,
+                          const homogenization::StepPoint& p) {
+  const double dt = p.dt;
+  // The slave drawn over the master: its periodic image moved back by whole periods L.
+  const double shift = -m.L * std::floor(p.slip / m.L + 1e-12);
   util::ScopedTimer timer(util::Phase::field_output);
   grids_.clear();
   const auto& d = m.disc;
@@ -84,7 +88,8 @@ void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
       for (int iq = 0; iq < q.points; ++iq) {
         const long long row = ey * ppd + iq / ppd, col = ex * ppd + iq % ppd;
         g.my_points.push_back(row * g.nx + col);
-        put(x, l, iq, {&A[0], &A[0]});
+        A[0].values.push_back(x(l, iq, 0) + (b == geometry::slave ? shift : 0.0));
+        A[0].values.push_back(x(l, iq, 1));
         put(uu, l, iq, {&A[1], &A[1]});
         A[0].values.push_back(0.0);
         A[1].values.push_back(0.0);
@@ -97,11 +102,11 @@ void FieldFrames::collect(detail::SlidingModel& m, const Vector& u, double dt) {
     grids_.push_back(std::move(g));
   }
   io::FieldGrid face;
-  face_grid(m, u, dt, face);
+  face_grid(m, u, dt, shift, face);
   grids_.push_back(std::move(face));
 }
 
-void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
+void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt, double shift,
                             io::FieldGrid& g) const {
   const geometry::Patch& patch = m.sample.bodies[geometry::slave];
   const int P = patch.degree(), n = patch.num_cp_x();
@@ -140,7 +145,7 @@ void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt,
       v[4] += N[k] * (state[a] > 0 ? th.k_c * std::pow(p[a], th.exponent) : 0.0);
     }
     g.my_points.push_back(j);
-    g.arrays[0].values.insert(g.arrays[0].values.end(), {c.x, c.y, 0.0});
+    g.arrays[0].values.insert(g.arrays[0].values.end(), {c.x + shift, c.y, 0.0});
     for (int k = 0; k < 4; ++k) g.arrays[1 + k].values.push_back(v[k]);
     if (thermal) g.arrays[5].values.push_back(v[4]);
   }

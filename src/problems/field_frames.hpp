@@ -38,8 +38,10 @@ class FieldFrames {
   /// \brief Whether the accepted step ending at t (µs) gets a frame: the first at or after each
   /// multiple of the interval, and the end of the time line.
   bool due(double t) const;
-  /// \brief The mechanical fields at u (before the thermal phase and the commit of the step).
-  void collect(detail::SlidingModel& m, const Vector& u, double dt);
+  /// \brief The mechanical fields at u (before the thermal phase and the commit of the step p).
+  /// The slave's positions are drawn over the master: moved back by the whole periods L it has
+  /// slid (an exact periodic image); its displacements are the true ones.
+  void collect(detail::SlidingModel& m, const Vector& u, const homogenization::StepPoint& p);
   /// \brief Write the frame (collective), with the thermal phase's temperatures if it ran.
   void write(detail::SlidingModel& m, const Vector& u, const homogenization::StepPoint& p);
   /// \brief For a checkpoint: when the next frame is due.
@@ -47,7 +49,8 @@ class FieldFrames {
   void restore(const std::vector<double>& flat);
 
  private:
-  void face_grid(detail::SlidingModel& m, const Vector& u, double dt, io::FieldGrid& g) const;
+  void face_grid(detail::SlidingModel& m, const Vector& u, double dt, double shift,
+                 io::FieldGrid& g) const;
   const io::Scene& scene_;
   Teuchos::RCP<const Comm> comm_;
   double interval_, end_;

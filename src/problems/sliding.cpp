@@ -150,7 +150,7 @@ void SlidingTest::accept(const StepPoint& p, const contact::EnforcementResult& e
                                           e.stabilization_stiffness, full_load_, p.dt, model_.L,
                                           st.measures);
   FieldFrames* fields = control_.fields && control_.fields->due(p.t) ? control_.fields : nullptr;
-  if (fields) fields->collect(model_, state_.u, p.dt);
+  if (fields) fields->collect(model_, state_.u, p);
   thermal_phase(p, st);
   if (fields) {
     homogenization::StepPoint at = p;

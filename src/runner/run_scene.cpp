@@ -106,7 +106,7 @@ int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io:
 
 /// One run of the sliding test; the step writers follow the loop on rank 0: series.csv and
 /// newton.log flushed step by step, so a run that stops keeps what it did. Checkpoints go to
-/// OUT/checkpoint.h5, fields to OUT/fields.h5 when the scene asks for them.
+/// OUT/checkpoint.h5, field frames to OUT/fields/ when the scene asks for them.
 homogenization::SlidingResult sliding_once(const Scene& scene, CommPtr comm, const RunOptions& opt,
                                            const io::CheckpointData* restart = nullptr) {
   io::Observers observers;

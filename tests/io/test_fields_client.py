@@ -1,7 +1,7 @@
 """The field output as a user opens it (issue 16; label client): the coarse unilateral pair
 with the thermal phase and a frame every 0.1 T0, then
-- h5py: the file's attributes (scene, units, code version), one frame per 0.1 T0 and the end
-  (13 frames for 1.3 T0), every body grid complete (ny x nx points, all finite);
+- h5py: one frame file per 0.1 T0 and the end (13 for 1.3 T0) with its attributes (scene, units,
+  code version, step, time), every body grid complete (ny x nx points, all finite);
 - the frame's control-point displacements equal the run's own (its final checkpoint's
   u_committed, written by another code path) exactly;
 - equilibrium read off the fields: along the slave's top row of Gauss points, the
@@ -56,12 +56,12 @@ solver: {newton: {relative_tolerance: 1.0e-8}}
 r = subprocess.run([exe, "run", "coarse.yaml", "--out", "out"], capture_output=True, text=True)
 check(r.returncode == 0, f"run finished (exit {r.returncode})")
 
-f = h5py.File("out/fields.h5", "r")
-for a in ("scene", "units", "code_version"):
-    check(a in f.attrs and len(f.attrs[a]) > 0, f"fields.h5 has the attribute '{a}'")
-frames = sorted(f["frames"])
-check(len(frames) == 13, f"{len(frames)} frames (13 expected: every 0.1 T0 of 1.3 T0)")
-last = f["frames"][frames[-1]]
+frames = sorted(os.listdir("out/fields"))
+check(len(frames) == 13 and all(f.endswith(".h5") for f in frames),
+      f"{len(frames)} frame files (13 expected: every 0.1 T0 of 1.3 T0)")
+last = h5py.File("out/fields/" + frames[-1], "r")
+for a in ("scene", "units", "code_version", "step", "time_us"):
+    check(a in last.attrs, f"the frame file has the attribute '{a}'")
 check(abs(last.attrs["t_over_T0"] - 1.3) < 1e-9, f"the last frame at t/T0 = 1.3")
 nx, ny = 8 * 4, 5 * 4  # elements x Gauss points per direction (P + 1 = 4)
 for b in ("slave", "master"):

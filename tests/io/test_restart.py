@@ -6,7 +6,7 @@ and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. A
   exits 128 with status 'interrupted'; `run --restart` then finishes, and every summary average
   and identity, every series.csv row and newton.log equal the uninterrupted run's to 1e-12
   (relative, with 1e-12 absolute for values that are round-off themselves, such as the heat
-  balance); the field frames in fields.h5 too. Measured: bitwise equal (0) at np 1 and 2;
+  balance); the field frames (fields/<step>.h5) too, with no frame missing or left over. Measured: bitwise equal (0) at np 1 and 2;
 - a real SIGTERM at a random moment: exit 143 (one rank; mpiexec's own non-zero status on
   several), status 'interrupted', restart equal as above;
 - kill -9 at random moments (TRIES of them, checkpoint every step): a readable checkpoint.h5 is
@@ -38,6 +38,7 @@ exe, mpiexec, np_, work = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4
 extra = sys.argv[5:]
 TRIES = 5
 RTOL, ATOL = 1e-12, 1e-12
+BITWISE = True  # Serial Kokkos: the same sums in the same order; see below for OpenMP
 failures = []
 
 
@@ -87,15 +88,16 @@ def same_series(a, b):
 
 
 def same_fields(a, b):
-    fa, fb = h5py.File(a + "/fields.h5", "r"), h5py.File(b + "/fields.h5", "r")
-    if sorted(fa["frames"]) != sorted(fb["frames"]):
-        return "frames " + str(sorted(fa["frames"])) + " vs " + str(sorted(fb["frames"]))
-    for f in fa["frames"]:
-        for g in fa["frames"][f]:
-            for d in fa["frames"][f][g]:
-                x, y = fa["frames"][f][g][d][()], fb["frames"][f][g][d][()]
+    na, nb = sorted(os.listdir(a + "/fields")), sorted(os.listdir(b + "/fields"))
+    if na != nb:
+        return f"frames {na} vs {nb}"
+    for name in na:
+        fa, fb = h5py.File(f"{a}/fields/{name}", "r"), h5py.File(f"{b}/fields/{name}", "r")
+        for g in fa:
+            for d in fa[g]:
+                x, y = fa[g][d][()], fb[g][d][()]
                 if x.shape != y.shape or not np.allclose(x, y, rtol=RTOL, atol=ATOL):
-                    return f"{f}/{g}/{d}"
+                    return f"{name}:/{g}/{d}"
     return ""
 
 
@@ -104,10 +106,14 @@ def equal_to_full(d, what):
     check(not bad, f"{what}: summary averages and identities equal the uninterrupted run {bad}")
     s = same_series("full", d)
     check(not s, f"{what}: series.csv equals the uninterrupted run's {s}")
-    check(filecmp.cmp("full/newton.log", d + "/newton.log", shallow=False),
-          f"{what}: newton.log equals the uninterrupted run's")
+    if BITWISE:
+        check(filecmp.cmp("full/newton.log", d + "/newton.log", shallow=False),
+              f"{what}: newton.log equals the uninterrupted run's")
+    else:
+        na, nb = open("full/newton.log").read().splitlines(), open(d + "/newton.log").read().splitlines()
+        check(len(na) == len(nb), f"{what}: newton.log has the uninterrupted run's {len(na)} lines")
     f = same_fields("full", d)
-    check(not f, f"{what}: fields.h5 frames equal the uninterrupted run's {f}")
+    check(not f, f"{what}: the field frames equal the uninterrupted run's {f}")
 
 
 shutil.rmtree(work, ignore_errors=True)
@@ -131,6 +137,12 @@ t0 = time.time()
 r = run("--out", "full")
 full_wall = time.time() - t0
 check(r.returncode == 0 and status("full") == "finished", f"uninterrupted run ({full_wall:.1f} s)")
+if "Kokkos Serial" not in r.stdout:
+    # Threads sum the assembly atomically in no fixed order: two uninterrupted runs already
+    # differ at round-off, which Newton's tolerance lets grow (test_sweep measured 1e-10). The
+    # regression tests' tolerance then, and newton.log compared line by line in length only.
+    RTOL, BITWISE = 1e-8, False
+    print("threaded Kokkos backend: restart compared to rtol 1e-8 + atol 1e-12")
 
 # Stopped after nominal step K, restarted.
 for K in (6, 17):
