@@ -11,20 +11,15 @@ namespace slipscale::io {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& run_output_files() {
-  static const std::vector<std::string> files = {"scene.yaml",
-                                                 "summary.json",
-                                                 "series.csv",
-                                                 "series_columns.csv",
-                                                 "newton.log",
-                                                 "timings.txt",
-                                                 "sliding.png",
-                                                 "compression.png",
-                                                 "results.txt",
-                                                 "checkpoint.h5",
-                                                 "checkpoint.h5.tmp",
-                                                 "fields.xdmf",
-                                                 "fields-slave_face.xdmf",
-                                                 "fields.png"};
+  static const std::vector<std::string> files = {
+      "scene.yaml",        "summary.json",
+      "series.csv",        "series_columns.csv",
+      "newton.log",        "timings.txt",
+      "sliding.png",       "compression.png",
+      "results.txt",       "checkpoint.h5",
+      "checkpoint.h5.tmp", "fields.h5" /* an earlier version's */,
+      "fields.xdmf",       "fields-slave_face.xdmf",
+      "fields.png"};
   return files;
 }
 

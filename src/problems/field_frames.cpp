@@ -53,57 +53,57 @@ void FieldFrames::restore(const std::vector<double>& flat) {
 
 void FieldFrames::collect(detail::SlidingModel& m, const Vector& u,
                           const homogenization::StepPoint& p) {
-  const double dt = p.dt;
+  util::ScopedTimer timer(util::Phase::field_output);
   // The slave drawn over the master: its periodic image moved back by whole periods L.
   const double shift = -m.L * std::floor(p.slip / m.L + 1e-12);
-  util::ScopedTimer timer(util::Phase::field_output);
   grids_.clear();
-  const auto& d = m.disc;
-  for (int b = 0; b < 2; ++b) {
-    const auto& q = m.sys.quadrature()[b];
-    const int ppd = static_cast<int>(std::lround(std::sqrt(q.points)));
-    const geometry::Patch& patch = m.sample.bodies[b];
-    io::FieldGrid g{body_name(b), patch.nx() * ppd, patch.ny() * ppd, false, {}, {}};
-    const auto pf = m.sys.point_fields(m.prob.materials(), dt, u, b);
-    auto host = [](const auto& v) {
-      return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-    };
-    const auto x = host(pf.x), uu = host(pf.u), s = host(pf.stress), dmg = host(pf.damage);
-    const auto ve = host(pf.viscous_strain), dis = host(pf.dissipation);
-    const auto elements = host(q.elements);
-    const bool damage = m.prob.materials()[b].law.damage;
-    g.arrays = {{"x", 3, {}},
-                {"displacement", 3, {}},
-                {"sigma_xx", 1, {}},
-                {"sigma_yy", 1, {}},
-                {"sigma_xy", 1, {}},
-                {"von_mises_inplane", 1, {}},
-                {"viscous_strain", 1, {}},
-                {"dissipation", 1, {}}};
-    if (damage) g.arrays.insert(g.arrays.end(), {{"Xi_e", 1, {}}, {"Xi_v", 1, {}}});
-    auto& A = g.arrays;
-    for (int l = 0; l < q.num_elements(); ++l) {
-      int be, ex, ey;
-      d.element_location(elements(l), be, ex, ey);
-      for (int iq = 0; iq < q.points; ++iq) {
-        const long long row = ey * ppd + iq / ppd, col = ex * ppd + iq % ppd;
-        g.my_points.push_back(row * g.nx + col);
-        A[0].values.push_back(x(l, iq, 0) + (b == geometry::slave ? shift : 0.0));
-        A[0].values.push_back(x(l, iq, 1));
-        put(uu, l, iq, {&A[1], &A[1]});
-        A[0].values.push_back(0.0);
-        A[1].values.push_back(0.0);
-        put(s, l, iq, {&A[2], &A[3], &A[4], &A[5]});
-        A[6].values.push_back(ve(l, iq));
-        A[7].values.push_back(dis(l, iq));
-        if (damage) put(dmg, l, iq, {&A[8], &A[9]});
-      }
-    }
-    grids_.push_back(std::move(g));
-  }
+  for (int b = 0; b < 2; ++b)
+    grids_.push_back(body_grid(m, u, p.dt, b, b == geometry::slave ? shift : 0.0));
   io::FieldGrid face;
-  face_grid(m, u, dt, shift, face);
+  face_grid(m, u, p.dt, shift, face);
   grids_.push_back(std::move(face));
+}
+
+/// Body b's Gauss points as a structured grid: row ey·(P+1) + qy, column ex·(P+1) + qx.
+io::FieldGrid FieldFrames::body_grid(detail::SlidingModel& m, const Vector& u, double dt, int b,
+                                     double shift) const {
+  const auto& q = m.sys.quadrature()[b];
+  const int ppd = static_cast<int>(std::lround(std::sqrt(q.points)));
+  const geometry::Patch& patch = m.sample.bodies[b];
+  io::FieldGrid g{body_name(b), patch.nx() * ppd, patch.ny() * ppd, false, {}, {}};
+  const auto pf = m.sys.point_fields(m.prob.materials(), dt, u, b);
+  auto host = [](const auto& v) {
+    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  };
+  const auto x = host(pf.x), uu = host(pf.u), s = host(pf.stress), dmg = host(pf.damage);
+  const auto ve = host(pf.viscous_strain), dis = host(pf.dissipation);
+  const auto elements = host(q.elements);
+  const bool damage = m.prob.materials()[b].law.damage;
+  g.arrays = {{"x", 3, {}},
+              {"displacement", 3, {}},
+              {"sigma_xx", 1, {}},
+              {"sigma_yy", 1, {}},
+              {"sigma_xy", 1, {}},
+              {"von_mises_inplane", 1, {}},
+              {"viscous_strain", 1, {}},
+              {"dissipation", 1, {}}};
+  if (damage) g.arrays.insert(g.arrays.end(), {{"Xi_e", 1, {}}, {"Xi_v", 1, {}}});
+  auto& A = g.arrays;
+  for (int l = 0; l < q.num_elements(); ++l) {
+    int be, ex, ey;
+    m.disc.element_location(elements(l), be, ex, ey);
+    for (int iq = 0; iq < q.points; ++iq) {
+      const long long row = ey * ppd + iq / ppd, col = ex * ppd + iq % ppd;
+      g.my_points.push_back(row * g.nx + col);
+      A[0].values.insert(A[0].values.end(), {x(l, iq, 0) + shift, x(l, iq, 1), 0.0});
+      A[1].values.insert(A[1].values.end(), {uu(l, iq, 0), uu(l, iq, 1), 0.0});
+      put(s, l, iq, {&A[2], &A[3], &A[4], &A[5]});
+      A[6].values.push_back(ve(l, iq));
+      A[7].values.push_back(dis(l, iq));
+      if (damage) put(dmg, l, iq, {&A[8], &A[9]});
+    }
+  }
+  return g;
 }
 
 void FieldFrames::face_grid(detail::SlidingModel& m, const Vector& u, double dt, double shift,

@@ -49,6 +49,8 @@ class FieldFrames {
   void restore(const std::vector<double>& flat);
 
  private:
+  io::FieldGrid body_grid(detail::SlidingModel& m, const Vector& u, double dt, int b,
+                          double shift) const;
   void face_grid(detail::SlidingModel& m, const Vector& u, double dt, double shift,
                  io::FieldGrid& g) const;
   const io::Scene& scene_;

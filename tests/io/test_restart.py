@@ -61,6 +61,18 @@ def run(*args, n=None, env=None, **kw):
     return subprocess.run(cmd, env=e, capture_output=True, text=True, **kw)
 
 
+def kill_session(p, sig):
+    """Signal every process of the run's session: mpiexec puts its ranks in process groups of
+    their own, so a signal to mpiexec's group alone can leave ranks running (and writing) for a
+    while. For SIGKILL wait until none is left, as after a real kill of the whole job."""
+    os.killpg(p.pid, sig)
+    subprocess.run(["pkill", "-" + signal.Signals(sig).name[3:], "-s", str(p.pid)])
+    p.wait()
+    while sig == signal.SIGKILL and subprocess.run(["pgrep", "-s", str(p.pid)],
+                                                   capture_output=True).returncode == 0:
+        time.sleep(0.05)
+
+
 def status(d):
     return json.load(open(os.path.join(d, "summary.json")))["status"]
 
@@ -185,8 +197,7 @@ for i in range(TRIES):
                          start_new_session=True)
     at = random.uniform(0.25, 0.95) * full_wall
     time.sleep(at)
-    os.killpg(p.pid, signal.SIGKILL)
-    p.wait()
+    kill_session(p, signal.SIGKILL)
     ck = d + "/checkpoint.h5"
     if not os.path.exists(ck):
         check(True, f"kill -9 at {at:.2f} s: before the first checkpoint (none to read)")
@@ -220,10 +231,15 @@ check(r.returncode == 0 and r.stdout.count("resumed from its checkpoint") == 2,
 equal_to_full("study/cases/" + cases[0], "sweep case resumed from its checkpoint (v = 10)")
 
 # Refused checkpoints: the reason, and nothing in the directory changed.
+def snapshot(d):
+    return {os.path.join(root, f): open(os.path.join(root, f), "rb").read()
+            for root, _, files in os.walk(d) for f in files}
+
+
 def refused(d, args, needle, what, n=None):
-    before = {f: open(os.path.join(d, f), "rb").read() for f in sorted(os.listdir(d))}
+    before = snapshot(d)
     r = run("--restart", d, *args, n=n)
-    after = {f: open(os.path.join(d, f), "rb").read() for f in sorted(os.listdir(d))}
+    after = snapshot(d)
     check(r.returncode == 1 and needle in r.stderr and before == after,
           f"{what}: refused ({r.returncode}, '{r.stderr.strip()[-150:]}'), directory unchanged")
 
