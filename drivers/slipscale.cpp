@@ -30,7 +30,6 @@
 #include "io/scene.hpp"
 #include "runner/run_scene.hpp"
 #include "study/sweep.hpp"
-#include "util/stop_signal.hpp"
 
 namespace io = slipscale::io;
 
@@ -57,8 +56,6 @@ int main(int argc, char* argv[]) {
   }
   // 2. MPI and Kokkos.
   Tpetra::ScopeGuard guard(&argc, &argv);
-  // SIGINT/SIGTERM from here on: a sliding run stops after its next checkpoint.
-  slipscale::util::catch_stop_signals();
   auto comm = Tpetra::getDefaultComm();
   const bool root = comm->getRank() == 0;
   if (cl.command == "sweep") return slipscale::study::sweep_main(cl, comm);

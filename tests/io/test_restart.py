@@ -172,8 +172,12 @@ for K in (6, 17):
 # A real SIGTERM at a random moment of the run.
 random.seed(16)
 p = subprocess.Popen(launcher() + [exe, "run", "coarse.yaml", "--out", "term"],
-                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-time.sleep(random.uniform(0.3, 0.6) * full_wall)
+                     stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                     start_new_session=True)
+for line in p.stdout:  # the sliding test has started (and catches the signal)
+    if line.startswith("sliding test:"):
+        break
+time.sleep(random.uniform(0.2, 0.5) * full_wall)
 os.killpg(p.pid, signal.SIGTERM)
 rc = p.wait()
 if status("term") == "finished":
