@@ -76,7 +76,7 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${SLIPSCALE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/test_fields_client.py
                      $<TARGET_FILE:slipscale_exe> ${SLIPSCALE_PVPYTHON} ${SLIPSCALE_XVFB_RUN}
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fields_client)
-    set_tests_properties(test_fields_client PROPERTIES LABELS client
+    set_tests_properties(test_fields_client PROPERTIES LABELS client RUN_SERIAL TRUE
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   else()
     message(WARNING "slipscale: pvpython or xvfb-run not found: test_fields_client not registered "

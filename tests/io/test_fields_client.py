@@ -92,8 +92,13 @@ check(abs(m_xy - t_T) <= 0.01 * abs(t_T), f"mean sigma_xy along the slave's top 
 
 png = os.path.join(work, "fields.png")
 XVFB = [xvfb, "-a", "-s", "-screen 0 1280x1024x24"]  # GLX wants 24-bit colour
-r = subprocess.run(XVFB + [pvpython, os.path.join(src, "drivers", "render_fields.py"), "out", png],
-                   capture_output=True, text=True)
+render = XVFB + [pvpython, os.path.join(src, "drivers", "render_fields.py"), "out", png]
+r = subprocess.run(render, capture_output=True, text=True)
+if r.returncode != 0 and "vtkXOpenGLRenderWindow" in r.stderr:
+    # Once, under ctest -j beside MPI tests, the X connection to a fresh Xvfb failed: the
+    # display server, not the files. Try once more on another display.
+    print("render: no X connection (" + r.stderr.strip().splitlines()[-1][:120] + "); again")
+    r = subprocess.run([xvfb, "-n", "131"] + render[2:], capture_output=True, text=True)
 check(r.returncode == 0 and os.path.exists(png), f"pvpython rendered {png} (exit {r.returncode})"
       + ("" if r.returncode == 0 else r.stderr[-500:]))
 if os.path.exists(png):

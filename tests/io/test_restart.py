@@ -4,9 +4,8 @@ The scene: the coarse unilateral pair (cubic, 8 x 5 elements per body) with the 
 and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. Asserted:
 - stopped after nominal step K (SLIPSCALE_STOP_AFTER_STEP, the same path as a signal) the run
   exits 128 with status 'interrupted'; `run --restart` then finishes, and every summary average
-  and identity, every series.csv row and newton.log equal the uninterrupted run's to 1e-12
-  (relative, with 1e-12 absolute for values that are round-off themselves, such as the heat
-  balance); the field frames (fields/<step>.h5) too, with no frame missing or left over. Measured: bitwise equal (0) at np 1 and 2;
+  and identity (relative 1e-12), every series.csv value (1e-12 of its column's largest
+  magnitude, + 1e-12 absolute) and newton.log equal the uninterrupted run's; the field frames (fields/<step>.h5) too, with no frame missing or left over. Measured: bitwise equal (0) at np 1 and 2;
 - a real SIGTERM at a random moment: exit 143 (one rank; mpiexec's own non-zero status on
   several), status 'interrupted', restart equal as above;
 - kill -9 at random moments (TRIES of them, checkpoint every step): a readable checkpoint.h5 is
@@ -88,13 +87,25 @@ def same_summary(a, b):
     return bad
 
 
+SOLVER_COLUMNS = {"newton_its", "linear_its", "augmentations", "cutbacks", "violation",
+                  "penalty_factor", "thermal_linear_its"}
+
+
 def same_series(a, b):
+    """Every row and column, each value to atol + rtol x the column's largest magnitude (values
+    that are round-off themselves, e.g. the ramp's tangential traction, are not held to a
+    relative standard). Threaded: the solver's work counters are not compared (GMRES on reused
+    factors takes one iteration more or less)."""
     ra, rb = list(csv.reader(open(a + "/series.csv"))), list(csv.reader(open(b + "/series.csv")))
     if len(ra) != len(rb) or ra[0] != rb[0]:
         return f"{len(ra)} rows against {len(rb)}"
-    for i, (x, y) in enumerate(zip(ra[1:], rb[1:]), 1):
-        for h, u, v in zip(ra[0], x, y):
-            if (u == "") != (v == "") or (u and not close(float(u), float(v))):
+    for j, h in enumerate(ra[0]):
+        if not BITWISE and h in SOLVER_COLUMNS:
+            continue
+        scale = max((abs(float(r[j])) for r in ra[1:] if r[j]), default=0.0)
+        for i, (x, y) in enumerate(zip(ra[1:], rb[1:]), 1):
+            u, v = x[j], y[j]
+            if (u == "") != (v == "") or (u and abs(float(u) - float(v)) > ATOL + RTOL * scale):
                 return f"row {i} column {h}: {u} vs {v}"
     return ""
 
@@ -108,7 +119,8 @@ def same_fields(a, b):
         for g in fa:
             for d in fa[g]:
                 x, y = fa[g][d][()], fb[g][d][()]
-                if x.shape != y.shape or not np.allclose(x, y, rtol=RTOL, atol=ATOL):
+                if x.shape != y.shape or np.abs(x - y).max(initial=0) > ATOL + RTOL * np.abs(
+                        x).max(initial=0):
                     return f"{name}:/{g}/{d}"
     return ""
 
@@ -153,8 +165,10 @@ if "Kokkos Serial" not in r.stdout:
     # Threads sum the assembly atomically in no fixed order: two uninterrupted runs already
     # differ at round-off, which Newton's tolerance lets grow (test_sweep measured 1e-10). The
     # regression tests' tolerance then, and newton.log compared line by line in length only.
-    RTOL, BITWISE = 1e-8, False
-    print("threaded Kokkos backend: restart compared to rtol 1e-8 + atol 1e-12")
+    # Values that are round-off themselves (the thermal solve's energy balance, ~1e-12) get
+    # 1e-10 absolute.
+    RTOL, ATOL, BITWISE = 1e-8, 1e-10, False
+    print("threaded Kokkos backend: restart compared to rtol 1e-8 + atol 1e-10")
 
 # Stopped after nominal step K, restarted.
 for K in (6, 17):
