@@ -222,7 +222,19 @@ std::unique_ptr<io::CheckpointData> restart_point(const Scene& scene, const RunO
       refused = e.what();
     }
   }
-  if (!refused.empty()) {
+  // The step files must be there, at least as long as at the checkpoint (rank 0 checks).
+  if (refused.empty() && comm.getRank() == 0)
+    for (const auto& [name, size] : c->file_sizes) {
+      std::error_code ec;
+      const auto now = std::filesystem::file_size(opt.out + "/" + name, ec);
+      if (ec || now < static_cast<std::uintmax_t>(size))
+        refused = "--restart: '" + opt.out + "/" + name + "' is " +
+                  (ec ? "missing" : "shorter than at the checkpoint") +
+                  ": the directory does not hold the run the checkpoint was written in";
+    }
+  int ok = refused.empty() ? 1 : 0;
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(ok));
+  if (!ok) {
     if (comm.getRank() == 0) std::cerr << "slipscale: " << refused << "\n";
     return nullptr;
   }

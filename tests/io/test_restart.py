@@ -15,7 +15,7 @@ and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. A
   and the case at the scene's own velocity equals the uninterrupted run as above;
 - refused, with the reason and nothing in the directory changed: another scene (a --set), a
   truncated checkpoint, a file that is not one, another number of ranks (np 1 only: restarts on
-  2 ranks), no checkpoint at all.
+  2 ranks), no checkpoint at all, a checkpoint whose series.csv is gone.
 
 usage: python3 test_restart.py SLIPSCALE MPIEXEC NP WORKDIR [MPIEXEC_EXTRA ...]
 """
@@ -35,7 +35,7 @@ import numpy as np
 
 exe, mpiexec, np_, work = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 extra = sys.argv[5:]
-TRIES = 5
+TRIES = int(os.environ.get("SLIPSCALE_KILL_TRIES", "5"))  # kill -9 tries
 RTOL, ATOL = 1e-12, 1e-12
 BITWISE = True  # Serial Kokkos: the same sums in the same order; see below for OpenMP
 failures = []
@@ -273,6 +273,10 @@ open("bad/checkpoint.h5", "w").write("not a checkpoint\n")
 refused("bad", [], "not HDF5", "a file that is not a checkpoint")
 os.remove("bad/checkpoint.h5")
 refused("bad", [], "missing", "no checkpoint")
+shutil.copytree("stop6", "nofiles")
+subprocess.run(["rm", "-f", "nofiles/series.csv"])
+shutil.copy("full/checkpoint.h5", "nofiles/checkpoint.h5")
+refused("nofiles", [], "series.csv' is missing", "a checkpoint without its series.csv")
 if np_ == 1:
     refused("stop6", [], "rank(s); this run has 2", "another number of ranks", n=2)
 
