@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libopenblas-dev
   python3 python3-numpy python3-matplotlib python3-h5py
-  paraview python3-paraview xvfb xauth
+  paraview python3-paraview xvfb xauth procps
 )
 missing=()
 for p in "${packages[@]}"; do
