@@ -28,6 +28,9 @@ import h5py
 import matplotlib.image
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from coarse_scene import fresh_workdir_with_coarse  # noqa: E402
+
 exe, pvpython, xvfb, src, work = sys.argv[1:6]
 failures = []
 
@@ -38,20 +41,8 @@ def check(cond, what):
         failures.append(what)
 
 
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-os.chdir(work)
-open("coarse.yaml", "w").write("""name: coarse
-roughness: {type: unilateral}
-sample:
-  slave:  {degree: 3, elements: [8, 5]}
-  master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: 0.3, time_step: 0.02}
-averaging: {start: 0.1, duration: 0.2}
-contact: {friction: 0.2}
-outputs: {temperature_jump: true}
+fresh_workdir_with_coarse(work, """outputs: {temperature_jump: true}
 fields: {interval: 0.1}
-solver: {newton: {relative_tolerance: 1.0e-8}}
 """)
 r = subprocess.run([exe, "run", "coarse.yaml", "--out", "out"], capture_output=True, text=True)
 check(r.returncode == 0, f"run finished (exit {r.returncode})")

@@ -33,6 +33,9 @@ import time
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from coarse_scene import fresh_workdir_with_coarse  # noqa: E402
+
 exe, mpiexec, np_, work = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 extra = sys.argv[5:]
 TRIES = int(os.environ.get("SLIPSCALE_KILL_TRIES", "5"))  # kill -9 tries
@@ -140,21 +143,9 @@ def equal_to_full(d, what):
     check(not f, f"{what}: the field frames equal the uninterrupted run's {f}")
 
 
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-os.chdir(work)
-open("coarse.yaml", "w").write("""name: coarse
-roughness: {type: unilateral}
-sample:
-  slave:  {degree: 3, elements: [8, 5]}
-  master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: 0.3, time_step: 0.02}
-averaging: {start: 0.1, duration: 0.2}
-contact: {friction: 0.2}
-outputs: {temperature_jump: true}
+fresh_workdir_with_coarse(work, """outputs: {temperature_jump: true}
 fields: {interval: 0.1}
 checkpoint: {interval_steps: 4}
-solver: {newton: {relative_tolerance: 1.0e-8}}
 """)
 
 t0 = time.time()

@@ -24,6 +24,9 @@ import signal
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from coarse_scene import fresh_workdir_with_coarse  # noqa: E402
+
 exe, mpiexec, np, work = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 extra = sys.argv[5:]
 failures = []
@@ -39,19 +42,7 @@ def launcher():
     return [mpiexec, "-n", str(np), *extra] if np > 1 else []
 
 
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-os.chdir(work)
-open("coarse.yaml", "w").write("""name: coarse
-roughness: {type: unilateral}
-sample:
-  slave:  {degree: 3, elements: [8, 5]}
-  master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: 0.3, time_step: 0.02}
-averaging: {start: 0.1, duration: 0.2}
-contact: {friction: 0.2}
-solver: {newton: {relative_tolerance: 1.0e-8}}
-""")
+fresh_workdir_with_coarse(work)
 open("tiny.yaml", "w").write("""study: tiny
 scene: coarse.yaml
 set: {solver.newton.max_cutbacks: 0}
