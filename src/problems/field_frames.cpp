@@ -25,6 +25,19 @@ void put(const View& v, int l, int q, std::vector<io::FieldArray*> arrays) {
   for (size_t k = 0; k < arrays.size(); ++k) arrays[k]->values.push_back(v(l, q, k));
 }
 
+/// A plain grid of a distributed vector: its owned entries, by global index.
+io::FieldGrid owned_grid(const std::string& grid, const std::string& array, const Vector& v) {
+  const auto map = v.getMap();
+  io::FieldGrid g{
+      grid, static_cast<long long>(map->getGlobalNumElements()), 0, false, {}, {{array, 1, {}}}};
+  const auto h = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
+    g.my_points.push_back(map->getGlobalElement(static_cast<LO>(l)));
+    g.arrays[0].values.push_back(h(l, 0));
+  }
+  return g;
+}
+
 }  // namespace
 
 FieldFrames::FieldFrames(const io::Scene& scene, Teuchos::RCP<const Comm> comm,
@@ -155,25 +168,9 @@ void FieldFrames::write(detail::SlidingModel& m, const Vector& u,
                         const homogenization::StepPoint& p) {
   util::ScopedTimer timer(util::Phase::field_output);
   // Control points: displacement per dof, temperature per node (owned rows).
-  io::FieldGrid dofs{"control_point_dofs", m.disc.num_dofs(), 0, false, {}, {{"u", 1, {}}}};
-  const auto map = u.getMap();
-  const auto h = u.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
-    dofs.my_points.push_back(map->getGlobalElement(static_cast<LO>(l)));
-    dofs.arrays[0].values.push_back(h(l, 0));
-  }
-  grids_.push_back(std::move(dofs));
+  grids_.push_back(owned_grid("control_point_dofs", "u", u));
   if (m.thermal) {
-    io::FieldGrid nodes{"control_point_nodes",   m.disc.num_nodes(), 0, false, {},
-                        {{"temperature", 1, {}}}};
-    const Vector& theta = m.thermal->temperature();
-    const auto tmap = theta.getMap();
-    const auto th = theta.getLocalViewHost(Tpetra::Access::ReadOnly);
-    for (size_t l = 0; l < tmap->getNodeNumElements(); ++l) {
-      nodes.my_points.push_back(tmap->getGlobalElement(static_cast<LO>(l)));
-      nodes.arrays[0].values.push_back(th(l, 0));
-    }
-    grids_.push_back(std::move(nodes));
+    grids_.push_back(owned_grid("control_point_nodes", "temperature", m.thermal->temperature()));
     for (int b = 0; b < 2; ++b) {
       const auto T = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
                                                          m.thermal->point_temperatures(b));
