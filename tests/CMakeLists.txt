@@ -30,6 +30,22 @@ function(slipscale_add_regression name scene)
                          ENVIRONMENT "OMP_PROC_BIND=false")
   endforeach()
 endfunction()
+# A Python script test run on NP ranks, for each NP given:
+#   PYTHON SCRIPT SLIPSCALE MPIEXEC NP WORKDIR [MPIEXEC_EXTRA ...]   (labels unit, and mpi for NP > 1)
+function(slipscale_add_mpi_script_test name python script)
+  foreach(np ${ARGN})
+    add_test(NAME ${name}_np${np}
+             COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                     $<TARGET_FILE:slipscale_exe> ${MPIEXEC_EXECUTABLE} ${np}
+                     ${CMAKE_CURRENT_BINARY_DIR}/${name}_np${np} ${SLIPSCALE_MPIEXEC_EXTRA})
+    set(labels unit)
+    if(np GREATER 1)
+      list(APPEND labels mpi)
+    endif()
+    set_tests_properties(${name}_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
+  endforeach()
+endfunction()
 if(Python3_Interpreter_FOUND)
   # The command line: bad calls end in one line with exit 1 (2 for usage) and no result files.
   add_test(NAME test_cli
@@ -39,33 +55,11 @@ if(Python3_Interpreter_FOUND)
     "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   # slipscale sweep end to end: failure isolation, table = single runs, kill and resume, bad
   # studies (tests/study/test_sweep.py).
-  foreach(np 1 2)
-    add_test(NAME test_sweep_np${np}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/test_sweep.py
-                     $<TARGET_FILE:slipscale_exe> ${MPIEXEC_EXECUTABLE} ${np}
-                     ${CMAKE_CURRENT_BINARY_DIR}/sweep_np${np} ${SLIPSCALE_MPIEXEC_EXTRA})
-    set(labels unit)
-    if(np GREATER 1)
-      list(APPEND labels mpi)
-    endif()
-    set_tests_properties(test_sweep_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
-      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
-  endforeach()
+  slipscale_add_mpi_script_test(test_sweep ${Python3_EXECUTABLE} study/test_sweep.py 1 2)
   # Checkpoint and restart: stop/SIGTERM/kill -9 and restart equal the uninterrupted run, bad
   # checkpoints refused (tests/io/test_restart.py; h5py, hence the Python with numpy).
   if(SLIPSCALE_PLOT_PYTHON)
-    foreach(np 1 2)
-      add_test(NAME test_restart_np${np}
-               COMMAND ${SLIPSCALE_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/test_restart.py
-                       $<TARGET_FILE:slipscale_exe> ${MPIEXEC_EXECUTABLE} ${np}
-                       ${CMAKE_CURRENT_BINARY_DIR}/restart_np${np} ${SLIPSCALE_MPIEXEC_EXTRA})
-      set(labels unit)
-      if(np GREATER 1)
-        list(APPEND labels mpi)
-      endif()
-      set_tests_properties(test_restart_np${np} PROPERTIES LABELS "${labels}" PROCESSORS ${np}
-        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
-    endforeach()
+    slipscale_add_mpi_script_test(test_restart ${SLIPSCALE_PLOT_PYTHON} io/test_restart.py 1 2)
   endif()
   # The field output as a user opens it: h5py checks and a ParaView rendering (label client;
   # tests/io/test_fields_client.py). Needs pvpython and xvfb-run (cmake/install-debian-deps.sh).
