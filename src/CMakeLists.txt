@@ -45,12 +45,14 @@ add_library(slipscale
   problems/compression.cpp
   problems/sliding.cpp
   problems/sliding_checkpoint.cpp
+  problems/sliding_time_line.cpp
   problems/field_frames.cpp
   stepping/time_line.cpp
   stepping/predictor.cpp
   contact/enforcement.cpp
   homogenization/averages.cpp
   homogenization/measures.cpp
+  homogenization/steady_state.cpp
   contact/surface_curve.cpp
   contact/mortar_segments.cpp
   contact/weighted_gap.cpp

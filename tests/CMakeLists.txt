@@ -96,6 +96,7 @@ slipscale_add_test(NAME test_thermal_patch SOURCES thermal/test_thermal_patch.cp
 slipscale_add_test(NAME test_thermal_phase SOURCES thermal/test_thermal_phase.cpp LABELS unit)
 slipscale_add_test(NAME test_constriction SOURCES thermal/test_constriction.cpp LABELS verification)
 slipscale_add_test(NAME test_sliding SOURCES problems/test_sliding.cpp LABELS unit)
+slipscale_add_test(NAME test_steady_stop SOURCES problems/test_steady_stop.cpp LABELS verification)
 slipscale_add_test(NAME test_sliding_flat SOURCES problems/test_sliding_flat.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_westergaard SOURCES contact/test_westergaard.cpp LABELS verification)
 slipscale_add_test(NAME test_sliding_periodic SOURCES problems/test_sliding_periodic.cpp LABELS verification)

@@ -1,7 +1,8 @@
 # Default sample of the paper's Table 1 (DESIGN.md §1): unilateral cosine roughness on the
 # slave, quartic B-splines, 15 x 9 elements per body, both bodies viscoelastic, t_N = 1 MPa
 # (10 bar) ramped over 1 T0 in 20 steps, then 10 T0 of dragging at v_T = 10 m/s with dt = 0.01 T0;
-# averages over dragging time [5, 10] T0. Every output: k, gamma and, from the thermal phase
+# averages over dragging time [5, 10] T0, or over the last slip period once the response repeats
+# (averaging.steady_tolerance: the run then stops after about 4 T0). Every output: k, gamma and, from the thermal phase
 # (h_c = 1 W/mm^2 into the slave, k_c = 10), the macroscopic temperature jump.
 name: default
 problem: sliding
@@ -27,7 +28,11 @@ loading:
   ramp_steps: 20
   drag_time: 10.0       # T0
   time_step: 0.01       # T0
-averaging: {start: 5.0, duration: 5.0}   # T0 of dragging
+averaging:              # T0 of dragging
+  start: 5.0            # the paper's window [5, 10] T0 ...
+  duration: 5.0
+  steady_tolerance: 1.0e-6  # ... unless one slip period's averages repeat the period before's
+                        # to 1e-6: dragging then stops, averages over that last period
 contact:
   enforcement: augmented_lagrangian      # or penalty
   penalty: 1000.0       # eps_N = eps_T (MPa/µm)

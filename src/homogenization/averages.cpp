@@ -83,10 +83,16 @@ void running(const std::vector<SlidingStep>& steps, const AveragingSetup& setup,
 
 }  // namespace
 
+std::map<std::string, double> window_averages(const std::vector<SlidingStep>& steps,
+                                              const AveragingSetup& setup, double from, double to) {
+  Sums a = window(steps, setup, from, to);
+  if (!a.empty()) partitioning(setup, a);
+  return a;
+}
+
 void average(const AveragingSetup& setup, SlidingResult& r) {
-  Sums a = window(r.steps, setup, setup.start, setup.start + setup.duration);
+  Sums a = window_averages(r.steps, setup, setup.start, setup.start + setup.duration);
   if (a.empty()) return;
-  partitioning(setup, a);
   r.identities["k_d_vs_k_m"] = (a["k_d"] - a["k_m"]) / a["k_m"];  // (3.15)
   r.identities["gamma_sum"] = a["gamma1_reactions"] + a["gamma2_reactions"];
   if (a.count("h1")) r.identities["h_sum_vs_F"] = (a["h1"] + a["h2"] - a["F_bar"]) / a["F_bar"];

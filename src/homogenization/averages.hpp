@@ -48,6 +48,11 @@ struct AveragingSetup {
 /// balance, the dissipative parts cancelling by construction.
 void average(const AveragingSetup& setup, SlidingResult& r);
 
+/// \brief The averages of `average` (with γ̄ and h̄) over the dragging steps inside dragging
+/// time [from, to]; empty if none lies there.
+std::map<std::string, double> window_averages(const std::vector<SlidingStep>& steps,
+                                              const AveragingSetup& setup, double from, double to);
+
 /// \brief One column of series.csv: name, unit, meaning and how a step gives its value.
 struct SeriesColumn {
   const char* name;

@@ -65,6 +65,21 @@ struct RunningAverages {
   std::vector<double> t_end_over_T0, k_m, k_d, gamma1, theta_c_macro;
 };
 
+/// \brief How much of the time line the run modeled (homogenization/steady_state.hpp), in µs of
+/// dragging time.
+struct TimeLineOutcome {
+  double steady_tolerance = 0.0;  ///< averaging.steady_tolerance (0: the fixed window)
+  std::string not_periodic;       ///< why the steady stop does not apply ("" if it does)
+  bool steady = false;            ///< dragging stopped at a steady state
+  double period = 0.0;            ///< the slip period L/v̄_T
+  double dragged = 0.0;           ///< dragging time modeled
+  double skipped = 0.0;           ///< dragging time of the scene's time line not modeled
+  int skipped_steps = 0;          ///< its nominal steps
+  double change = -1.0;           ///< the last period-to-period change checked (−1: none)
+  std::string change_output;      ///< the output that changed most then
+  double window_start = 0.0, window_duration = 0.0;  ///< the averages' window
+};
+
 /// \brief The run: its steps, the time averages over [t₀, t₀ + T_avg] of dragging time under
 /// DESIGN.md §4's names, the identities, and how the run went.
 struct SlidingResult {
@@ -75,6 +90,7 @@ struct SlidingResult {
   std::map<std::string, double> averages;
   std::map<std::string, double> identities;
   RunningAverages running;
+  TimeLineOutcome time_line;
   std::map<std::string, double> timings;  ///< seconds per phase
   double wall_seconds = 0.0;
   long long num_dofs = 0;

@@ -24,16 +24,37 @@ void solver_work(const homogenization::SlidingResult& r, std::ostream& os) {
   os << "\n";
 }
 
+/// How much of the time line was modeled: the steady stop's verdict.
+void time_line(const Scene& scene, const homogenization::TimeLineOutcome& tl, std::ostream& os) {
+  const double T0 = scene.T0;
+  if (!(tl.steady_tolerance > 0.0)) return;
+  os << "  time line: ";
+  if (tl.steady)
+    os << "steady state after " << tl.dragged / T0 << " T0 of dragging (the last slip period's "
+       << "averages within " << tl.change << " of the period before, " << tl.change_output
+       << "; tolerance " << tl.steady_tolerance << "): " << tl.skipped / T0 << " T0 ("
+       << tl.skipped_steps << " steps) skipped\n";
+  else if (!tl.not_periodic.empty())
+    os << "full (steady-state stop not applied: " << tl.not_periodic << ")\n";
+  else
+    os << "full: no steady state within it (last period-to-period change "
+       << (tl.change < 0 ? std::string("not checked: fewer than two slip periods")
+                         : std::to_string(tl.change) + ", " + tl.change_output)
+       << "; tolerance " << tl.steady_tolerance << ")\n";
+}
+
 }  // namespace
 
 void print_sliding_results(const Scene& scene, const homogenization::SlidingResult& r,
                            std::ostream& os) {
   const auto a = homogenization::published(r.averages, scene.outputs.partitioning);
+  const homogenization::TimeLineOutcome& tl = r.time_line;
   os << "\nresults: scene " << scene.name << ", t_N = " << scene.loading.pressure
      << " MPa, v_T = " << scene.loading.velocity << " m/s, " << r.num_dofs << " dofs, "
      << r.wall_seconds << " s\n"
-     << "  averages over t/T0 in [" << scene.averaging.start << ", "
-     << scene.averaging.start + scene.averaging.duration << "] of dragging\n";
+     << "  averages over t/T0 in [" << tl.window_start / scene.T0 << ", "
+     << (tl.window_start + tl.window_duration) / scene.T0 << "] of dragging\n";
+  time_line(scene, tl, os);
   auto row = [&](const char* label, const char* key) {
     auto it = a.find(key);
     if (it == a.end()) return;

@@ -173,6 +173,20 @@ void check_linear_solver(Scene& s) {
   }
 }
 
+/// The steady stop compares whole slip periods L/v̄_T: they must be whole numbers of steps.
+void check_steady_stop(const Scene& s) {
+  const double tol = s.averaging.steady_tolerance;
+  if (!(tol > 0.0) || s.problem != "sliding") return;
+  const double per_step = s.sample.length / s.loading.velocity / s.T0 / s.loading.time_step;
+  if (std::abs(per_step - std::round(per_step)) > 1e-9 * per_step || std::round(per_step) < 1)
+    fail(s, "key 'averaging.steady_tolerance' = " + schema::number_text(tol) +
+                " compares whole slip periods L/v_T = " +
+                schema::number_text(s.sample.length / s.loading.velocity / s.T0) +
+                " T0, but 'loading.time_step' = " + schema::number_text(s.loading.time_step) +
+                " T0 gives " + schema::number_text(per_step) +
+                " steps per period; allowed: 0, or a time step that divides the slip period");
+}
+
 /// Checks across keys: outputs vs problem and thermal mode, conductivities, the averaging
 /// window, periodic profiles and meshes.
 void check_consistency(const Scene& s) {
@@ -199,6 +213,7 @@ void check_consistency(const Scene& s) {
          "keys 'averaging.start' + 'averaging.duration' = " + std::to_string(a.start + a.duration) +
              " T0 exceed 'loading.drag_time' = " + std::to_string(s.loading.drag_time) +
              " T0; allowed: start + duration <= drag_time");
+  check_steady_stop(s);
   const auto& r = s.sample.roughness;
   if (r.type == "unilateral" || r.type == "bilateral") {
     const double ratio = s.sample.length / r.wavelength;

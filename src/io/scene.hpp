@@ -41,6 +41,10 @@ struct LoadingOptions {
 struct AveragingOptions {
   double start = 5.0;     ///< t₀
   double duration = 5.0;  ///< T_avg
+  /// Stop dragging at a steady state: once the averages of every requested output over the
+  /// last whole slip period L/v̄_T differ from those of the period before by less than this
+  /// (relative); the averages are then those of the last period. 0: the fixed window above.
+  double steady_tolerance = 0.0;
 };
 
 /// \brief What the run must deliver (DESIGN.md §1.9): the physics is built to match.

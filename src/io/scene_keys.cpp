@@ -130,6 +130,11 @@ void loading_keys(Schema& s) {
          "t₀ (T₀ of dragging)");
   s.real("averaging.duration", field(&Scene::averaging, &AveragingOptions::duration), positive(),
          "T_avg (T₀)");
+  s.real("averaging.steady_tolerance",
+         field(&Scene::averaging, &AveragingOptions::steady_tolerance), between(0.0, 0.1),
+         "stop dragging once the averages of the requested outputs over the last slip period "
+         "L/v̄_T differ from the period before by less than this (relative); averages then over "
+         "the last period; 0: the fixed window start, duration");
 }
 
 void contact_keys(Schema& s) {

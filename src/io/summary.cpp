@@ -179,6 +179,28 @@ json header_json(const Scene& scene, const RunStatus& st) {
   return j;
 }
 
+/// How much of the scene's time line the run modeled (T0 of dragging), and why it stopped.
+json time_line_json(const Scene& scene, const homogenization::TimeLineOutcome& tl) {
+  const double T0 = scene.T0;
+  json j;
+  j["stopped_by"] = tl.steady ? "steady_state" : "end_of_time_line";
+  j["steady_tolerance"] = tl.steady_tolerance;
+  j["slip_period_T0"] = tl.period / T0;
+  j["dragged_T0"] = tl.dragged / T0;
+  j["skipped_T0"] = tl.skipped / T0;
+  j["skipped_steps"] = tl.skipped_steps;
+  if (tl.change >= 0.0) {
+    j["last_period_change"] = tl.change;
+    j["last_period_change_output"] = tl.change_output;
+  }
+  if (!tl.not_periodic.empty()) j["steady_stop_not_applied"] = tl.not_periodic;
+  j["note"] =
+      "steady_state: the averages of every requested output over the last slip period "
+      "L/v_T differed from those of the period before by less than steady_tolerance "
+      "(relative); the averages are over that last period";
+  return j;
+}
+
 }  // namespace
 
 std::string utc_now() {
@@ -199,7 +221,9 @@ std::vector<std::string> sliding_warnings(const homogenization::SlidingResult& r
   if (id.count("h_sum_vs_F") && !(std::abs(id.at("h_sum_vs_F")) <= 0.02))
     w.push_back("(h1 + h2 - F)/F = " + pct(id.at("h_sum_vs_F")) + " exceeds 2 %");
   const auto& km = r.running.k_m;
-  if (km.size() < 2)
+  if (r.time_line.steady)
+    ;  // settled: the steady stop compared whole periods
+  else if (km.size() < 2)
     w.push_back(
         "the averaging window is shorter than 2 T0: whether the averages have settled "
         "is not checked");
@@ -244,9 +268,14 @@ void write_sliding_summary(const Scene& scene, const RunStatus& status,
   json j = header_json(scene, status);
   j["modeled"] = sliding_modeled(scene);
   const double ramp = scene.loading.ramp_time;
-  const double a0 = scene.averaging.start, a1 = a0 + scene.averaging.duration;
+  double a0 = scene.averaging.start, a1 = a0 + scene.averaging.duration;
+  if (r != nullptr && r->converged) {
+    a0 = r->time_line.window_start / scene.T0;
+    a1 = a0 + r->time_line.window_duration / scene.T0;
+  }
   j["averaging_window_t_over_T0"] = {ramp + a0, ramp + a1};
   j["averaging_window_drag_T0"] = {a0, a1};
+  if (r != nullptr && r->converged) j["time_line"] = time_line_json(scene, r->time_line);
   if (r != nullptr) {
     j["averages"] = homogenization::published(r->averages, scene.outputs.partitioning);
     j["identities"] = r->identities;

@@ -37,13 +37,19 @@ SlidingResult SlidingTest::run() {
   control.on_cutback([&](const std::string& why) {
     obs_->note("step " + std::to_string(k) + ": " + why + "; halving the step");
   });
-  for (; k <= line_.num_steps(); ++k) {
+  if (steady_.tolerance() > 0.0 && !steady_.not_periodic().empty())
+    obs_->note("steady-state stop not applied: " + steady_.not_periodic() +
+               "; the full time line is modeled");
+  // A restart from the checkpoint written at a steady stop ends there again.
+  bool steady = control_.restart && steady_reached(k - 1);
+  for (; !steady && k <= line_.num_steps(); ++k) {
     if (!advance(control, k)) {
       out_.wall_seconds = wall();
       obs_->note("slipscale: " + out_.message);
       return out_;
     }
-    const int due = checkpoint_due(k, wall());
+    steady = steady_reached(k);
+    const int due = steady ? 0 : checkpoint_due(k, wall());
     if (due > 0) checkpoint(k + 1, wall());
     if (due == 2) {
       out_.interrupted = true;
@@ -207,10 +213,9 @@ io::RunHeader SlidingTest::header() const {
 /// Averages, identities, running averages and the time per phase.
 void SlidingTest::finish(SlidingResult& out) const {
   out.num_segments = model_.contact.num_segments();
-  const homogenization::AveragingSetup setup{scene_.loading.pressure, scene_.loading.velocity,
-                                             scene_.T0, scene_.averaging.start * scene_.T0,
-                                             scene_.averaging.duration * scene_.T0};
-  homogenization::average(setup, out);
+  time_line_outcome(out);
+  homogenization::average(
+      averaging_setup(out.time_line.window_start, out.time_line.window_duration), out);
   using util::Phase;
   std::vector<Phase> phases = {Phase::element_assembly, Phase::contact, Phase::linear_setup,
                                Phase::linear_solve};

@@ -12,6 +12,7 @@
 #include "contact/enforcement.hpp"
 #include "contact/mortar_contact.hpp"
 #include "geometry/sample.hpp"
+#include "homogenization/steady_state.hpp"
 #include "problems/sliding.hpp"
 #include "solvers/linear_solver.hpp"
 #include "stepping/predictor.hpp"
@@ -120,6 +121,7 @@ class SlidingTest {
         model_(scene, comm),
         line_(scene),
         state_(model_.sys.owned_map()),
+        steady_(steady_stop(scene)),
         obs_(obs ? obs : &quiet_) {
     // Newton's relative tolerance refers to the full load (ramp steps with small loads are
     // not held to a tighter absolute standard than the rest).
@@ -128,6 +130,10 @@ class SlidingTest {
   SlidingResult run();
 
  private:
+  static homogenization::SteadyStop steady_stop(const io::Scene& scene);
+  bool steady_reached(int k);
+  void time_line_outcome(SlidingResult& out) const;
+  homogenization::AveragingSetup averaging_setup(double start, double duration) const;
   bool advance(const stepping::StepController& control, int k);
   StepPoint point_at(double t_to, double dt) const;
   std::string attempt(const stepping::SubStep& sub, double t_target, double dt_nominal);
@@ -149,6 +155,7 @@ class SlidingTest {
   SlidingModel model_;
   stepping::TimeLine line_;
   LoopState state_;
+  homogenization::SteadyStop steady_;
   io::SlidingObserver quiet_;
   io::SlidingObserver* obs_;
   double full_load_ = 0.0;

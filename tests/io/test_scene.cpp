@@ -174,6 +174,20 @@ TEST(Scene, AveragingWindowMustLieInTheDraggingTime) {
   EXPECT_THROW(parse_scene("contact: {enforcement: lagrange}", "x.yaml"), SceneError);
 }
 
+TEST(Scene, SteadyStopNeedsWholeSlipPeriodsOfSteps) {
+  // L = L₀ (one T₀ per slip period): Δt = 0.03 T₀ gives 33.3 steps per period.
+  const auto m = message_of("averaging: {steady_tolerance: 1.0e-6}\nloading: {time_step: 0.03}");
+  expect_contains(m, "key 'averaging.steady_tolerance' = 1e-06");
+  expect_contains(m, "33.3");
+  expect_contains(m, "allowed: 0, or a time step that divides the slip period");
+  EXPECT_NO_THROW(parse_scene("averaging: {steady_tolerance: 1.0e-6}", "x.yaml"));
+  // Two wavelengths per sample: the period is 2 T₀, 0.025 T₀ divides it.
+  EXPECT_NO_THROW(parse_scene(
+      "sample: {length: 20.0}\naveraging: {steady_tolerance: 1.0e-6}\nloading: {time_step: 0.025}",
+      "x.yaml"));
+  EXPECT_THROW(parse_scene("averaging: {steady_tolerance: -1}", "x.yaml"), SceneError);
+}
+
 TEST(Scene, ThermalKeys) {
   const auto s = parse_scene(
       "outputs: {temperature_jump: true}\nthermal: {k_c: 25.0, heat_flux: 2.0}", "x.yaml");
