@@ -79,6 +79,7 @@ int main(int argc, char* argv[]) {
                                 : cl.out;
   opt.force = cl.force;
   opt.restart = !cl.restart.empty();
+  opt.profile = cl.profile;
   opt.header = "the resolved scene of this run (" + io::version_text() + ")";
   return slipscale::runner::run_scene(scene, comm, opt);
 }

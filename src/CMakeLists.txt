@@ -27,6 +27,7 @@ add_library(slipscale
   assembly/face_loads.cpp
   assembly/mechanics_problem.cpp
   solvers/linear_solver.cpp
+  solvers/direct_solver.cpp
   solvers/newton.cpp
   io/scene.cpp
   io/scene_keys.cpp
@@ -60,6 +61,7 @@ add_library(slipscale
   thermal/thermal_system.cpp
   thermal/thermal_phase.cpp
   util/timers.cpp
+  util/profile.cpp
   util/stop_signal.cpp
   runner/run_scene.cpp
   study/study.cpp

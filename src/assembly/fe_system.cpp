@@ -5,7 +5,6 @@
 #include "assembly/fe_graph.hpp"
 #include "basis/degree_dispatch.hpp"
 #include "element/mechanics.hpp"
-#include "util/profiling_region.hpp"
 #include "util/timers.hpp"
 
 namespace slipscale::assembly {
@@ -179,7 +178,6 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
 void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, double dt,
                                   const Vector& u, Vector& R, bool with_matrix) {
   util::ScopedTimer timer(util::Phase::element_assembly);
-  util::ProfilingRegion region("slipscale::assembly::assemble_mechanics");
   TEUCHOS_TEST_FOR_EXCEPTION(static_cast<int>(materials.size()) != disc_.num_bodies(),
                              std::invalid_argument,
                              "FESystem::assemble_mechanics: one material per body required");

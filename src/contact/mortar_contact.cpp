@@ -9,7 +9,6 @@
 #include "contact/mortar_gap.hpp"
 #include "contact/mortar_segments.hpp"
 #include "contact/point_law_launch.hpp"
-#include "util/profiling_region.hpp"
 #include "util/timers.hpp"
 
 namespace slipscale::contact {
@@ -336,7 +335,6 @@ void MortarContact::add(const Vector& u, assembly::FESystem& sys, Vector& R, boo
 void MortarContact::face_block(const std::vector<double>& fu, std::vector<double>& Rc,
                                std::vector<double>& Kc, bool with_matrix) {
   util::ScopedTimer timer(util::Phase::contact);
-  util::ProfilingRegion region("slipscale::contact::face_block");
   const int nsx = disc_.body(0).num_cp_x();
   const bool friction = opt_.friction > 0.0;
   const double eN = eps_n(), eT = eps_t(), k0 = opt_.friction;

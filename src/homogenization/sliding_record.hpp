@@ -91,7 +91,8 @@ struct SlidingResult {
   std::map<std::string, double> identities;
   RunningAverages running;
   TimeLineOutcome time_line;
-  std::map<std::string, double> timings;  ///< seconds per phase
+  std::map<std::string, double> timings;    ///< seconds per phase
+  std::map<std::string, int> timing_calls;  ///< calls per phase (element assembly: evaluations)
   double wall_seconds = 0.0;
   long long num_dofs = 0;
   int num_segments = 0;

@@ -43,6 +43,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
       cl.sets.push_back(a.substr(6));
     } else if (a == "--force") {
       cl.force = true;
+    } else if (a == "--profile") {
+      cl.profile = true;
     } else if (a == "--restart") {
       cl.restart = value(a);
     } else if (a.rfind("--restart=", 0) == 0) {
@@ -50,7 +52,7 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     } else if (a.size() > 1 && a[0] == '-') {
       throw UsageError("unknown option '" + a +
                        "'; allowed: --out DIR, --set key=value, "
-                       "--force, --restart DIR, --help, --version");
+                       "--force, --restart DIR, --profile, --help, --version");
     } else {
       positional.push_back(a);
     }
@@ -88,6 +90,8 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   if (needs_scene) cl.scene = positional[1];
   if (cl.command != "run" && cl.command != "sweep" && (!cl.out.empty() || cl.force))
     throw UsageError("'" + cl.command + "' takes no --out or --force (only run and sweep do)");
+  if (cl.profile && cl.command != "run")
+    throw UsageError("'" + cl.command + "' takes no --profile (only run does)");
   if (!cl.restart.empty() && cl.command != "run")
     throw UsageError("'" + cl.command + "' takes no --restart (only run does)");
   if (!cl.restart.empty() && (cl.force || (!cl.out.empty() && cl.out != cl.restart)))
@@ -110,6 +114,7 @@ Runs one scene: the sliding test (problem: sliding) or the compression check.
                    results/<scene name>-<hash of the --set values> when there are --set)
   --set k.p=v      override a scene key (any number; `slipscale keys` lists them)
   --force          reuse a directory that holds an earlier run (its outputs are removed first)
+  --profile        print the tree of the run's timers at the end (always in DIR/profile.txt)
   --restart DIR    continue the sliding run in DIR from DIR/checkpoint.h5 (same scene and
                    --set values, same number of ranks; refused otherwise, nothing written)
 Writes, in DIR: scene.yaml (the resolved scene: every key, its value and where it came from,

@@ -25,6 +25,7 @@ struct CommandLine {
   bool force = false;             ///< --force: reuse a directory that holds an earlier run
   std::string restart;            ///< --restart DIR: continue the run in DIR
   bool help = false;              ///< --help: print the command's help and exit 0
+  bool profile = false;           ///< --profile: print the timer tree at the end (run)
 };
 
 /// \brief Parse argv (without touching it). Throws UsageError.

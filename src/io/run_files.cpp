@@ -7,12 +7,22 @@
 #include <iostream>
 #include <sstream>
 
+#include "util/profile.hpp"
+
 namespace slipscale::io {
 
 void write_timings(const Teuchos::Comm<int>& comm, const std::string& dir) {
   std::ostringstream timings;
   Teuchos::TimeMonitor::summarize(Teuchos::ptrFromRef(comm), timings, false, true, false);
   if (comm.getRank() == 0) std::ofstream(dir + "/timings.txt") << timings.str();
+}
+
+void write_profile(const Teuchos::Comm<int>& comm, const std::string& dir, bool print) {
+  std::ostringstream tree;
+  util::report_profile(Teuchos::rcpFromRef(comm), tree);
+  if (comm.getRank() != 0) return;
+  std::ofstream(dir + "/profile.txt") << tree.str();
+  if (print) std::cout << "\nprofile (" << dir << "/profile.txt):\n" << tree.str();
 }
 
 void plot(const std::string& script, const std::string& dir, const std::string& png) {

@@ -14,6 +14,9 @@ namespace slipscale::io {
 
 /// \brief The Teuchos timers of the run into dir/timings.txt (collective; rank 0 writes).
 void write_timings(const Teuchos::Comm<int>& comm, const std::string& dir);
+/// \brief DIR/profile.txt: the tree of the run's timers (util/profile.hpp, collective), also
+/// on stdout when `print` (run --profile).
+void write_profile(const Teuchos::Comm<int>& comm, const std::string& dir, bool print);
 
 /// \brief Run drivers/`script` on dir with the Python that has matplotlib (found at configure
 /// time); says on stdout where the plot is, or that it was skipped.

@@ -143,18 +143,53 @@ assembly::BodyMaterial body_material(const Scene& s, int b) {
   return bm;
 }
 
-/// The linear solver list: KLU2 by default, reusing its factors for up to 40 GMRES iterations
-/// (one KLU2 factorization of the default sample costs ~70 iterations); Belos CG is refused
-/// with friction (non-symmetric tangent).
+/// The mechanical system's dofs: per body 2 per control point, nx (periodic) × (ny + p).
+long long mechanical_dofs(const Scene& s) {
+  long long n = 0;
+  for (const geometry::BodyMesh* m : {&s.sample.slave, &s.sample.master})
+    n += 2LL * m->nx * (m->ny + m->degree);
+  return n;
+}
+
+/// Without solver.linear.type, the fastest solver measured for the size (README, "Linear
+/// solvers": perf/linear_crossover.py): the banded LU up to direct_dofs_limit dofs, factoring
+/// every tangent (cheaper than GMRES on reused factors at these sizes), else Belos GMRES with
+/// MueLu smoothed aggregation (default-amg.yaml's settings).
+void default_linear_solver(Scene& s) {
+  Teuchos::ParameterList& ls = s.linear_solver;
+  if (mechanical_dofs(s) <= direct_dofs_limit) {
+    ls.set("type", "LAPACK");
+    if (!ls.isParameter("reuse factorization")) ls.set("reuse factorization", 0);
+    return;
+  }
+  ls.set("type", "Belos");
+  Teuchos::ParameterList& b = ls.sublist("Belos");
+  if (!b.isParameter("method")) b.set("method", "GMRES");
+  if (!b.isParameter("Convergence Tolerance")) b.set("Convergence Tolerance", 1e-12);
+  if (!b.isParameter("Maximum Iterations")) b.set("Maximum Iterations", 500);
+  Teuchos::ParameterList& m = ls.sublist("MueLu");
+  if (!m.isParameter("verbosity")) m.set("verbosity", "none");
+  if (!m.isParameter("multigrid algorithm")) m.set("multigrid algorithm", "sa");
+  if (!m.isParameter("coarse: max size")) m.set("coarse: max size", 200);
+  if (!m.isParameter("smoother: type")) {
+    m.set("smoother: type", "RELAXATION");
+    m.sublist("smoother: params").set("relaxation: type", "Gauss-Seidel");
+    m.sublist("smoother: params").set("relaxation: sweeps", 2);
+  }
+}
+
+/// The linear solver list: by size without a type (default_linear_solver); KLU2 reuses its
+/// factors for up to 40 GMRES iterations by default (one KLU2 factorization of the default
+/// sample costs ~70 iterations); Belos CG is refused with friction (non-symmetric tangent).
 void check_linear_solver(Scene& s) {
   Teuchos::ParameterList& ls = s.linear_solver;
-  if (!ls.isParameter("type")) ls.set("type", "KLU2");
+  if (!ls.isParameter("type")) default_linear_solver(s);
   const std::string lt = ls.get<std::string>("type");
-  if (lt != "KLU2" && lt != "Belos")
-    fail(s, "key 'solver.linear.type' = " + lt + ": not allowed; allowed: KLU2, Belos");
+  if (lt != "KLU2" && lt != "LAPACK" && lt != "Belos")
+    fail(s, "key 'solver.linear.type' = " + lt + ": not allowed; allowed: LAPACK, KLU2, Belos");
   const char* key = "reuse factorization";
-  if (lt == "KLU2") {
-    if (!ls.isParameter(key)) ls.set(key, 40);
+  if (lt == "KLU2" || lt == "LAPACK") {
+    if (!ls.isParameter(key)) ls.set(key, lt == "KLU2" ? 40 : 0);
     if (!ls.isType<int>(key) || ls.get<int>(key) < 0) {
       std::ostringstream value;
       value << ls.getEntry(key).getAny();

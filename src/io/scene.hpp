@@ -21,6 +21,10 @@
 
 namespace slipscale::io {
 
+/// \brief Without solver.linear.type, systems of up to this many dofs are solved by the banded
+/// LU, larger ones by Belos GMRES + MueLu (the crossover measured by perf/linear_crossover.py).
+constexpr long long direct_dofs_limit = 6000;
+
 /// \brief Any problem with a scene file; the message names the key, value and what is allowed.
 class SceneError : public std::runtime_error {
  public:

@@ -153,6 +153,7 @@ json header_json(const Scene& scene, const RunStatus& st) {
   j["started_utc"] = st.started_utc;
   j["ranks"] = st.ranks;
   if (!st.restarted_after_steps.empty()) j["restarted_after_steps"] = st.restarted_after_steps;
+  if (st.peak_rss_mb > 0.0) j["peak_rss_MB"] = st.peak_rss_mb;
   if (!st.self_consistent_jumps.empty())
     j["self_consistent"] = {
         {"runs", st.self_consistent_jumps.size()},
@@ -292,6 +293,7 @@ void write_sliding_summary(const Scene& scene, const RunStatus& status,
     j["running_average"] = running_json(scene, r->running);
     j["iterations"] = iterations_json(*r);
     j["timings"] = r->timings;
+    j["timing_calls"] = r->timing_calls;
     j["wall_seconds"] = r->wall_seconds;
     j["dofs"] = r->num_dofs;
   }

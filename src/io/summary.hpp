@@ -30,6 +30,7 @@ struct RunStatus {
   bool self_consistent_converged = false;
   /// Restarts (`run --restart`): the accepted steps of the checkpoint each continued from.
   std::vector<long long> restarted_after_steps;
+  double peak_rss_mb = 0.0;  ///< at the end: the largest peak resident memory of a rank (MB)
 };
 
 /// \brief The current time in UTC, ISO 8601.

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "homogenization/averages.hpp"
 #include "homogenization/measures.hpp"
@@ -105,6 +106,7 @@ StepPoint SlidingTest::point_at(double t_to, double dt) const {
 
 /// One attempt at the substep: loading, predictor, contact enforcement; "" when accepted.
 std::string SlidingTest::attempt(const stepping::SubStep& sub, double t_target, double dt_nominal) {
+  auto timer = std::make_unique<util::ScopedTimer>(util::Phase::mechanical_phase);
   const double dt = std::min(dt_nominal * sub.fraction, t_target - state_.t_done);
   const StepPoint p = point_at(state_.t_done + dt, dt);
   state_.t_attempt = p.t;
@@ -118,6 +120,7 @@ std::string SlidingTest::attempt(const stepping::SubStep& sub, double t_target, 
                                         state_.previous_stabilized, full_load_};
   const contact::EnforcementResult e = contact::enforce_contact(
       model_.contact, model_.prob, model_.linear, state_.u, u_pred, settings);
+  timer.reset();
   if (!e.converged()) {
     model_.contact.set_multipliers(saved);
     return e.failure;
@@ -143,6 +146,7 @@ void SlidingTest::predict(const StepPoint& p) {
 /// phase use.
 void SlidingTest::accept(const StepPoint& p, const contact::EnforcementResult& e,
                          const Vector& u_pred, int cutbacks) {
+  util::ScopedTimer timer(util::Phase::accepted_step);
   homogenization::SlidingStep st;
   st.point = p;
   st.solver = {e.newton_its,    e.linear_its,     e.augmentations, cutbacks,
@@ -224,7 +228,9 @@ void SlidingTest::finish(SlidingResult& out) const {
                   {Phase::thermal_assembly, Phase::thermal_contact, Phase::thermal_solve});
   if (control_.fields) phases.push_back(Phase::field_output);
   if (!control_.checkpoint.empty()) phases.push_back(Phase::checkpoint);
+  phases.push_back(Phase::mechanical_phase);
   out.timings = util::phase_timings(phases);
+  out.timing_calls = util::phase_calls(phases);
 }
 
 }  // namespace detail

@@ -25,6 +25,7 @@
 #include "problems/compression.hpp"
 #include "problems/field_frames.hpp"
 #include "problems/sliding.hpp"
+#include "util/profile.hpp"
 #include "util/raw_mpi.hpp"
 #include "util/stop_signal.hpp"
 
@@ -95,6 +96,8 @@ int run_compression(const Scene& scene, CommPtr comm, const RunOptions& opt, io:
   };
   const auto r = problems::run_compression(scene, comm, false, on_step);
   io::write_timings(*comm, opt.out);
+  io::write_profile(*comm, opt.out, opt.profile && opt.console);
+  status.peak_rss_mb = util::peak_rss_mb(*comm);
   if (!root) return r.converged ? 0 : 1;
   io::write_compression_summary(scene, ended(status, r.converged, r.message, opt.console), &r,
                                 opt.out + "/summary.json");
@@ -185,6 +188,8 @@ int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::Run
                      ? self_consistent(scene, comm, opt, status)
                      : sliding_once(scene, comm, opt, restart);
   io::write_timings(*comm, opt.out);
+  io::write_profile(*comm, opt.out, opt.profile && opt.console);
+  status.peak_rss_mb = util::peak_rss_mb(*comm);
   const int failed = r.interrupted ? 128 + util::stop_signal() : 1;
   if (!root) return r.converged ? 0 : failed;
   io::write_sliding_summary(scene,
@@ -199,6 +204,7 @@ int run_sliding(const Scene& scene, CommPtr comm, const RunOptions& opt, io::Run
     results.get() << " K\n";
   }
   io::print_sliding_results(scene, r, results.get());
+  results.get() << "  peak memory (resident, largest rank): " << status.peak_rss_mb << " MB\n";
   for (const std::string& w : io::sliding_warnings(r)) results.get() << "warning: " << w << "\n";
   return shown(opt, "plot_sliding.py", "sliding.png");
 }
@@ -248,6 +254,7 @@ std::unique_ptr<io::CheckpointData> restart_point(const Scene& scene, const RunO
 
 int run_scene(const Scene& scene, CommPtr comm, const RunOptions& opt) {
   const bool root = comm->getRank() == 0;
+  util::start_profile();
   io::RunStatus status;
   status.ranks = comm->getSize();
   status.started_utc = io::utc_now();

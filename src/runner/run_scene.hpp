@@ -24,6 +24,7 @@ struct RunOptions {
   /// unless it was written for this scene with as many ranks; series.csv and newton.log are cut
   /// back to the checkpoint and continued.
   bool restart = false;
+  bool profile = false;  ///< the timer tree on stdout at the end (OUT/profile.txt always)
 };
 
 /// \brief How a run ended: 0 finished, 1 failed (the reason in OUT/summary.json and, on the

@@ -1,13 +1,12 @@
 #include "solvers/linear_solver.hpp"
 
-#include <Amesos2.hpp>
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <MueLu_CreateTpetraPreconditioner.hpp>
 #include <algorithm>
 
-#include "util/profiling_region.hpp"
+#include "solvers/direct_solver.hpp"
 #include "util/timers.hpp"
 
 namespace slipscale::solvers {
@@ -58,11 +57,10 @@ struct RootGather {
   }
 };
 
-/// The inverse of an earlier matrix through its KLU2 factors, as a Belos preconditioner.
+/// The inverse of an earlier matrix through its direct factors, as a Belos preconditioner.
 class FactorsOperator : public Operator {
  public:
-  FactorsOperator(RCP<Amesos2::Solver<CrsMatrix, MultiVector>> direct, RCP<const Map> map)
-      : direct_(direct), map_(map) {}
+  FactorsOperator(DirectSolver* direct, RCP<const Map> map) : direct_(direct), map_(map) {}
   RCP<const Map> getDomainMap() const override { return map_; }
   RCP<const Map> getRangeMap() const override { return map_; }
   void apply(const MultiVector& X, MultiVector& Y, Teuchos::ETransp mode = Teuchos::NO_TRANS,
@@ -70,14 +68,12 @@ class FactorsOperator : public Operator {
     TEUCHOS_TEST_FOR_EXCEPTION(mode != Teuchos::NO_TRANS, std::logic_error,
                                "FactorsOperator: only the non-transposed inverse");
     MultiVector Z(map_, X.getNumVectors());
-    direct_->setX(rcpFromRef(Z));
-    direct_->setB(rcpFromRef(X));
-    direct_->solve();
+    direct_->solve(X, Z);
     Y.update(alpha, Z, beta);
   }
 
  private:
-  RCP<Amesos2::Solver<CrsMatrix, MultiVector>> direct_;
+  DirectSolver* direct_;
   RCP<const Map> map_;
 };
 
@@ -87,12 +83,11 @@ struct LinearSolver::Impl {
   Teuchos::ParameterList params;
   std::string type;
   RCP<CrsMatrix> A;
-  RCP<Amesos2::Solver<CrsMatrix, MultiVector>> direct;
-  std::unique_ptr<RootGather> gather;  // several ranks: KLU2 on rank 0
+  std::unique_ptr<DirectSolver> direct;
+  std::unique_ptr<RootGather> gather;  // several ranks: the direct solver on rank 0
   RCP<MueLu::TpetraOperator<Scalar, LO, GO, Node>> prec;
   RCP<MultiVector> nullspace, coords;
   int block = 1;
-  bool symbolic_done = false;
   // "reuse factorization" (KLU2, one rank): GMRES preconditioned by the factors of an earlier
   // matrix, at most `reuse` iterations, before the matrix is factored again.
   int reuse = 0;
@@ -101,9 +96,11 @@ struct LinearSolver::Impl {
   // With reuse: the values of the matrix the factors are of (a checkpoint keeps them, so that
   // a restarted run reuses the same factors), and those of a restored checkpoint.
   std::vector<double> factored_values, restored_values;
-  void factor(const CrsMatrix& M);
-  void factor_restored(CrsMatrix& M);
-  void set_klu2(RCP<CrsMatrix> A);
+  std::string factor_failure;  // why the last factorization failed ("" if it did not)
+  bool is_direct() const { return type == "KLU2" || type == "LAPACK"; }
+  void factor(const RCP<CrsMatrix>& M);
+  void factor_restored(const RCP<CrsMatrix>& M);
+  void set_direct(RCP<CrsMatrix> A);
   void set_muelu(RCP<CrsMatrix> A);
   bool solve_on_lagged_factors(const Vector& b, Vector& x, double tolerance,
                                LinearSolveResult& res);
@@ -120,25 +117,27 @@ Kokkos::View<double*, Kokkos::HostSpace> host_values(const CrsMatrix& M) {
 
 }  // namespace
 
-void LinearSolver::Impl::factor(const CrsMatrix& M) {
-  util::ScopedTimer timer(util::Phase::klu2_factorization);
-  if (!symbolic_done) {
-    direct->symbolicFactorization();
-    symbolic_done = true;
-  }
-  direct->numericFactorization();
+void LinearSolver::Impl::factor(const RCP<CrsMatrix>& M) {
+  util::ScopedTimer timer(util::Phase::direct_factorization);
   stale = false;
-  refactor = false;
+  try {
+    direct->factor(M);
+    factor_failure.clear();
+    refactor = false;
+  } catch (const std::runtime_error& e) {  // a singular matrix: the solve reports it
+    factor_failure = e.what();
+    refactor = true;
+  }
   if (reuse > 0 && gather == nullptr) {
-    const auto v = host_values(M);
+    const auto v = host_values(*M);
     factored_values.assign(v.data(), v.data() + v.extent(0));
   }
 }
 
-/// The factors of a restored checkpoint: M's values swapped for the saved ones while KLU2
-/// factors it, then put back.
-void LinearSolver::Impl::factor_restored(CrsMatrix& M) {
-  auto v = host_values(M);
+/// The factors of a restored checkpoint: M's values swapped for the saved ones while they are
+/// factored, then put back.
+void LinearSolver::Impl::factor_restored(const RCP<CrsMatrix>& M) {
+  auto v = host_values(*M);
   if (restored_values.size() != v.extent(0))
     throw std::runtime_error("checkpoint: the linear solver's saved matrix has " +
                              std::to_string(restored_values.size()) + " values, this one " +
@@ -158,9 +157,9 @@ LinearSolver::LinearSolver(const Teuchos::ParameterList& params) : impl_(new Imp
     throw std::invalid_argument(
         "LinearSolver: key 'reuse factorization' = " + std::to_string(impl_->reuse) +
         "; allowed: 0 (factor every matrix) or a positive iteration limit");
-  if (impl_->type != "KLU2" && impl_->type != "Belos")
+  if (!impl_->is_direct() && impl_->type != "Belos")
     throw std::invalid_argument("LinearSolver: key 'type' = '" + impl_->type +
-                                "'; allowed: KLU2, Belos");
+                                "'; allowed: LAPACK, KLU2, Belos");
 }
 
 LinearSolver::~LinearSolver() = default;
@@ -177,22 +176,21 @@ void LinearSolver::set_near_nullspace(RCP<MultiVector> ns, RCP<MultiVector> coor
 
 void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   util::ScopedTimer timer(util::Phase::linear_setup);
-  util::ProfilingRegion region("slipscale::solvers::linear_setup");
-  if (impl_->type == "KLU2")
-    impl_->set_klu2(A);
+  if (impl_->is_direct())
+    impl_->set_direct(A);
   else
     impl_->set_muelu(A);
 }
 
-/// KLU2: the matrix gathered to rank 0 on several ranks; factored, or (reuse) kept as the
-/// operator that GMRES on the earlier factors solves.
-void LinearSolver::Impl::set_klu2(RCP<CrsMatrix> Anew) {
+/// KLU2 or the banded LU: the matrix gathered to rank 0 on several ranks; factored, or (reuse)
+/// kept as the operator that GMRES on the earlier factors solves.
+void LinearSolver::Impl::set_direct(RCP<CrsMatrix> Anew) {
   RCP<CrsMatrix> M = Anew;
   if (Anew->getComm()->getSize() > 1) {
     if (gather == nullptr || A.get() != Anew.get()) {
       gather.reset(new RootGather);
       gather->build(*Anew);
-      direct = Teuchos::null;
+      direct = nullptr;
     }
     gather->gather(*Anew);
     M = gather->serial;  // null off rank 0
@@ -201,27 +199,21 @@ void LinearSolver::Impl::set_klu2(RCP<CrsMatrix> Anew) {
     A = Anew;
     return;
   }
-  auto refactor_now = [&] {
-    direct->setA(M, Amesos2::SYMBFACT);
-    factor(*M);
-  };
-  auto fresh = [&] {
-    direct = Amesos2::create<CrsMatrix, MultiVector>("KLU2", M);
-    symbolic_done = false;
-  };
+  auto refactor_now = [&] { factor(M); };
+  auto fresh = [&] { direct = DirectSolver::create(type); };
   if (!restored_values.empty()) {
     // A restarted run: the factors it had at its checkpoint, then as the run went on.
     const bool saved_refactor = refactor;
     fresh();
-    factor_restored(*M);
+    factor_restored(M);
     refactor = saved_refactor;
     if (!refactor)
       stale = true;
     else
       refactor_now();
-  } else if (direct.is_null() || A.get() != Anew.get()) {
+  } else if (direct == nullptr || A.get() != Anew.get()) {
     fresh();
-    factor(*M);
+    factor(M);
   } else if (reuse > 0 && gather == nullptr && !refactor) {
     stale = true;  // the same matrix object with new values: factored only if needed
   } else {
@@ -269,7 +261,7 @@ bool LinearSolver::Impl::solve_on_lagged_factors(const Vector& b, Vector& x, dou
   auto problem = rcp(new Belos::LinearProblem<Scalar, MultiVector, Operator>(
       Aop, rcpFromRef(static_cast<MultiVector&>(x)),
       rcpFromRef(static_cast<const MultiVector&>(b))));
-  problem->setRightPrec(rcp(new FactorsOperator(direct, A->getRowMap())));
+  problem->setRightPrec(rcp(new FactorsOperator(direct.get(), A->getRowMap())));
   problem->setProblem();
   solver->setProblem(problem);
   bool lagged = solver->solve() == Belos::Converged;
@@ -282,8 +274,7 @@ bool LinearSolver::Impl::solve_on_lagged_factors(const Vector& b, Vector& x, dou
   res.iterations = solver->getNumIters();
   res.converged = lagged;
   if (!lagged) {
-    direct->setA(A, Amesos2::SYMBFACT);
-    factor(*A);
+    factor(A);
     x.putScalar(0.0);
   } else if (2 * res.iterations > reuse) {
     refactor = true;  // the factors have aged: the next matrix is factored
@@ -291,14 +282,14 @@ bool LinearSolver::Impl::solve_on_lagged_factors(const Vector& b, Vector& x, dou
   return lagged;
 }
 
-/// KLU2 on every rank's matrix gathered to rank 0 (see RootGather), or directly on one rank.
+/// The direct solver on every rank's matrix gathered to rank 0 (see RootGather), or directly
+/// on one rank.
 void LinearSolver::Impl::solve_direct(const Vector& b, Vector& x) {
-  RCP<MultiVector> X = rcpFromRef(static_cast<MultiVector&>(x));
-  RCP<const MultiVector> B = rcpFromRef(static_cast<const MultiVector&>(b));
   if (gather == nullptr) {
-    direct->setX(X);
-    direct->setB(B);
-    direct->solve();
+    if (factor_failure.empty())
+      direct->solve(b, x);
+    else
+      x.putScalar(0.0);  // its residual reports the failure
     return;
   }
   RootGather& g = *gather;
@@ -306,14 +297,12 @@ void LinearSolver::Impl::solve_direct(const Vector& b, Vector& x) {
   broot.doImport(b, *g.to_root, Tpetra::INSERT);
   if (g.is_root) {
     // Same layout on the serial map (rank 0 holds every row in order).
-    auto bs = rcp(new Vector(g.serial_map)), xs = rcp(new Vector(g.serial_map));
-    Kokkos::deep_copy(bs->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+    Vector bs(g.serial_map), xs(g.serial_map);
+    Kokkos::deep_copy(bs.getLocalViewDevice(Tpetra::Access::OverwriteAll),
                       broot.getLocalViewDevice(Tpetra::Access::ReadOnly));
-    direct->setX(xs);
-    direct->setB(bs);
-    direct->solve();
+    if (factor_failure.empty()) direct->solve(bs, xs);
     Kokkos::deep_copy(xroot.getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                      xs->getLocalViewDevice(Tpetra::Access::ReadOnly));
+                      xs.getLocalViewDevice(Tpetra::Access::ReadOnly));
   }
   x.doExport(xroot, *g.to_root, Tpetra::INSERT);
 }
@@ -358,7 +347,7 @@ std::vector<double> LinearSolver::save_state() const {
 void LinearSolver::restore_state(const std::vector<double>& v) {
   Impl& s = *impl_;
   if (v.empty()) return;
-  if (s.reuse == 0 || s.type != "KLU2")
+  if (s.reuse == 0 || !s.is_direct())
     throw std::runtime_error("checkpoint: saved factors, but this linear solver reuses none");
   s.refactor = v[0] != 0.0;
   s.restored_values.assign(v.begin() + 1, v.end());
@@ -366,18 +355,17 @@ void LinearSolver::restore_state(const std::vector<double>& v) {
 
 LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double tolerance) {
   util::ScopedTimer timer(util::Phase::linear_solve);
-  util::ProfilingRegion region("slipscale::solvers::linear_solve");
   Impl& s = *impl_;
   LinearSolveResult res;
   TEUCHOS_TEST_FOR_EXCEPTION(s.A.is_null(), std::logic_error,
                              "LinearSolver::solve: set_matrix was not called");
-  const bool klu2 = s.type == "KLU2";
+  const bool direct = s.is_direct();
   const bool lagged =
-      klu2 && s.gather == nullptr && s.stale && s.solve_on_lagged_factors(b, x, tolerance, res);
-  if (klu2 && !lagged) {
+      direct && s.gather == nullptr && s.stale && s.solve_on_lagged_factors(b, x, tolerance, res);
+  if (direct && !lagged) {
     s.solve_direct(b, x);
     res.converged = true;
-  } else if (!klu2) {
+  } else if (!direct) {
     s.solve_iterative(b, x, res);
   }
   // Achieved residual, computed independently of the solver.
@@ -385,10 +373,11 @@ LinearSolveResult LinearSolver::solve(const Vector& b, Vector& x, double toleran
   s.A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
   const double nb = b.norm2();
   res.relative_residual = nb > 0 ? r.norm2() / nb : r.norm2();
-  if (klu2 && !lagged && !(res.relative_residual < 1e-6)) {
+  if (direct && !lagged && !(res.relative_residual < 1e-6)) {
     res.converged = false;
-    res.message = "KLU2 residual " + std::to_string(res.relative_residual) +
-                  " (singular or ill-conditioned matrix)";
+    res.message = s.type + " residual " + std::to_string(res.relative_residual) +
+                  " (singular or ill-conditioned matrix" +
+                  (s.factor_failure.empty() ? "" : ": " + s.factor_failure) + ")";
   }
   return res;
 }

@@ -2,6 +2,11 @@
 
 #include <Teuchos_TimeMonitor.hpp>
 
+#ifndef HAVE_TEUCHOS_KOKKOS_PROFILING
+#error \
+    "slipscale's phases are Kokkos profiling regions through Teuchos timers: Trilinos must be built with Teuchos_ENABLE_KokkosCore (HAVE_TEUCHOS_KOKKOS_PROFILING)"
+#endif
+
 namespace slipscale::util {
 
 namespace {
@@ -21,8 +26,8 @@ PhaseName name_of(Phase p) {
       return {"slipscale: linear setup", "linear solver setup"};
     case Phase::linear_solve:
       return {"slipscale: linear solve", "linear solve"};
-    case Phase::klu2_factorization:
-      return {"slipscale: KLU2 numeric factorization", "KLU2 numeric factorization"};
+    case Phase::direct_factorization:
+      return {"slipscale: direct factorization", "direct numeric factorization"};
     case Phase::thermal_assembly:
       return {"slipscale: thermal assembly", "thermal assembly"};
     case Phase::thermal_contact:
@@ -33,6 +38,10 @@ PhaseName name_of(Phase p) {
       return {"slipscale: field output", "field output"};
     case Phase::checkpoint:
       return {"slipscale: checkpoint", "checkpoint"};
+    case Phase::mechanical_phase:
+      return {"slipscale: step attempt (mechanical phase)", "mechanical phase"};
+    case Phase::accepted_step:
+      return {"slipscale: accepted step (measures, thermal phase)", "accepted steps"};
   }
   return {"slipscale: unknown", "unknown"};
 }
@@ -54,6 +63,17 @@ double phase_seconds(Phase p) {
 std::map<std::string, double> phase_timings(const std::vector<Phase>& phases) {
   std::map<std::string, double> out;
   for (Phase p : phases) out[phase_label(p)] = phase_seconds(p);
+  return out;
+}
+
+// Trilinos is built with HAVE_TEUCHOS_KOKKOS_PROFILING (checked by CMake): a Teuchos timer
+// pushes a Kokkos profiling region of its name while it runs.
+std::map<std::string, int> phase_calls(const std::vector<Phase>& phases) {
+  std::map<std::string, int> out;
+  for (Phase p : phases) {
+    auto t = Teuchos::TimeMonitor::lookupCounter(timer_name(p));
+    out[phase_label(p)] = t.is_null() ? 0 : t->numCalls();
+  }
   return out;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// \file timers.hpp
 /// \brief The phases whose wall time every run reports (DESIGN.md §6), each named once: its
-/// Teuchos timer (timings.txt, --profile) and its label in summary.json.
+/// Teuchos timer (timings.txt, the stacked tree of profile.txt and --profile), its Kokkos
+/// profiling region (the same name, for Kokkos Tools) and its label in summary.json.
 
 #include <map>
 #include <string>
@@ -10,16 +11,18 @@
 namespace slipscale::util {
 
 enum class Phase {
-  element_assembly,    ///< material update and element residual/tangent
-  contact,             ///< contact search, segmentation and mortar integration
-  linear_setup,        ///< factorization or preconditioner setup (both systems)
-  linear_solve,        ///< linear solves (both systems)
-  klu2_factorization,  ///< the KLU2 numeric factorizations inside linear_setup
-  thermal_assembly,    ///< conduction matrix and loads
-  thermal_contact,     ///< mortar matrices of the thermal contact
-  thermal_solve,       ///< the thermal linear solve
-  field_output,        ///< field frames: point fields and the HDF5/XDMF writes
-  checkpoint,          ///< checkpoints written
+  element_assembly,      ///< material update and element residual/tangent
+  contact,               ///< contact search, segmentation and mortar integration
+  linear_setup,          ///< factorization or preconditioner setup (both systems)
+  linear_solve,          ///< linear solves (both systems)
+  direct_factorization,  ///< numeric factorizations (KLU2, banded LU) inside linear_setup
+  thermal_assembly,      ///< conduction matrix and loads
+  thermal_contact,       ///< mortar matrices of the thermal contact
+  thermal_solve,         ///< the thermal linear solve
+  field_output,          ///< field frames: point fields and the HDF5/XDMF writes
+  checkpoint,            ///< checkpoints written
+  mechanical_phase,      ///< a sliding-test step attempt: predictor, contact enforcement, Newton
+  accepted_step,         ///< an accepted step: reactions, measures, thermal phase, commit
 };
 
 /// \brief The Teuchos timer name of a phase ("slipscale: ...").
@@ -30,8 +33,10 @@ const char* phase_label(Phase p);
 double phase_seconds(Phase p);
 /// \brief label → seconds for the given phases.
 std::map<std::string, double> phase_timings(const std::vector<Phase>& phases);
+/// \brief label → how many times each phase's timer ran (element assembly: evaluations).
+std::map<std::string, int> phase_calls(const std::vector<Phase>& phases);
 
-/// \brief Times a scope into the phase's Teuchos timer.
+/// \brief Times a scope into the phase's Teuchos timer, inside a Kokkos profiling region.
 class ScopedTimer {
  public:
   explicit ScopedTimer(Phase p);

@@ -147,6 +147,13 @@ fresh_workdir_with_coarse(work, """outputs: {temperature_jump: true}
 fields: {interval: 0.1}
 checkpoint: {interval_steps: 4}
 """)
+# KLU2 reusing its factors (GMRES on an earlier matrix's factors): the solver whose state a
+# checkpoint must carry (the default banded LU factors every matrix and carries none).
+with open("coarse.yaml") as f:
+    coarse = f.read()
+assert "solver: {newton:" in coarse
+with open("coarse.yaml", "w") as f:
+    f.write(coarse.replace("solver: {newton:", "solver: {linear: {type: KLU2}, newton:"))
 
 t0 = time.time()
 r = run("--out", "full")

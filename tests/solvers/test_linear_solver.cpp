@@ -1,11 +1,16 @@
 // LinearSolver on a matrix with a known solution: 1D Dirichlet Laplacian, x = ones; KLU2 with
 // reused factors: after the values change, GMRES on the old factors reaches the new solution,
-// and a matrix too far from the factored one is factored again.
+// and a matrix too far from the factored one is factored again. The banded LU (LAPACK) on a
+// non-symmetric 2D stencil numbered at random (its natural band is the whole matrix): the
+// reverse Cuthill–McKee ordering narrows it to about the grid width, and the solution is exact
+// to round-off; a singular matrix is reported by the solve.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "solvers/direct_solver.hpp"
 #include "solvers/linear_solver.hpp"
 
 namespace {
@@ -50,6 +55,9 @@ void check(const std::string& type, const std::string& method = "CG") {
 
 TEST(LinearSolver, KLU2SolvesLaplacian) {
   check("KLU2");
+}
+TEST(LinearSolver, BandedLapackSolvesLaplacian) {
+  check("LAPACK");
 }
 TEST(LinearSolver, BelosMueLuSolvesLaplacian) {
   check("Belos");
@@ -145,6 +153,93 @@ TEST(LinearSolver, KLU2ReusedFactorsStopAtTheRequestedTolerance) {
   EXPECT_LT(its[1], its[0]);
 }
 
+// Convection–diffusion on an m × m grid (5-point, upwind: not symmetric), unknown (i, j)
+// numbered by a fixed pseudo-random permutation.
+Teuchos::RCP<CrsMatrix> scrambled_stencil(Teuchos::RCP<const Map> map, int m) {
+  std::vector<GO> id(m * m);
+  for (int k = 0; k < m * m; ++k) id[k] = k;
+  unsigned state = 12345u;
+  for (int k = m * m - 1; k > 0; --k) {  // Fisher–Yates with a fixed linear congruence
+    state = state * 1103515245u + 12345u;
+    std::swap(id[k], id[(state >> 8) % (k + 1)]);
+  }
+  std::vector<int> where(m * m);
+  for (int k = 0; k < m * m; ++k) where[id[k]] = k;
+  auto A = Teuchos::rcp(new CrsMatrix(map, 5));
+  for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
+    const GO g = map->getGlobalElement(l);
+    const int k = where[g], i = k % m, j = k / m;
+    std::vector<GO> cols{g};
+    std::vector<double> vals{4.5};
+    auto add = [&](int ii, int jj, double v) {
+      if (ii < 0 || jj < 0 || ii >= m || jj >= m) return;
+      cols.push_back(id[ii + m * jj]);
+      vals.push_back(v);
+    };
+    add(i - 1, j, -1.5), add(i + 1, j, -0.5), add(i, j - 1, -1.2), add(i, j + 1, -0.8);
+    A->insertGlobalValues(g, cols.size(), vals.data(), cols.data());
+  }
+  A->fillComplete();
+  return A;
+}
+
+TEST(LinearSolver, BandedLapackSolvesAScrambledNonSymmetricStencil) {
+  auto comm = Tpetra::getDefaultComm();
+  const int m = 30;
+  auto map = Teuchos::rcp(new Map(m * m, 0, comm));
+  auto A = scrambled_stencil(map, m);
+  Vector xe(map), b(map), x(map);
+  {
+    auto h = xe.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t l = 0; l < h.extent(0); ++l)
+      h(l, 0) = std::sin(0.37 * static_cast<double>(map->getGlobalElement(l)) + 0.1);
+  }
+  A->apply(xe, b);
+  Teuchos::ParameterList p;
+  p.set("type", "LAPACK");
+  solvers::LinearSolver ls(p);
+  ls.set_matrix(A);
+  const auto r = ls.solve(b, x);
+  ASSERT_TRUE(r.converged) << r.message;
+  x.update(-1.0, xe, 1.0);
+  // Diagonally dominant, condition number about 10: round-off only.
+  EXPECT_LT(x.normInf(), 1e-12);
+  EXPECT_LT(r.relative_residual, 1e-14);
+  if (comm->getSize() == 1) {  // the band: RCM of a grid gives about its width (m = 30)
+    auto direct = solvers::DirectSolver::create("LAPACK");
+    direct->factor(A);
+    std::printf("band half widths after RCM: %d, %d (n = %d)\n", direct->lower_bandwidth(),
+                direct->upper_bandwidth(), m * m);
+    EXPECT_LE(direct->lower_bandwidth(), 2 * m);
+    EXPECT_LE(direct->upper_bandwidth(), 2 * m);
+  }
+}
+
+TEST(LinearSolver, BandedLapackReportsASingularMatrix) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(50, 0, comm));
+  auto A = laplacian(map);
+  scale_values(*A, 1.0, -0.5);  // every row but the ends sums to 0 ...
+  A->resumeFill();              // ... and the ends too: the ones vector is a null vector
+  for (GO g : {GO(0), GO(49)})
+    if (map->isNodeGlobalElement(g)) {
+      const double half = 0.5;
+      A->replaceGlobalValues(g, 1, &half, &g);
+    }
+  A->fillComplete();
+  Vector b(map), x(map);
+  b.putScalar(1.0);
+  Teuchos::ParameterList p;
+  p.set("type", "LAPACK");
+  solvers::LinearSolver ls(p);
+  ls.set_matrix(A);
+  const auto r = ls.solve(b, x);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.message.find("LAPACK residual"), std::string::npos) << r.message;
+  if (comm->getRank() == 0)  // the rank that factored names the pivot
+    EXPECT_NE(r.message.find("zero pivot in column"), std::string::npos) << r.message;
+}
+
 TEST(LinearSolver, UnknownTypeIsRejected) {
   Teuchos::ParameterList p;
   p.set("type", "Pardiso");
@@ -154,7 +249,7 @@ TEST(LinearSolver, UnknownTypeIsRejected) {
           solvers::LinearSolver ls(p);
         } catch (const std::invalid_argument& e) {
           EXPECT_NE(std::string(e.what()).find("'Pardiso'"), std::string::npos);
-          EXPECT_NE(std::string(e.what()).find("KLU2, Belos"), std::string::npos);
+          EXPECT_NE(std::string(e.what()).find("LAPACK, KLU2, Belos"), std::string::npos);
           throw;
         }
       },

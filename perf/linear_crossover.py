@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Where the direct solvers stop paying: the time per Newton iteration of the mechanical
+system's linear solver (setup + solve, both from the run's own timers) for the default scene's
+sample at sizes L = n L0 and refinements r (15 n r x 9 r quartic elements per body), with the
+banded LU (LAPACK), KLU2 (reusing its factors, as shipped) and Belos GMRES + MueLu (the
+default-amg.yaml settings). Each run is the compression ramp in 2 steps and one step of
+dragging (the tangents of contact with friction), without the thermal phase.
+
+usage: python3 perf/linear_crossover.py [--slipscale BIN] [--cases n:r,n:r,...] [--types ...]
+Prints one table row per case; a solver that takes longer than --limit seconds for a case is
+not run on larger ones.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BELOS = {"type": "Belos", "reuse preconditioner": False,
+         "Belos": {"method": "GMRES", "Convergence Tolerance": 1.0e-12,
+                   "Maximum Iterations": 500},
+         "MueLu": {"verbosity": "none", "multigrid algorithm": "sa", "coarse: max size": 200,
+                   "smoother: type": "RELAXATION",
+                   "smoother: params": {"relaxation: type": "Gauss-Seidel",
+                                        "relaxation: sweeps": 2}}}
+LINEAR = {"LAPACK": {"type": "LAPACK", "reuse factorization": 0},
+          "KLU2": {"type": "KLU2", "reuse factorization": 40}, "Belos": BELOS}
+
+
+def scene(n, r, linear):
+    with open(os.path.join(ROOT, "drivers", "scenes", "default.yaml")) as f:
+        s = yaml.safe_load(f)
+    s["name"] = "crossover"
+    s["sample"]["length"] = 10.0 * n
+    for b in ("slave", "master"):
+        s["sample"][b]["elements"] = [15 * n * r, 9 * r]
+    s["loading"].update({"ramp_steps": 2, "drag_time": 0.01, "time_step": 0.01})
+    s["averaging"] = {"start": 0.0, "duration": 0.01}
+    s["outputs"]["temperature_jump"] = False
+    s["solver"]["linear"] = linear
+    s["fields"] = {"interval": 0}
+    s["checkpoint"] = {"interval_seconds": 1e9}
+    return s
+
+
+def run(binary, n, r, kind, work):
+    path = os.path.join(work, "scene-%d-%d-%s.yaml" % (n, r, kind))
+    with open(path, "w") as f:
+        yaml.safe_dump(scene(n, r, LINEAR[kind]), f)
+    out = os.path.join(work, "out-%d-%d-%s" % (n, r, kind))
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    p = subprocess.run([binary, "run", path, "--out", out, "--force"], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True, env=env)
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    if p.returncode != 0:
+        return None, s.get("failure", "failed")
+    t, it = s["timings"], s["iterations"]["newton_total"]
+    ms = 1e3 * (t["linear solver setup"] + t["linear solve"]) / it
+    return (s["dofs"], ms, s["wall_seconds"]), ""
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--slipscale", default=os.path.join(ROOT, "build", "drivers", "slipscale"))
+    ap.add_argument("--cases", default="1:1,2:1,5:1,1:2,2:2,5:2,4:3")
+    ap.add_argument("--types", default="LAPACK,KLU2,Belos")
+    ap.add_argument("--limit", type=float, default=120.0)
+    a = ap.parse_args()
+    types = a.types.split(",")
+    dropped = set()
+    print("| L/L0 | refinement | dofs | " + " | ".join("%s ms/iteration" % k for k in types) +
+          " | fastest |")
+    print("|---" * (4 + len(types)) + "|")
+    with tempfile.TemporaryDirectory() as work:
+        for case in a.cases.split(","):
+            n, r = (int(x) for x in case.split(":"))
+            cells, dofs, best = [], 0, None
+            for kind in types:
+                if kind in dropped:
+                    cells.append("(not run)")
+                    continue
+                res, why = run(a.slipscale, n, r, kind, work)
+                if res is None:
+                    cells.append("failed: " + why[:60])
+                    continue
+                dofs, ms, wall = res
+                cells.append("%.1f" % ms)
+                if best is None or ms < best[1]:
+                    best = (kind, ms)
+                if wall > a.limit:
+                    dropped.add(kind)
+            print("| %d | %d | %d | %s | %s |" % (n, r, dofs, " | ".join(cells),
+                                                   best[0] if best else "-"))
+            sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,31 @@
+#pragma once
+/// \file direct_solver.hpp
+/// \brief Direct solvers of a whole matrix held by one rank (a serial communicator; several
+/// ranks gather to rank 0 first, linear_solver.cpp): KLU2 through Amesos2, or a banded LU
+/// (LAPACK dgbtrf/dgbtrs through Teuchos::LAPACK) of the matrix reordered by reverse
+/// Cuthill–McKee (Boost Graph) to a narrow band.
+
+#include <memory>
+#include <string>
+
+#include "assembly/tpetra_types.hpp"
+
+namespace slipscale::solvers {
+
+class DirectSolver {
+ public:
+  /// \brief "KLU2" or "LAPACK" (banded LU).
+  static std::unique_ptr<DirectSolver> create(const std::string& type);
+  virtual ~DirectSolver() = default;
+  /// \brief Factor M's current values. The first call fixes the sparsity pattern (KLU2's
+  /// symbolic factorization, the band ordering); later matrices must have the same pattern.
+  /// Throws std::runtime_error, naming the pivot, when the matrix is singular.
+  virtual void factor(const Teuchos::RCP<CrsMatrix>& M) = 0;
+  /// \brief X = M⁻¹ B with the factors (B, X on M's row map).
+  virtual void solve(const MultiVector& B, MultiVector& X) = 0;
+  /// \brief For reports: the band's half widths (LAPACK), 0 otherwise.
+  virtual int lower_bandwidth() const { return 0; }
+  virtual int upper_bandwidth() const { return 0; }
+};
+
+}  // namespace slipscale::solvers
