@@ -47,11 +47,14 @@ endif()
 
 find_package(yaml-cpp REQUIRED)
 
+# Boost Graph (header-only): the reverse Cuthill–McKee ordering of the banded LU.
+find_package(Boost 1.74 REQUIRED)
+
 add_library(slipscale_deps INTERFACE)
 add_library(slipscale::deps ALIAS slipscale_deps)
 target_include_directories(slipscale_deps SYSTEM INTERFACE ${METIS_INCLUDE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(slipscale_deps INTERFACE ${METIS_LIBRARY} ${HDF5_C_LIBRARIES} yaml-cpp
-                      MPI::MPI_CXX)
+                      Boost::headers MPI::MPI_CXX)
 
 # Python with numpy/matplotlib for plots (Debian's interpreter, not a pyenv one).
 find_package(Python3 COMPONENTS Interpreter)

@@ -6,9 +6,9 @@ packages=(
   trilinos-all-dev libptscotch-dev libscotch-dev
   libopenmpi-dev openmpi-bin
   libmetis-dev libhdf5-openmpi-dev libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libboost-dev
   libopenblas-dev
-  python3 python3-numpy python3-matplotlib python3-h5py
+  python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
   paraview python3-paraview xvfb xauth procps
 )
 missing=()

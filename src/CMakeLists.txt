@@ -22,6 +22,7 @@ add_library(slipscale
   assembly/discretization.cpp
   assembly/body_quadrature.cpp
   assembly/fe_graph.cpp
+  assembly/element_colours.cpp
   assembly/fe_system.cpp
   assembly/fe_system_fields.cpp
   assembly/face_loads.cpp

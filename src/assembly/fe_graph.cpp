@@ -88,6 +88,8 @@ FEGraph build_fe_graph(const Discretization& d, const std::vector<BodyQuadrature
       Kokkos::deep_copy(off, oh);
       g.row_lids.push_back(rl);
       g.value_offsets.push_back(off);
+      g.colours.push_back(
+          colour_elements(rl, static_cast<LO>(g.overlap_map->getNodeNumElements())));
     }
   }
   g.matrix->endAssembly();

@@ -3,12 +3,14 @@
 /// \brief The distributed sparse structure of a finite-element system with a fixed number of
 /// dofs per control point (2 for the displacements, 1 for the temperatures): owned and
 /// owned+shared maps, the FE graph built once per run, its matrix, and per body the local rows
-/// and value offsets of every element-matrix entry, so that an assembly kernel scatters an
-/// element matrix with one atomic add per entry into the matrix refilled in place.
+/// and value offsets of every element-matrix entry and the elements in groups that share no
+/// row, so that an assembly kernel scatters an element matrix group by group, one plain add per
+/// entry, into the matrix refilled in place.
 
 #include <vector>
 
 #include "assembly/body_quadrature.hpp"
+#include "assembly/element_colours.hpp"
 #include "assembly/tpetra_types.hpp"
 
 namespace slipscale::assembly {
@@ -23,6 +25,8 @@ struct FEGraph {
   /// Per body: (l, a nd + b) → position of element entry (a, b) in the values of the matrix
   /// while it is filled (owned+shared rows).
   std::vector<Kokkos::View<size_t**>> value_offsets;
+  /// Per body: its elements in groups that share no row (element_colours.hpp).
+  std::vector<ElementColours> colours;
 };
 
 /// \brief Build the maps (following the discretization's dof ownership: node n owned ⇔ its

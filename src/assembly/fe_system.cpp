@@ -103,11 +103,13 @@ void FESystem::to_overlap(const Vector& owned, Vector& overlap) const {
 
 namespace {
 
-/// Launch the mechanics kernel over one body's elements: gather, material update per point
-/// into the trial state, element residual/tangent, atomic scatter, body integrals.
+/// Launch the mechanics kernel over one body's elements, one colour group after another:
+/// gather, material update per point into the trial state, element residual/tangent, scatter
+/// (plain adds: the elements of a group share no row), body integrals.
 template <int P, bool Symmetric>
 void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double dt,
-                      Kokkos::View<LO**> rl, Kokkos::View<size_t**> off,
+                      const ElementColours& colours, Kokkos::View<LO**> rl,
+                      Kokkos::View<size_t**> off,
                       typename Vector::dual_view_type::t_dev::const_type u,
                       typename Vector::dual_view_type::t_dev::const_type u_old,
                       typename Vector::dual_view_type::t_dev r,
@@ -128,49 +130,53 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
   const material::ThermoViscoelastic law = mat.law;
   const double theta = mat.theta;
   const bool local_theta = point_theta.extent(0) > 0;
-  Kokkos::parallel_for(
-      "slipscale::assembly::mechanics", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
-      KOKKOS_LAMBDA(const int l) {
-        double ue[NB][2], uo[NB][2];
-        for (int a = 0; a < nd; ++a) {
-          ue[a / 2][a % 2] = u(rl(l, a), 0);
-          uo[a / 2][a % 2] = u_old(rl(l, a), 0);
-        }
-        double Re[nd] = {};
-        double Ke[nd * nd];
-        if (with_matrix)
-          for (int k = 0; k < nd * nd; ++k) Ke[k] = 0.0;
-        double acc[5] = {};
-        element::MechanicsPoint<NB> pt;
-        for (int iq = 0; iq < nq; ++iq) {
-          element::load_point<NB>(N, dNdX, weight, l, iq, pt);
-          pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
-          pt.body_force[1] = has_force ? bf(l, iq, 1) : 0.0;
-          double F[2][2], Fo[2][2], c[3], co[3];
-          element::deformation_gradient<NB>(pt, ue, F);
-          element::deformation_gradient<NB>(pt, uo, Fo);
-          material::right_cauchy_green(F, c);
-          material::right_cauchy_green(Fo, co);
-          State old, next;
-          if (has_state) law.unpack_state(&committed(l, iq, 0), old);
-          material::ThermoViscoelastic::Response mr;
-          law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr);
-          dissipation(l, iq) = mr.viscous + mr.damage;
-          if (has_state) law.pack_state(next, &trial(l, iq, 0));
-          element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
-                                                  with_matrix ? Ke : nullptr);
-          acc[0] += pt.weight * mr.viscous;
-          acc[1] += pt.weight * mr.damage;
-          acc[2] += pt.weight * mr.heating_e;
-          acc[3] += pt.weight * mr.heating_v;
-          acc[4] += pt.weight * mr.psi;
-        }
-        for (int k = 0; k < 5; ++k) Kokkos::atomic_add(&sums(k), acc[k]);
-        for (int a = 0; a < nd; ++a) Kokkos::atomic_add(&r(rl(l, a), 0), Re[a]);
-        if (!with_matrix) return;
-        if (Symmetric) element::symmetrize_from_upper<nd>(Ke);
-        for (int k = 0; k < nd * nd; ++k) Kokkos::atomic_add(&K.values(off(l, k)), Ke[k]);
-      });
+  const auto grouped = colours.elements;
+  for (int c = 0; c < colours.groups(); ++c)
+    Kokkos::parallel_for(
+        "slipscale::assembly::mechanics",
+        Kokkos::RangePolicy<ExecSpace>(colours.start[c], colours.start[c + 1]),
+        KOKKOS_LAMBDA(const int i) {
+          const int l = grouped(i);
+          double ue[NB][2], uo[NB][2];
+          for (int a = 0; a < nd; ++a) {
+            ue[a / 2][a % 2] = u(rl(l, a), 0);
+            uo[a / 2][a % 2] = u_old(rl(l, a), 0);
+          }
+          double Re[nd] = {};
+          double Ke[nd * nd];
+          if (with_matrix)
+            for (int k = 0; k < nd * nd; ++k) Ke[k] = 0.0;
+          double acc[5] = {};
+          element::MechanicsPoint<NB> pt;
+          for (int iq = 0; iq < nq; ++iq) {
+            element::load_point<NB>(N, dNdX, weight, l, iq, pt);
+            pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
+            pt.body_force[1] = has_force ? bf(l, iq, 1) : 0.0;
+            double F[2][2], Fo[2][2], c[3], co[3];
+            element::deformation_gradient<NB>(pt, ue, F);
+            element::deformation_gradient<NB>(pt, uo, Fo);
+            material::right_cauchy_green(F, c);
+            material::right_cauchy_green(Fo, co);
+            State old, next;
+            if (has_state) law.unpack_state(&committed(l, iq, 0), old);
+            material::ThermoViscoelastic::Response mr;
+            law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr);
+            dissipation(l, iq) = mr.viscous + mr.damage;
+            if (has_state) law.pack_state(next, &trial(l, iq, 0));
+            element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
+                                                    with_matrix ? Ke : nullptr);
+            acc[0] += pt.weight * mr.viscous;
+            acc[1] += pt.weight * mr.damage;
+            acc[2] += pt.weight * mr.heating_e;
+            acc[3] += pt.weight * mr.heating_v;
+            acc[4] += pt.weight * mr.psi;
+          }
+          for (int k = 0; k < 5; ++k) Kokkos::atomic_add(&sums(k), acc[k]);
+          for (int a = 0; a < nd; ++a) r(rl(l, a), 0) += Re[a];
+          if (!with_matrix) return;
+          if (Symmetric) element::symmetrize_from_upper<nd>(Ke);
+          for (int e = 0; e < nd * nd; ++e) K.values(off(l, e)) += Ke[e];
+        });
 }
 
 }  // namespace
@@ -218,11 +224,11 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
       basis::with_degree(quad_[b].degree, [&](auto p) {
         constexpr int P = decltype(p)::value;
         if (materials[b].law.symmetric_tangent())
-          launch_mechanics<P, true>(quad_[b], materials[b], dt, fe_.row_lids[b],
+          launch_mechanics<P, true>(quad_[b], materials[b], dt, fe_.colours[b], fe_.row_lids[b],
                                     fe_.value_offsets[b], uv, uo, rv, K, committed_[b], trial_[b],
                                     sums, point_theta_[b], point_dissipation_[b], with_matrix);
         else
-          launch_mechanics<P, false>(quad_[b], materials[b], dt, fe_.row_lids[b],
+          launch_mechanics<P, false>(quad_[b], materials[b], dt, fe_.colours[b], fe_.row_lids[b],
                                      fe_.value_offsets[b], uv, uo, rv, K, committed_[b], trial_[b],
                                      sums, point_theta_[b], point_dissipation_[b], with_matrix);
       });
