@@ -213,6 +213,33 @@ void BM_MortarMatrices(benchmark::State& state) {
 }
 BENCHMARK(BM_MortarMatrices)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// A plain FMA loop over a fixed amount of work (256 independent items of 8 chains), spread
+/// over the execution space's threads: the speed-up this machine gives at a thread count, the
+/// yardstick for the kernels' speed-up (perf/thread_scaling.py).
+void BM_FmaLoop(benchmark::State& state) {
+  constexpr int items = 256, steps = 20000;
+  Kokkos::View<double*> out("slipscale::bench::fma", items);
+  for (auto _ : state) {
+    Kokkos::parallel_for(
+        "slipscale::bench::fma", Kokkos::RangePolicy<ExecSpace>(0, items),
+        KOKKOS_LAMBDA(const int i) {
+          double a[8];
+          for (int c = 0; c < 8; ++c) a[c] = 1e-3 * (i + c);
+          for (int k = 0; k < steps; ++k)
+            for (int c = 0; c < 8; ++c) a[c] = a[c] * 0.9999999 + 1e-7;
+          double sum = 0.0;
+          for (int c = 0; c < 8; ++c) sum += a[c];
+          out(i) = sum;
+        });
+    Kokkos::fence();
+  }
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(2.0 * 8 * steps * items * static_cast<double>(state.iterations()) * 1e-9,
+                         benchmark::Counter::kIsRate);
+  state.counters["threads"] = ExecSpace().concurrency();
+}
+BENCHMARK(BM_FmaLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -3,12 +3,12 @@
 system's linear solver (setup + solve, both from the run's own timers) for the default scene's
 sample at sizes L = n L0 and refinements r (15 n r x 9 r quartic elements per body), with the
 banded LU (LAPACK), KLU2 (reusing its factors, as shipped) and Belos GMRES + MueLu (the
-default-amg.yaml settings). Each run is the compression ramp in 2 steps and one step of
-dragging (the tangents of contact with friction), without the thermal phase.
+default-amg.yaml settings). Each run is the default's compression ramp (20 steps) and one
+step of dragging (the tangents of contact with friction), without the thermal phase.
 
 usage: python3 perf/linear_crossover.py [--slipscale BIN] [--cases n:r,n:r,...] [--types ...]
-Prints one table row per case; a solver that takes longer than --limit seconds for a case is
-not run on larger ones.
+Prints one table row per case; a run is stopped after --timeout seconds, and a solver stopped
+so is not run on the larger cases.
 """
 import argparse
 import json
@@ -39,7 +39,7 @@ def scene(n, r, linear):
     s["sample"]["length"] = 10.0 * n
     for b in ("slave", "master"):
         s["sample"][b]["elements"] = [15 * n * r, 9 * r]
-    s["loading"].update({"ramp_steps": 2, "drag_time": 0.01, "time_step": 0.01})
+    s["loading"].update({"drag_time": 0.01, "time_step": 0.01})
     s["averaging"] = {"start": 0.0, "duration": 0.01}
     s["outputs"]["temperature_jump"] = False
     s["solver"]["linear"] = linear
@@ -48,14 +48,18 @@ def scene(n, r, linear):
     return s
 
 
-def run(binary, n, r, kind, work):
+def run(binary, n, r, kind, work, timeout):
     path = os.path.join(work, "scene-%d-%d-%s.yaml" % (n, r, kind))
     with open(path, "w") as f:
         yaml.safe_dump(scene(n, r, LINEAR[kind]), f)
     out = os.path.join(work, "out-%d-%d-%s" % (n, r, kind))
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    p = subprocess.run([binary, "run", path, "--out", out, "--force"], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, text=True, env=env)
+    try:
+        p = subprocess.run([binary, "run", path, "--out", out, "--force"],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                           timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, "> %d s" % timeout
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     if p.returncode != 0:
@@ -68,9 +72,9 @@ def run(binary, n, r, kind, work):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--slipscale", default=os.path.join(ROOT, "build", "drivers", "slipscale"))
-    ap.add_argument("--cases", default="1:1,2:1,5:1,1:2,2:2,5:2,4:3")
+    ap.add_argument("--cases", default="1:1,2:1,1:2,5:1,2:2,5:2")
     ap.add_argument("--types", default="LAPACK,KLU2,Belos")
-    ap.add_argument("--limit", type=float, default=120.0)
+    ap.add_argument("--timeout", type=int, default=300)
     a = ap.parse_args()
     types = a.types.split(",")
     dropped = set()
@@ -80,21 +84,22 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for case in a.cases.split(","):
             n, r = (int(x) for x in case.split(":"))
-            cells, dofs, best = [], 0, None
+            cells, best = [], None
+            dofs = 2 * 2 * 15 * n * r * (9 * r + 4)  # two bodies, nx (ny + p) control points
             for kind in types:
                 if kind in dropped:
                     cells.append("(not run)")
                     continue
-                res, why = run(a.slipscale, n, r, kind, work)
+                res, why = run(a.slipscale, n, r, kind, work, a.timeout)
                 if res is None:
-                    cells.append("failed: " + why[:60])
+                    cells.append(why if why.startswith(">") else "failed: " + why[:60])
+                    if why.startswith(">"):
+                        dropped.add(kind)
                     continue
-                dofs, ms, wall = res
+                _, ms, _ = res
                 cells.append("%.1f" % ms)
                 if best is None or ms < best[1]:
                     best = (kind, ms)
-                if wall > a.limit:
-                    dropped.add(kind)
             print("| %d | %d | %d | %s | %s |" % (n, r, dofs, " | ".join(cells),
                                                    best[0] if best else "-"))
             sys.stdout.flush()

@@ -49,7 +49,15 @@ TEST(Scene, DefaultsAndDerivedValues) {
   EXPECT_DOUBLE_EQ(s.materials[0].theta, 293.15);
   EXPECT_DOUBLE_EQ(m0.theta_g, 223.15);
   EXPECT_FALSE(m0.damage);
-  EXPECT_EQ(s.linear_solver.get<std::string>("type"), "KLU2");
+  // Without a type, by size (README, Linear solvers): 780 dofs, the banded LU factoring every
+  // tangent; 15 × 10 L₀ at the same resolution, 7800 dofs, Belos GMRES + MueLu.
+  EXPECT_EQ(s.linear_solver.get<std::string>("type"), "LAPACK");
+  EXPECT_EQ(s.linear_solver.get<int>("reuse factorization"), 0);
+  const auto big = parse_scene(
+      "sample: {length: 100.0, slave: {elements: [150, 9]}, master: {elements: [150, 9]}}",
+      "x.yaml");
+  EXPECT_EQ(big.linear_solver.get<std::string>("type"), "Belos");
+  EXPECT_EQ(big.linear_solver.sublist("Belos").get<std::string>("method"), "GMRES");
   // DESIGN.md §1.5: k₀ = 0.2, augmented Lagrangian, ε_N = 1000 MPa/µm; §1.3: the time line.
   EXPECT_DOUBLE_EQ(s.contact.friction, 0.2);
   EXPECT_EQ(s.contact.enforcement, slipscale::contact::Enforcement::augmented_lagrangian);
@@ -89,7 +97,7 @@ TEST(Scene, WrongTypes) {
       message_of("roughness: {type: fractal}"),
       "key 'roughness.type' = fractal: not allowed; allowed: flat, unilateral, bilateral, random");
   expect_contains(message_of("solver: {linear: {type: MUMPS}}"),
-                  "key 'solver.linear.type' = MUMPS: not allowed; allowed: KLU2, Belos");
+                  "key 'solver.linear.type' = MUMPS: not allowed; allowed: LAPACK, KLU2, Belos");
   expect_contains(message_of("solver: {newton: {line_search: maybe}}"),
                   "key 'solver.newton.line_search' = maybe: not true or false");
   expect_contains(message_of("solver: {linear: {type: KLU2, reuse factorization: -3}}"),
