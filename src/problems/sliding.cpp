@@ -52,21 +52,24 @@ SlidingResult SlidingTest::run() {
     steady = steady_reached(k);
     const int due = steady ? 0 : checkpoint_due(k, wall());
     if (due > 0) checkpoint(k + 1, wall());
-    if (due == 2) {
-      out_.interrupted = true;
-      out_.message = where(k, state_.t_done) + ": stopped by " +
-                     util::signal_name(util::stop_signal()) + " after writing " +
-                     control_.checkpoint + "; continue with --restart";
-      out_.wall_seconds = wall();
-      obs_->note("slipscale: " + out_.message);
-      return out_;
-    }
+    if (due == 2) return interrupted(k, wall());
   }
   if (!control_.checkpoint.empty()) checkpoint(k, wall());
   out_.converged = true;
   finish(out_);
   out_.wall_seconds = wall();
   obs_->finished(out_);
+  return out_;
+}
+
+/// Stopped by a signal after nominal step k, its checkpoint written.
+SlidingResult SlidingTest::interrupted(int k, double wall_seconds) {
+  out_.interrupted = true;
+  out_.message = where(k, state_.t_done) + ": stopped by " +
+                 util::signal_name(util::stop_signal()) + " after writing " + control_.checkpoint +
+                 "; continue with --restart";
+  out_.wall_seconds = wall_seconds;
+  obs_->note("slipscale: " + out_.message);
   return out_;
 }
 

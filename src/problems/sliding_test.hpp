@@ -135,6 +135,7 @@ class SlidingTest {
   void time_line_outcome(SlidingResult& out) const;
   homogenization::AveragingSetup averaging_setup(double start, double duration) const;
   bool advance(const stepping::StepController& control, int k);
+  SlidingResult interrupted(int k, double wall_seconds);
   StepPoint point_at(double t_to, double dt) const;
   std::string attempt(const stepping::SubStep& sub, double t_target, double dt_nominal);
   void predict(const StepPoint& p);
