@@ -45,8 +45,8 @@ thermal:
   exponent: 1.0         # a
   heat_flux: 1.0        # h_c into the slave (W/mm^2)
 solver:
-  # linear: {type: ...} by default by size: the banded LU (LAPACK) up to 6000 dofs (this
-  # sample: 780), else Belos GMRES + MueLu smoothed aggregation (default-amg.yaml); or KLU2
+  # linear: {type: ...} by default by size: the banded LU (LAPACK) up to 4000 dofs (this
+  # sample: 780), else KLU2; or Belos GMRES + MueLu smoothed aggregation (default-amg.yaml)
   newton: {max_iterations: 25, relative_tolerance: 1.0e-8}
 fields: {interval: 0.5}  # a frame every 0.5 T0 in fields/ + fields.xdmf (ParaView; docs/fields.md)
 checkpoint: {interval_seconds: 60}  # continue a stopped run with --restart (also at the end, SIGINT/SIGTERM)

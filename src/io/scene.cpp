@@ -153,29 +153,10 @@ long long mechanical_dofs(const Scene& s) {
 
 /// Without solver.linear.type, the fastest solver measured for the size (README, "Linear
 /// solvers": perf/linear_crossover.py): the banded LU up to direct_dofs_limit dofs, factoring
-/// every tangent (cheaper than GMRES on reused factors at these sizes), else Belos GMRES with
-/// MueLu smoothed aggregation (default-amg.yaml's settings).
+/// every tangent (cheaper than GMRES on reused factors at these sizes), else KLU2 reusing its
+/// factors (second at every measured size; Belos + MueLu was last at every one).
 void default_linear_solver(Scene& s) {
-  Teuchos::ParameterList& ls = s.linear_solver;
-  if (mechanical_dofs(s) <= direct_dofs_limit) {
-    ls.set("type", "LAPACK");
-    if (!ls.isParameter("reuse factorization")) ls.set("reuse factorization", 0);
-    return;
-  }
-  ls.set("type", "Belos");
-  Teuchos::ParameterList& b = ls.sublist("Belos");
-  if (!b.isParameter("method")) b.set("method", "GMRES");
-  if (!b.isParameter("Convergence Tolerance")) b.set("Convergence Tolerance", 1e-12);
-  if (!b.isParameter("Maximum Iterations")) b.set("Maximum Iterations", 500);
-  Teuchos::ParameterList& m = ls.sublist("MueLu");
-  if (!m.isParameter("verbosity")) m.set("verbosity", "none");
-  if (!m.isParameter("multigrid algorithm")) m.set("multigrid algorithm", "sa");
-  if (!m.isParameter("coarse: max size")) m.set("coarse: max size", 200);
-  if (!m.isParameter("smoother: type")) {
-    m.set("smoother: type", "RELAXATION");
-    m.sublist("smoother: params").set("relaxation: type", "Gauss-Seidel");
-    m.sublist("smoother: params").set("relaxation: sweeps", 2);
-  }
+  s.linear_solver.set("type", mechanical_dofs(s) <= direct_dofs_limit ? "LAPACK" : "KLU2");
 }
 
 /// The linear solver list: by size without a type (default_linear_solver); KLU2 reuses its

@@ -22,8 +22,10 @@
 namespace slipscale::io {
 
 /// \brief Without solver.linear.type, systems of up to this many dofs are solved by the banded
-/// LU, larger ones by Belos GMRES + MueLu (the crossover measured by perf/linear_crossover.py).
-constexpr long long direct_dofs_limit = 6000;
+/// LU, larger ones by KLU2 (perf/linear_crossover.py: the banded LU was fastest up to the
+/// largest size measured, 2640 dofs; along the sample length its lead shrinks, 2.8× at 780 dofs
+/// and 1.9× at 1560, which extrapolates to even at about 4000).
+constexpr long long direct_dofs_limit = 4000;
 
 /// \brief Any problem with a scene file; the message names the key, value and what is allowed.
 class SceneError : public std::runtime_error {

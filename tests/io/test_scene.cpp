@@ -50,14 +50,14 @@ TEST(Scene, DefaultsAndDerivedValues) {
   EXPECT_DOUBLE_EQ(m0.theta_g, 223.15);
   EXPECT_FALSE(m0.damage);
   // Without a type, by size (README, Linear solvers): 780 dofs, the banded LU factoring every
-  // tangent; 15 × 10 L₀ at the same resolution, 7800 dofs, Belos GMRES + MueLu.
+  // tangent; 15 × 10 L₀ at the same resolution, 7800 dofs, KLU2 reusing its factors.
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "LAPACK");
   EXPECT_EQ(s.linear_solver.get<int>("reuse factorization"), 0);
   const auto big = parse_scene(
       "sample: {length: 100.0, slave: {elements: [150, 9]}, master: {elements: [150, 9]}}",
       "x.yaml");
-  EXPECT_EQ(big.linear_solver.get<std::string>("type"), "Belos");
-  EXPECT_EQ(big.linear_solver.sublist("Belos").get<std::string>("method"), "GMRES");
+  EXPECT_EQ(big.linear_solver.get<std::string>("type"), "KLU2");
+  EXPECT_EQ(big.linear_solver.get<int>("reuse factorization"), 40);
   // DESIGN.md §1.5: k₀ = 0.2, augmented Lagrangian, ε_N = 1000 MPa/µm; §1.3: the time line.
   EXPECT_DOUBLE_EQ(s.contact.friction, 0.2);
   EXPECT_EQ(s.contact.enforcement, slipscale::contact::Enforcement::augmented_lagrangian);
