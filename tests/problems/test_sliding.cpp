@@ -63,27 +63,7 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
   EXPECT_NEAR(r.averages.at("k_m"), 0.0, 1e-3);
 }
 
-// A coarse version of the default sample (viscoelastic bodies, unilateral roughness): the
-// macroscopic identities of DESIGN.md §1.8 over a steady sliding window. `drag` gives the
-// dragging time, averaging start and duration (T₀); `contact` more contact keys.
-struct Drag {
-  double time = 3.0, start = 1.5, duration = 1.5;
-};
-std::string coarse_default(double k0, Drag drag = {}, const std::string& contact = "") {
-  return R"(
-roughness: {type: unilateral}
-sample:
-  slave:  {degree: 3, elements: [8, 5]}
-  master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: )" +
-         std::to_string(drag.time) + R"(, time_step: 0.02}
-averaging: {start: )" +
-         std::to_string(drag.start) + ", duration: " + std::to_string(drag.duration) + R"(}
-contact: {friction: )" +
-         std::to_string(k0) + (contact.empty() ? "" : ", " + contact) + R"(}
-solver: {newton: {relative_tolerance: 1.0e-8}}
-)";
-}
+using slipscale::testing::coarse_default;
 
 TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
   const auto r = run_sliding_yaml(coarse_default(0.2));

@@ -15,24 +15,18 @@ namespace {
 
 using slipscale::testing::run_sliding_yaml;
 
-std::string coarse_default(double steady_tolerance) {
-  return R"(
-roughness: {type: unilateral}
-sample:
-  slave:  {degree: 3, elements: [8, 5]}
-  master: {degree: 3, elements: [8, 5]}
-loading: {ramp_steps: 10, drag_time: 5.0, time_step: 0.02}
-averaging: {start: 3.0, duration: 2.0, steady_tolerance: )" +
-         std::to_string(steady_tolerance) + R"(}
-contact: {friction: 0.2}
-outputs: {friction: true, partitioning: true, temperature_jump: true}
-solver: {newton: {relative_tolerance: 1.0e-8}}
-)";
+using slipscale::testing::coarse_default;
+using slipscale::testing::Drag;
+
+// The coarse default with both phases, 5 T₀ of dragging averaged over [3, 5] T₀.
+std::string thermal_pair(double steady_tolerance) {
+  return coarse_default(0.2, Drag{5.0, 3.0, 2.0, steady_tolerance}, "",
+                        "outputs: {friction: true, partitioning: true, temperature_jump: true}\n");
 }
 
 TEST(SteadyStop, AgreesWithTheFixedWindowOfTheFullTimeLine) {
-  const auto full = run_sliding_yaml(coarse_default(0.0));
-  const auto stopped = run_sliding_yaml(coarse_default(1e-6));
+  const auto full = run_sliding_yaml(thermal_pair(0.0));
+  const auto stopped = run_sliding_yaml(thermal_pair(1e-6));
   const double T0 = 1.0;  // L₀ = 10 µm at v̄_T = 10 m/s
   ASSERT_FALSE(full.time_line.steady);
   ASSERT_TRUE(stopped.time_line.steady) << "no steady state within 5 T0";
