@@ -114,6 +114,17 @@ check("the earlier run is untouched", json.load(open("runs/c/summary.json")) == 
 rc3, out3, err3 = run("run", "--force", "--out", "runs/c", compression)
 s3 = json.load(open("runs/c/summary.json"))
 check("--force replaces the earlier run", rc3 == 0 and s3["inputs"]["overrides"] == [], err3)
+# --profile: the timer tree on stdout and in profile.txt, the element assembly inside the run's
+# root timer; the peak memory in the summary; only `run` takes it.
+rc5, out5, err5 = run("run", "--force", "--profile", "--out", "runs/c", compression)
+tree = open("runs/c/profile.txt").read() if os.path.isfile("runs/c/profile.txt") else ""
+check("--profile prints the timer tree and writes profile.txt",
+      rc5 == 0 and "profile (runs/c/profile.txt)" in out5 and tree.startswith("slipscale:") and
+      "|   slipscale: element assembly:" in tree and tree in out5, tree[:400] or err5)
+rss = json.load(open("runs/c/summary.json")).get("peak_rss_MB", 0)
+check("summary: peak memory", 10 < rss < 10000, str(rss))
+refused("--profile with check", ["check", compression, "--profile"], 2,
+        "'check' takes no --profile (only run does)")
 # Without --out, --set goes to its own directory, not results/<scene>.
 rc4, out4, err4 = run("run", compression, "--set", "loading.ramp_steps=2")
 dirs = sorted(os.listdir("results")) if os.path.isdir("results") else []
