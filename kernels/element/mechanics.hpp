@@ -42,16 +42,43 @@ KOKKOS_INLINE_FUNCTION void deformation_gradient(const MechanicsPoint<NB>& q, co
       for (int J = 0; J < 2; ++J) F[i][J] += u[A][i] * q.dNdX[A][J];
 }
 
+/// \brief An element's tangent while its points are summed: the material part Bᵀ𝔻B in K
+/// (row-major 2NB × 2NB) and the geometric part ∇N_A · S∇N_B in G (NB × NB, the same for both
+/// displacement components), added into K by finish(). Symmetric: only upper triangles are
+/// formed, and finish() mirrors K; an algorithmic tangent that is not symmetric (damage of a
+/// viscous branch) needs Symmetric = false.
+template <int NB, bool Symmetric = true>
+struct ElementMatrix {
+  static constexpr int nd = 2 * NB;
+  double K[nd * nd];
+  double G[NB * NB];
+
+  KOKKOS_INLINE_FUNCTION void zero() {
+    for (int k = 0; k < nd * nd; ++k) K[k] = 0.0;
+    for (int k = 0; k < NB * NB; ++k) G[k] = 0.0;
+  }
+  /// \brief K ← K + G ⊗ I₂ (entries (2A+i, 2B+i)), then the lower triangle from the upper.
+  KOKKOS_INLINE_FUNCTION void finish() {
+    for (int A = 0; A < NB; ++A)
+      for (int Bn = Symmetric ? A : 0; Bn < NB; ++Bn) {
+        const double g = G[A * NB + Bn];
+        K[(2 * A) * nd + 2 * Bn] += g;
+        K[(2 * A + 1) * nd + 2 * Bn + 1] += g;
+      }
+    if (Symmetric)
+      for (int a = 0; a < nd; ++a)
+        for (int b = 0; b < a; ++b) K[a * nd + b] = K[b * nd + a];
+  }
+};
+
 /// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i and,
-/// when Ke is not null, to the tangent K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (row-major,
-/// 2NB × 2NB), given the material's second Piola–Kirchhoff stress S and tangent 𝔻 (Voigt 11,
-/// 22, 12) at F. Symmetric: only the upper triangle is formed (complete it with
-/// symmetrize_from_upper); an algorithmic tangent that is not symmetric (damage of a viscous
-/// branch) needs Symmetric = false.
+/// when Ke is not null, to the tangent K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (call Ke->finish()
+/// after the last point), given the material's second Piola–Kirchhoff stress S and tangent 𝔻
+/// (Voigt 11, 22, 12) at F.
 template <int NB, bool Symmetric = true>
 KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const double F[2][2],
                                             const double Sv[3], const double (*Dm)[3], double* Re,
-                                            double* Ke) {
+                                            ElementMatrix<NB, Symmetric>* Ke) {
   constexpr int nd = 2 * NB;
   const double S[2][2] = {{Sv[0], Sv[2]}, {Sv[2], Sv[1]}};
   double Pk[2][2];
@@ -80,27 +107,19 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const d
     for (int Bn = 0; Bn < NB; ++Bn)
       SG[J][Bn] = w * (S[J][0] * q.dNdX[Bn][0] + S[J][1] * q.dNdX[Bn][1]);
   for (int A = 0; A < NB; ++A) {
-    double g[NB];  // geometric stiffness ∇N_A · wS∇N_B
-    for (int Bn = Symmetric ? A : 0; Bn < NB; ++Bn)
-      g[Bn] = q.dNdX[A][0] * SG[0][Bn] + q.dNdX[A][1] * SG[1][Bn];
+    // Upper triangles from column A (G) and 2A (K; its (2A+1, 2A) entry lies below the
+    // diagonal and finish() overwrites it), or whole rows.
+    const int first = Symmetric ? A : 0;
+    const double gx = q.dNdX[A][0], gy = q.dNdX[A][1];
+    double* grow = Ke->G + A * NB;
+    for (int Bn = first; Bn < NB; ++Bn) grow[Bn] += gx * SG[0][Bn] + gy * SG[1][Bn];
     for (int i = 0; i < 2; ++i) {
       const int a = 2 * A + i;
       const double b0 = B[0][a], b1 = B[1][a], b2 = B[2][a];
-      double* row = Ke + a * nd;
-      // Upper triangle of the material part from column 2A (the (2A+1, 2A) entry is below the
-      // diagonal; symmetrize_from_upper overwrites it), or the whole row.
-      const int first = Symmetric ? A : 0;
+      double* row = Ke->K + a * nd;
       for (int b = 2 * first; b < nd; ++b) row[b] += b0 * DB[0][b] + b1 * DB[1][b] + b2 * DB[2][b];
-      for (int Bn = first; Bn < NB; ++Bn) row[2 * Bn + i] += g[Bn];
     }
   }
-}
-
-/// \brief Copy the upper triangle of a row-major nd × nd matrix into its lower triangle.
-template <int nd>
-KOKKOS_INLINE_FUNCTION void symmetrize_from_upper(double* Ke) {
-  for (int a = 0; a < nd; ++a)
-    for (int b = 0; b < a; ++b) Ke[a * nd + b] = Ke[b * nd + a];
 }
 
 }  // namespace slipscale::element

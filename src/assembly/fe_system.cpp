@@ -30,6 +30,7 @@ FESystem::FESystem(const Discretization& d, Teuchos::RCP<const Comm> comm, int p
 }
 
 void FESystem::commit(const Vector& u) {
+  ++generation_;
   to_overlap(u, *u_committed_overlap_);
   for (size_t b = 0; b < quad_.size(); ++b)
     if (trial_[b].extent(0) > 0) Kokkos::deep_copy(committed_[b], trial_[b]);
@@ -48,6 +49,7 @@ std::vector<double> FESystem::committed_values(int b) const {
 
 void FESystem::restore_committed(const Vector& u, const std::vector<std::vector<double>>& history,
                                  const std::vector<BodyMaterial>& materials) {
+  ++generation_;
   to_overlap(u, *u_committed_overlap_);
   for (size_t b = 0; b < quad_.size(); ++b) {
     const size_t ns = materials[b].law.state_size();
@@ -143,9 +145,8 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
             uo[a / 2][a % 2] = u_old(rl(l, a), 0);
           }
           double Re[nd] = {};
-          double Ke[nd * nd];
-          if (with_matrix)
-            for (int k = 0; k < nd * nd; ++k) Ke[k] = 0.0;
+          element::ElementMatrix<NB, Symmetric> Ke;
+          if (with_matrix) Ke.zero();
           double acc[5] = {};
           element::MechanicsPoint<NB> pt;
           for (int iq = 0; iq < nq; ++iq) {
@@ -164,7 +165,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
             dissipation(l, iq) = mr.viscous + mr.damage;
             if (has_state) law.pack_state(next, &trial(l, iq, 0));
             element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
-                                                    with_matrix ? Ke : nullptr);
+                                                    with_matrix ? &Ke : nullptr);
             acc[0] += pt.weight * mr.viscous;
             acc[1] += pt.weight * mr.damage;
             acc[2] += pt.weight * mr.heating_e;
@@ -174,8 +175,8 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           for (int k = 0; k < 5; ++k) Kokkos::atomic_add(&sums(k), acc[k]);
           for (int a = 0; a < nd; ++a) r(rl(l, a), 0) += Re[a];
           if (!with_matrix) return;
-          if (Symmetric) element::symmetrize_from_upper<nd>(Ke);
-          for (int e = 0; e < nd * nd; ++e) K.values(off(l, e)) += Ke[e];
+          Ke.finish();
+          for (int e = 0; e < nd * nd; ++e) K.values(off(l, e)) += Ke.K[e];
         });
 }
 
@@ -184,6 +185,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
 void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, double dt,
                                   const Vector& u, Vector& R, bool with_matrix) {
   util::ScopedTimer timer(util::Phase::element_assembly);
+  ++generation_;
   TEUCHOS_TEST_FOR_EXCEPTION(static_cast<int>(materials.size()) != disc_.num_bodies(),
                              std::invalid_argument,
                              "FESystem::assemble_mechanics: one material per body required");

@@ -35,7 +35,10 @@ class FESystem {
   Teuchos::RCP<const Map> owned_map() const { return fe_.owned_map; }
   Teuchos::RCP<const Map> overlap_map() const { return fe_.overlap_map; }
   Teuchos::RCP<FECrsMatrix> matrix() const { return fe_.matrix; }
-  std::vector<BodyQuadrature>& quadrature() { return quad_; }
+  std::vector<BodyQuadrature>& quadrature() {
+    ++generation_;  // the caller may change what an assembly reads
+    return quad_;
+  }
   const std::vector<BodyQuadrature>& quadrature() const { return quad_; }
 
   /// \brief Internal-minus-body force residual R(u) of every body (owned vector) and, when
@@ -67,7 +70,13 @@ class FESystem {
 
   /// \brief Temperature at every quadrature point of body b, (l, q) in K, used by its material
   /// instead of the body's θ̄ (coupled variant, DESIGN.md §1.7); an empty view restores θ̄.
-  void set_point_temperatures(int b, Kokkos::View<double**> theta) { point_theta_[b] = theta; }
+  void set_point_temperatures(int b, Kokkos::View<double**> theta) {
+    point_theta_[b] = theta;
+    ++generation_;
+  }
+  /// \brief Changes with every assembly and every change of what one reads (commit, restore,
+  /// point temperatures, quadrature): equal generations, equal u and dt give equal results.
+  unsigned long generation() const { return generation_; }
   /// \brief Dissipation density (viscous + damage, per reference volume) at every quadrature
   /// point of body b in the last assembly, (l, q).
   Kokkos::View<double**> point_dissipation(int b) const { return point_dissipation_[b]; }
@@ -91,6 +100,7 @@ class FESystem {
   std::vector<Kokkos::View<double***>> committed_, trial_;
   std::vector<BodyIntegrals> integrals_;
   std::vector<Kokkos::View<double**>> point_theta_, point_dissipation_;
+  unsigned long generation_ = 0;
 };
 
 }  // namespace slipscale::assembly

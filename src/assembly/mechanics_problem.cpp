@@ -123,8 +123,45 @@ void MechanicsProblem::eliminate_in_matrix() {
   K->endModify();
 }
 
+bool MechanicsProblem::reuse_bulk_tangent(const Vector& u, Vector& R) {
+  if (!bulk_tangent_.valid || bulk_tangent_.generation != sys_.generation() ||
+      bulk_tangent_.dt != dt_)
+    return false;
+  Vector d(u, Teuchos::Copy);
+  d.update(-1.0, *bulk_tangent_.u, 1.0);
+  if (d.normInf() != 0.0) return false;  // a collective decision: the same on every rank
+  R.assign(*bulk_tangent_.R);
+  RCP<FECrsMatrix> K = sys_.matrix();
+  K->beginModify();
+  Kokkos::deep_copy(K->getLocalMatrixDevice().values, bulk_tangent_.values);
+  K->endModify();
+  return true;
+}
+
+void MechanicsProblem::save_bulk_tangent(const Vector& u, const Vector& R) {
+  if (bulk_tangent_.u.is_null()) {
+    bulk_tangent_.u = rcp(new Vector(u.getMap()));
+    bulk_tangent_.R = rcp(new Vector(R.getMap()));
+  }
+  bulk_tangent_.u->assign(u);
+  bulk_tangent_.R->assign(R);
+  auto values = sys_.matrix()->getLocalMatrixDevice().values;
+  if (bulk_tangent_.values.extent(0) != values.extent(0))
+    bulk_tangent_.values =
+        Kokkos::View<double*>("slipscale::assembly::bulk_tangent", values.extent(0));
+  Kokkos::deep_copy(bulk_tangent_.values, values);
+  bulk_tangent_.dt = dt_;
+  bulk_tangent_.generation = sys_.generation();
+  bulk_tangent_.valid = true;
+}
+
 bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<CrsMatrix>& K) {
-  sys_.assemble_mechanics(materials_, dt_, u, R, true);
+  // The first evaluation of a solve after an augmented-Lagrangian update is at the previous
+  // solve's converged u, where only the contact terms changed: the bulk part is reused.
+  if (!reuse_bulk_tangent(u, R)) {
+    sys_.assemble_mechanics(materials_, dt_, u, R, true);
+    save_bulk_tangent(u, R);
+  }
   remember_bulk(u, R);
   if (!extra(u, R, true)) return false;
   R.update(-1.0, *f_ext_, 1.0);

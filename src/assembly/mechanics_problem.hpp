@@ -69,6 +69,18 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   bool extra(const Vector& u, Vector& R, bool with_matrix);
   void remember_bulk(const Vector& u, const Vector& R);
   Teuchos::RCP<Vector> last_u_, last_bulk_;  // the last evaluation's u and R_bulk − f_ext
+  /// The bulk residual and tangent of the last evaluation with one (values of the owned matrix
+  /// before the extra terms and the elimination), its time step and the system's generation
+  /// after it.
+  struct BulkTangent {
+    Teuchos::RCP<Vector> u, R;
+    Kokkos::View<double*> values;
+    double dt = 0.0;
+    unsigned long generation = 0;
+    bool valid = false;
+  } bulk_tangent_;
+  bool reuse_bulk_tangent(const Vector& u, Vector& R);
+  void save_bulk_tangent(const Vector& u, const Vector& R);
   void eliminate_rows(Vector& R) const;
   void eliminate_in_matrix();
   FESystem& sys_;

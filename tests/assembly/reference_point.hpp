@@ -24,11 +24,11 @@ element::MechanicsPoint<NB> point_at(const HostN& N, const HostDN& dN, const Hos
 }
 
 /// Material update from the reference state (committed C_v⁻¹ = I, u_n = 0) and the point's
-/// residual/tangent contribution.
+/// residual/tangent contribution (Ke null: residual only).
 template <int NB, bool Symmetric = false>
 void reference_point(const assembly::BodyMaterial& m, double dt,
                      const element::MechanicsPoint<NB>& pt, const double (*u)[2], double* Re,
-                     double* Ke) {
+                     element::ElementMatrix<NB, Symmetric>* Ke) {
   double F[2][2], c[3];
   element::deformation_gradient<NB>(pt, u, F);
   material::right_cauchy_green(F, c);
@@ -37,7 +37,7 @@ void reference_point(const assembly::BodyMaterial& m, double dt,
   material::ThermoViscoelastic::Response r;
   m.law.update(c, c0, m.theta, dt, old, next, r);
   // Symmetric = false forms full rows, a reference for any tangent; true forms the upper
-  // triangle only (complete with symmetrize_from_upper), as the assembly does for such laws.
+  // triangles only (completed by Ke->finish()), as the assembly does for such laws.
   element::mechanics_point<NB, Symmetric>(pt, F, r.S, r.D, Re, Ke);
 }
 

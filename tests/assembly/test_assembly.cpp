@@ -2,7 +2,9 @@
 // same operator (dense, every element on every rank), at np = 1 and np = 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "assembly/fe_system.hpp"
@@ -25,17 +27,23 @@ void reference_element(const assembly::BodyQuadrature& qh, int l, const assembly
   double ue[NB][2];
   for (int A = 0; A < NB; ++A)
     for (int i = 0; i < 2; ++i) ue[A][i] = uglob[2 * nodes(l, A) + i];
-  std::vector<double> Ke(nd * nd, 0.0), Re(nd, 0.0);
-  // The same operator as the assembly: upper triangle mirrored for a symmetric tangent.
-  const bool sym = mat.law.symmetric_tangent();
-  for (int q = 0; q < qh.points; ++q) {
-    const auto pt = test_support::point_at<NB>(N, dN, w, l, q);
-    if (sym)
-      test_support::reference_point<NB, true>(mat, dt, pt, ue, Re.data(), Ke.data());
-    else
-      test_support::reference_point<NB, false>(mat, dt, pt, ue, Re.data(), Ke.data());
+  std::vector<double> Re(nd, 0.0), Ke(nd * nd);
+  // The same operator as the assembly: upper triangles mirrored for a symmetric tangent.
+  auto sum_points = [&](auto& E) {
+    E.zero();
+    for (int q = 0; q < qh.points; ++q)
+      test_support::reference_point(mat, dt, test_support::point_at<NB>(N, dN, w, l, q), ue,
+                                    Re.data(), &E);
+    E.finish();
+    std::copy(E.K, E.K + nd * nd, Ke.begin());
+  };
+  if (mat.law.symmetric_tangent()) {
+    auto E = std::make_unique<element::ElementMatrix<NB, true>>();
+    sum_points(*E);
+  } else {
+    auto E = std::make_unique<element::ElementMatrix<NB, false>>();
+    sum_points(*E);
   }
-  if (sym) element::symmetrize_from_upper<nd>(Ke.data());
   for (int a = 0; a < nd; ++a) {
     const int ga = 2 * nodes(l, a / 2) + a % 2;
     R[ga] += Re[a];
