@@ -145,15 +145,17 @@ BENCHMARK(BM_ViscoelasticPoint)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
-// Assembly of the default sample with the default viscoelastic law (both bodies).
+// Assembly of the default sample with the default viscoelastic law (both bodies): residual and
+// tangent (arg 1) or the residual alone (arg 0: Newton's last check of a step).
 void BM_AssemblyViscoelastic(benchmark::State& state) {
   Setup s(4, 15, 9);
   for (auto& m : s.mats) m.law.mu_v = 5.0 * m.law.mu_e;
-  for (auto _ : state) s.sys->assemble_mechanics(s.mats, 0.01, *s.u, *s.R, true);
+  const bool with_matrix = state.range(0) == 1;
+  for (auto _ : state) s.sys->assemble_mechanics(s.mats, 0.01, *s.u, *s.R, with_matrix);
   state.counters["qp/s"] = benchmark::Counter(static_cast<double>(s.qp) * state.iterations(),
                                               benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_AssemblyViscoelastic)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AssemblyViscoelastic)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Mortar contact of the default sample (quartic/quartic, k₀ = 0.2): the slave pressed down until
 // contact carries t̄_N = 1 MPa and moved 0.1 µm since the step start (sliding). One evaluation =

@@ -53,23 +53,40 @@ struct TracePower {
   T T0, Tm, TD, Tmm, TmD, TDD;
 };
 
-/// \brief TracePower at (m, D) for exponent s. Near equal eigenvalues (D/m² < 1e-2) the
-/// series T = 2 Σ_k C(s,2k) m^{s−2k} D^k is differentiated term by term (10 terms: truncation
-/// (1e-2)^8 even for T_DD); above, the divided differences of x₁ = m + √D, x₂ = m − √D are used.
-template <class T>
-KOKKOS_INLINE_FUNCTION TracePower<T> trace_power_derivatives(const T& m, const T& D, double s) {
-  using std::pow;
-  using std::sqrt;
-  TracePower<T> t{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  const double mv = Sacado::ScalarValue<T>::eval(m), Dv = Sacado::ScalarValue<T>::eval(D);
-  if (Dv < 1e-2 * mv * mv) {
+/// \brief What every term of a series shares at (m, D): whether the series branch applies
+/// (D/m² < 1e-2), ln m there, else √D and ln x₁, ln x₂ of x₁,₂ = m ± √D, so that each power
+/// costs one exp (x^e = exp(e ln x)).
+struct TraceLogs {
+  bool series;
+  double lm, r, l1, l2;
+};
+KOKKOS_INLINE_FUNCTION TraceLogs trace_logs(double m, double D) {
+  TraceLogs L{D < 1e-2 * m * m, 0.0, 0.0, 0.0, 0.0};
+  if (L.series) {
+    L.lm = std::log(m);
+  } else {
+    L.r = std::sqrt(D);
+    L.l1 = std::log(m + L.r);
+    L.l2 = std::log(m - L.r);
+  }
+  return L;
+}
+
+/// \brief TracePower at (m, D) for exponent s, with the shared logarithms L = trace_logs(m, D).
+/// Near equal eigenvalues (D/m² < 1e-2) the series T = 2 Σ_k C(s,2k) m^{s−2k} D^k is
+/// differentiated term by term (10 terms: truncation (1e-2)^8 even for T_DD); above, the
+/// divided differences of x₁ = m + √D, x₂ = m − √D are used.
+KOKKOS_INLINE_FUNCTION TracePower<double> trace_power_derivatives(double m, double D, double s,
+                                                                  const TraceLogs& L) {
+  TracePower<double> t{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (L.series) {
     constexpr int K = 9;
     double coef = 1.0;  // C(s, 2k)
-    const T im = 1.0 / m;
-    T mk = pow(m, s);  // m^{s−2k}
-    T Dk = 1.0;        // D^k
-    T Dk1 = 0.0;       // D^{k−1}
-    T Dk2 = 0.0;       // D^{k−2}
+    const double im = 1.0 / m;
+    double mk = std::exp(s * L.lm);  // m^{s−2k}
+    double Dk = 1.0;                 // D^k
+    double Dk1 = 0.0;                // D^{k−1}
+    double Dk2 = 0.0;                // D^{k−2}
     for (int k = 0; k <= K; ++k) {
       if (k > 0) coef *= (s - 2 * k + 2) * (s - 2 * k + 1) / ((2.0 * k - 1.0) * 2.0 * k);
       const double e = s - 2 * k;
@@ -88,10 +105,9 @@ KOKKOS_INLINE_FUNCTION TracePower<T> trace_power_derivatives(const T& m, const T
     }
     return t;
   }
-  const T r = sqrt(D);
-  const T x1 = m + r, x2 = m - r;
-  const T p1 = pow(x1, s - 2), p2 = pow(x2, s - 2);  // x^{s−2}
-  const T q1 = p1 * x1, q2 = p2 * x2;                // x^{s−1}
+  const double r = L.r, x1 = m + r, x2 = m - r;
+  const double p1 = std::exp((s - 2) * L.l1), p2 = std::exp((s - 2) * L.l2);  // x^{s−2}
+  const double q1 = p1 * x1, q2 = p2 * x2;                                    // x^{s−1}
   t.T0 = q1 * x1 + q2 * x2;
   t.Tm = s * (q1 + q2);
   t.TD = s * (q1 - q2) / (2 * r);

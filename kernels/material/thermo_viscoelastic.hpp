@@ -16,6 +16,7 @@
 
 #include <Sacado.hpp>
 #include <cmath>
+#include <type_traits>
 
 #include "material/elastic_ogden.hpp"
 #include "material/ogden.hpp"
@@ -165,7 +166,7 @@ struct ThermoViscoelastic {
   }
   /// \brief η(θ) = η(θ₀) a(θ)/a(θ₀).
   KOKKOS_INLINE_FUNCTION double eta(double theta) const {
-    return eta0 * std::pow(10.0, log10_shift(theta) - log10_shift(theta0));
+    return eta0 * std::exp(2.302585092994046 * (log10_shift(theta) - log10_shift(theta0)));
   }
 
   /// \brief History at a point: C_v⁻¹ (identity at rest) and the damage maxima Ξ. A body
@@ -263,15 +264,24 @@ struct ThermoViscoelastic {
 
   /// \brief One time step at a point: c = C_{n+1}, c_old = C_n (for the rates of the heating
   /// terms), temperature θ, step Δt, committed state `old`; writes the trial state `next` and
-  /// every constitutive output.
+  /// every constitutive output. tangent = false leaves r.D unset and skips the derivatives of
+  /// the viscous branch (a residual-only evaluation; the other outputs are the same).
   KOKKOS_INLINE_FUNCTION void update(const double c[3], const double c_old[3], double theta,
-                                     double dt, const State& old, State& next, Response& r) const;
+                                     double dt, const State& old, State& next, Response& r,
+                                     bool tangent = true) const;
 
   using Fad = Sacado::Fad::SFad<double, 3>;
 
  private:
-  KOKKOS_INLINE_FUNCTION void viscous_flow(const Fad c[3], const State& old, double k, Fad V[3],
-                                           Fad& v33, double eps[3], double tau_unit[3]) const;
+  /// T = Fad: with the derivatives with respect to c; T = double: values only.
+  template <class T>
+  KOKKOS_INLINE_FUNCTION void viscous_flow(const T c[3], const State& old, double k, T V[3], T& v33,
+                                           double eps[3], double tau_unit[3]) const;
+  /// The viscous branch's share of update() (added into r).
+  template <class T>
+  KOKKOS_INLINE_FUNCTION void viscous_branch(const double cin[3], const double cdot[3],
+                                             double theta, double dt, const State& old, State& next,
+                                             Response& r) const;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -302,42 +312,44 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[
 /// Exponential-map update ε = ε^tr − Δt/(2η) τ^dev(ε) with k = Δt/(2η) (A.4), in principal
 /// logarithmic strains of b_e (local Newton in double, then one Newton step in Fad so that the
 /// result carries exact derivatives with respect to c), and the new C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹.
-KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], const State& old,
-                                                             double k, Fad V[3], Fad& v33,
+template <class T>
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const T c[3], const State& old,
+                                                             double k, T V[3], T& v33,
                                                              double eps_out[3],
                                                              double tau_out[3]) const {
   using std::exp;
   using std::log;
   using std::sqrt;
+  auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
   const double* Vn = old.V;
   // Trial eigenvalues of C C_v,n⁻¹ (in plane) and V₃₃.
-  const Fad M11 = c[0] * Vn[0] + c[2] * Vn[2], M22 = c[2] * Vn[2] + c[1] * Vn[1];
-  const Fad M12 = c[0] * Vn[2] + c[2] * Vn[1], M21 = c[2] * Vn[0] + c[1] * Vn[2];
-  const Fad m = 0.5 * (M11 + M22);
-  Fad D = 0.25 * (M11 - M22) * (M11 - M22) + M12 * M21;  // no m² − det cancellation
-  const bool separated = D.val() > 1e-10 * m.val() * m.val();
-  Fad x1, x2;
+  const T M11 = c[0] * Vn[0] + c[2] * Vn[2], M22 = c[2] * Vn[2] + c[1] * Vn[1];
+  const T M12 = c[0] * Vn[2] + c[2] * Vn[1], M21 = c[2] * Vn[0] + c[1] * Vn[2];
+  const T m = 0.5 * (M11 + M22);
+  T D = 0.25 * (M11 - M22) * (M11 - M22) + M12 * M21;  // no m² − det cancellation
+  const bool separated = val(D) > 1e-10 * val(m) * val(m);
+  T x1, x2;
   if (separated) {
-    const Fad r = sqrt(D);
+    const T r = sqrt(D);
     x1 = m + r;
     x2 = m - r;
   } else {
     x1 = m;  // coincident in-plane eigenvalues: the symmetric point
     x2 = m;
   }
-  Fad etr[3] = {0.5 * log(x1), 0.5 * log(x2), Fad(0.5 * std::log(old.v33))};
+  T etr[3] = {0.5 * log(x1), 0.5 * log(x2), T(0.5 * std::log(old.v33))};
   // Local Newton in double, from the small-strain backward-Euler solution
   // ε^dev = ε^dev,tr / (1 + 2k) (τ^dev ≈ 2 ε^dev for the normalized series).
-  const double mean_tr = (etr[0].val() + etr[1].val() + etr[2].val()) / 3.0;
+  const double mean_tr = (val(etr[0]) + val(etr[1]) + val(etr[2])) / 3.0;
   double e[3];
-  for (int a = 0; a < 3; ++a) e[a] = mean_tr + (etr[a].val() - mean_tr) / (1.0 + 2.0 * k);
+  for (int a = 0; a < 3; ++a) e[a] = mean_tr + (val(etr[a]) - mean_tr) / (1.0 + 2.0 * k);
   double tau[3], J[3][3], A[3][3], Ainv[3][3];
   bool converged = false;
   for (int it = 0; it < 50 && !converged; ++it) {
     deviatoric_tau(e, 1.0, tau, J);
     double res[3], nrm = 0.0;
     for (int a = 0; a < 3; ++a) {
-      res[a] = e[a] - etr[a].val() + k * tau[a];
+      res[a] = e[a] - val(etr[a]) + k * tau[a];
       nrm += res[a] * res[a];
     }
     for (int a = 0; a < 3; ++a)
@@ -356,9 +368,9 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
   }
   // One Newton step in Fad at the converged point (τ, A⁻¹ from the last iteration there):
   // exact derivatives dε/dc.
-  Fad ef[3];
+  T ef[3];
   {
-    Fad res[3];
+    T res[3];
     for (int a = 0; a < 3; ++a) res[a] = e[a] - etr[a] + k * tau[a];
     for (int a = 0; a < 3; ++a) {
       ef[a] = e[a];
@@ -369,26 +381,27 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const Fad c[3], con
     eps_out[a] = e[a];
     tau_out[a] = tau[a];
   }
-  const Fad y1 = exp(2.0 * ef[0]), y2 = exp(2.0 * ef[1]);
-  Fad alpha_, beta_;
+  const T y1 = exp(2.0 * ef[0]), y2 = exp(2.0 * ef[1]);
+  T alpha_, beta_;
   if (separated) {
     beta_ = (y1 - y2) / (x1 - x2);
     alpha_ = (x1 * y2 - x2 * y1) / (x1 - x2);
   } else {
     // Limit of the divided difference: ∂y₁/∂x₁ − ∂y₂/∂x₁, dy_A/dx_B = (y_A/x_B) [A⁻¹]_AB.
-    const double b = (y1.val() * Ainv[0][0] - y2.val() * Ainv[1][0]) / x1.val();
+    const double b = (val(y1) * Ainv[0][0] - val(y2) * Ainv[1][0]) / val(x1);
     beta_ = b;
     alpha_ = 0.5 * (y1 + y2) - b * m;
   }
-  const Fad detC = c[0] * c[1] - c[2] * c[2];
-  const Fad Ci[3] = {c[1] / detC, c[0] / detC, -c[2] / detC};
+  const T detC = c[0] * c[1] - c[2] * c[2];
+  const T Ci[3] = {c[1] / detC, c[0] / detC, -c[2] / detC};
   for (int i = 0; i < 3; ++i) V[i] = alpha_ * Ci[i] + beta_ * Vn[i];
   v33 = exp(2.0 * ef[2]);
 }
 
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], const double c_old[3],
                                                        double theta, double dt, const State& old,
-                                                       State& next, Response& r) const {
+                                                       State& next, Response& r,
+                                                       bool tangent) const {
   const double fth = f(theta), dfth = df(theta), vth = theta - theta0;
   const double fs[3] = {2.0, 2.0, 1.0};  // S_i = fs_i ∂ψ/∂c_i (C₁₂ = C₂₁ one variable)
   // Ė contracted with a Voigt S: S : ½Ċ = ½ (S₁ ċ₁ + S₂ ċ₂ + 2 S₁₂ ċ₁₂).
@@ -443,47 +456,72 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], cons
   }
   r.heating_e = -theta * power(dS_dtheta_e);
   if (!viscous()) return;
-  // --- Viscous branch: flow with the damage factor of the last step (explicit in G_v).
+  if (tangent)
+    viscous_branch<Fad>(cin, cdot, theta, dt, old, next, r);
+  else
+    viscous_branch<double>(cin, cdot, theta, dt, old, next, r);
+}
+
+/// The viscous branch: flow with the damage factor of the last step (explicit in G_v), its
+/// stress, tangent (T = Fad), energy, dissipation and heating.
+template <class T>
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[3],
+                                                               const double cdot[3], double theta,
+                                                               double dt, const State& old,
+                                                               State& next, Response& r) const {
+  using std::sqrt;
+  constexpr bool with_derivatives = !std::is_same<T, double>::value;
+  auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
+  const double fth = f(theta), dfth = df(theta), vth = theta - theta0;
+  const double fs[3] = {2.0, 2.0, 1.0};  // S_i = fs_i ∂ψ/∂c_i (C₁₂ = C₂₁ one variable)
   const double eta_th = eta(theta);
   const double Gv_n = damage ? damage_v.factor(old.xi_v) : 1.0;
   const double scale = fth * Gv_n * mu_v;  // τ^dev = scale · Σ γ (E − ⅓ΣE)
-  Fad c[3];
-  for (int i = 0; i < 3; ++i) c[i] = Fad(3, i, cin[i]);
-  Fad V[3], v33;
+  T c[3];
+  for (int i = 0; i < 3; ++i) {
+    if constexpr (with_derivatives)
+      c[i] = T(3, i, cin[i]);
+    else
+      c[i] = cin[i];
+  }
+  T V[3], v33;
   double eps[3], tau_unit[3];
   viscous_flow(c, old, dt / (2.0 * eta_th) * scale, V, v33, eps, tau_unit);
-  for (int i = 0; i < 3; ++i) next.V[i] = V[i].val();
-  next.v33 = v33.val();
-  const BranchEnergy<Fad> bv = branch_energy(ogden, c, V, v33);
-  const Fad psibar = fth * mu_v * bv.psi_dev;
-  Fad Gv = 1.0;
+  for (int i = 0; i < 3; ++i) next.V[i] = val(V[i]);
+  next.v33 = val(v33);
+  const BranchEnergy<T> bv = branch_energy(ogden, c, V, v33);
+  const T psibar = fth * mu_v * bv.psi_dev;
+  T Gv = 1.0;
   if (damage) {
-    Fad xi = psibar.val() > 0.0 ? sqrt(2.0 * psibar) : Fad(0.0);
-    if (xi.val() < old.xi_v) xi = old.xi_v;
-    next.xi_v = xi.val();
+    T xi = val(psibar) > 0.0 ? T(sqrt(2.0 * psibar)) : T(0.0);
+    if (val(xi) < old.xi_v) xi = old.xi_v;
+    next.xi_v = val(xi);
     Gv = damage_v.factor(xi);
-    r.damage += psibar.val() * (Gv_n - Gv.val()) / dt;
+    r.damage += val(psibar) * (Gv_n - val(Gv)) / dt;
   }
   const double zeta_v = (cin[0] * cin[1] - cin[2] * cin[2]) *
                         (next.V[0] * next.V[1] - next.V[2] * next.V[2]) * next.v33;
-  r.psi += fth * kappa_v * bv.psi_vol.val() + Gv.val() * psibar.val() -
+  r.psi += fth * kappa_v * val(bv.psi_vol) + val(Gv) * val(psibar) -
            1.5 * kappa_v * alpha * vth * std::log(zeta_v);
   double dS_dtheta_v[3];
   for (int i = 0; i < 3; ++i) {
-    const Fad S = fs[i] * (fth * kappa_v * bv.g_vol[i] + Gv * fth * mu_v * bv.g_dev[i] -
-                           1.5 * kappa_v * alpha * vth * bv.g_ln[i]);
-    r.S[i] += S.val();
-    for (int j = 0; j < 3; ++j) r.D[i][j] += S.dx(j) * fs[j];
+    const T S = fs[i] * (fth * kappa_v * bv.g_vol[i] + Gv * fth * mu_v * bv.g_dev[i] -
+                         1.5 * kappa_v * alpha * vth * bv.g_ln[i]);
+    r.S[i] += val(S);
+    if constexpr (with_derivatives)
+      for (int j = 0; j < 3; ++j) r.D[i][j] += S.dx(j) * fs[j];
     dS_dtheta_v[i] =
-        fs[i] * (dfth * (kappa_v * bv.g_vol[i].val() + Gv.val() * mu_v * bv.g_dev[i].val()) -
-                 1.5 * kappa_v * alpha * bv.g_ln[i].val());
+        fs[i] * (dfth * (kappa_v * val(bv.g_vol[i]) + val(Gv) * mu_v * val(bv.g_dev[i])) -
+                 1.5 * kappa_v * alpha * val(bv.g_ln[i]));
   }
   // 𝒱 from the converged principal deviatoric stresses τ = scale · τ̂ (the flow used Gv_n).
   double tau[3];
   for (int a = 0; a < 3; ++a) tau[a] = scale * tau_unit[a];
   r.viscous = (tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / (2.0 * eta_th);
   // H_v = −θ (∂S_v/∂θ|_{C_v} : Ė − ∂τ_v/∂θ : τ_v^dev/(2η)); ∂τ^dev/∂θ = (f′/f) τ^dev.
-  r.heating_v = -theta * (power(dS_dtheta_v) - dfth / fth * r.viscous);
+  const double power_v =
+      0.5 * (dS_dtheta_v[0] * cdot[0] + dS_dtheta_v[1] * cdot[1] + 2.0 * dS_dtheta_v[2] * cdot[2]);
+  r.heating_v = -theta * (power_v - dfth / fth * r.viscous);
 }
 
 }  // namespace slipscale::material

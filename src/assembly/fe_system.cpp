@@ -1,5 +1,7 @@
 #include "assembly/fe_system.hpp"
 
+#include <optional>
+
 #include <Teuchos_CommHelpers.hpp>
 
 #include "assembly/fe_graph.hpp"
@@ -161,7 +163,8 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
             State old, next;
             if (has_state) law.unpack_state(&committed(l, iq, 0), old);
             material::ThermoViscoelastic::Response mr;
-            law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr);
+            law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr,
+                       with_matrix);
             dissipation(l, iq) = mr.viscous + mr.damage;
             if (has_state) law.pack_state(next, &trial(l, iq, 0));
             element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
@@ -185,6 +188,8 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
 void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, double dt,
                                   const Vector& u, Vector& R, bool with_matrix) {
   util::ScopedTimer timer(util::Phase::element_assembly);
+  std::optional<util::ScopedTimer> residual_timer;
+  if (!with_matrix) residual_timer.emplace(util::Phase::residual_assembly);
   ++generation_;
   TEUCHOS_TEST_FOR_EXCEPTION(static_cast<int>(materials.size()) != disc_.num_bodies(),
                              std::invalid_argument,

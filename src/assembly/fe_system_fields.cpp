@@ -49,7 +49,7 @@ void launch_point_fields(const BodyQuadrature& q, const BodyMaterial& mat, doubl
           State old, next;
           if (has_state) law.unpack_state(&committed(l, iq, 0), old);
           material::ThermoViscoelastic::Response mr;
-          law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr);
+          law.update(c, co, local_theta ? point_theta(l, iq) : theta, dt, old, next, mr, false);
           for (int i = 0; i < 2; ++i) {
             double ui = 0.0;
             for (int A = 0; A < NB; ++A) ui += pt.N[A] * ue[A][i];

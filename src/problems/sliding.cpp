@@ -224,8 +224,8 @@ void SlidingTest::finish(SlidingResult& out) const {
   homogenization::average(
       averaging_setup(out.time_line.window_start, out.time_line.window_duration), out);
   using util::Phase;
-  std::vector<Phase> phases = {Phase::element_assembly, Phase::contact, Phase::linear_setup,
-                               Phase::linear_solve};
+  std::vector<Phase> phases = {Phase::element_assembly, Phase::residual_assembly, Phase::contact,
+                               Phase::linear_setup, Phase::linear_solve};
   if (model_.thermal)
     phases.insert(phases.end(),
                   {Phase::thermal_assembly, Phase::thermal_contact, Phase::thermal_solve});

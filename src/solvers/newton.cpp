@@ -74,6 +74,18 @@ class StabilizedProblem : public NonlinearProblem {
   Vector shift_;
 };
 
+/// Whether a full Newton step from ‖R_k‖ = norm, after ‖R_{k−1}‖ = previous, lands below the
+/// tolerance if it only keeps the last step's ratio, ‖R_{k+1}‖ ≈ ‖R_k‖²/‖R_{k−1}‖²
+/// · ‖R_{k−1}‖ (a linear model: conservative for Newton's quadratic rate, and right after a
+/// first step that mostly removed a linear part, e.g. a multiplier update, where a quadratic
+/// model from that step predicts too much). Its trial point is then evaluated without the
+/// tangent, which a converged iterate does not need; a wrong prediction costs one more
+/// evaluation there.
+bool predicts_convergence(double previous, double norm, double tolerance) {
+  if (!(previous > 0.0) || !(norm < previous)) return false;
+  return norm * (norm / previous) <= tolerance;
+}
+
 /// ‖R‖ ≤ absolute tolerance or ≤ relative tolerance × scale (the documented test of both solvers).
 auto convergence_test(const NewtonOptions& opt, double scale) {
   return [abs = opt.absolute_tolerance, rel = opt.relative_tolerance * scale](double n) {
@@ -212,10 +224,11 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     res.message = "residual cannot be evaluated at the initial guess";
     return res;
   }
-  double norm = R.norm2();
+  double norm = R.norm2(), previous = 0.0;
   const double scale = std::max(norm, reference_scale);
   res.residual_norms.push_back(norm);
   const auto converged = convergence_test(opt, scale);
+  const double tolerance = std::max(opt.absolute_tolerance, opt.relative_tolerance * scale);
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (converged(norm)) {
       res.converged = true;
@@ -231,14 +244,17 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
       return res;
     }
     // Backtracking on ‖R‖ along −du. The full step is evaluated with its tangent (it is
-    // accepted almost always, and then the next iteration needs no second evaluation there).
+    // accepted almost always, and then the next iteration needs no second evaluation there),
+    // unless the quadratic rate of the last iteration predicts that it converges.
+    const bool expect_converged = predicts_convergence(previous, norm, tolerance);
     double alpha = 1.0, trial_norm = 0.0;
     bool accepted = false, have_jacobian = false;
     for (int k = 0; k <= (opt.line_search ? opt.max_backtracks : 0); ++k) {
       trial.update(1.0, u, -alpha, du, 0.0);
+      const bool with_jacobian = k == 0 && !expect_converged;
       const bool evaluated =
-          k == 0 ? problem.residual_and_jacobian(trial, Rt, K) : problem.residual(trial, Rt);
-      have_jacobian = k == 0 && evaluated;
+          with_jacobian ? problem.residual_and_jacobian(trial, Rt, K) : problem.residual(trial, Rt);
+      have_jacobian = with_jacobian && evaluated;
       if (evaluated) {
         trial_norm = Rt.norm2();
         if (std::isfinite(trial_norm) &&
@@ -257,6 +273,8 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     }
     u.assign(trial);
     ++res.iterations;
+    if (expect_converged && !converged(trial_norm)) ++res.missed_predictions;
+    previous = alpha == 1.0 ? norm : 0.0;  // the rate of a damped step predicts nothing
     norm = trial_norm;
     res.residual_norms.push_back(norm);
     if (converged(norm)) {

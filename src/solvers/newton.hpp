@@ -27,6 +27,9 @@ struct NewtonResult {
   int linear_iterations = 0;
   std::vector<double> residual_norms;  ///< ‖R‖ before each iteration and at the end
   std::string message;                 ///< reason when not converged
+  /// Trial points evaluated without the tangent because the quadratic rate predicted
+  /// convergence, that then did not converge (each cost one more evaluation).
+  int missed_predictions = 0;
 };
 
 /// \brief Solve R(u) = 0 from the initial guess u. Convergence: ‖R‖ ≤ absolute tolerance or

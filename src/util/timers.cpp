@@ -20,6 +20,9 @@ PhaseName name_of(Phase p) {
   switch (p) {
     case Phase::element_assembly:
       return {"slipscale: element assembly", "element assembly and material update"};
+    case Phase::residual_assembly:
+      return {"slipscale: element assembly without tangent",
+              "element assembly without tangent (within the above)"};
     case Phase::contact:
       return {"slipscale: contact", "contact search and mortar integration"};
     case Phase::linear_setup:

@@ -12,6 +12,7 @@ namespace slipscale::util {
 
 enum class Phase {
   element_assembly,      ///< material update and element residual/tangent
+  residual_assembly,     ///< the element assemblies without tangent, inside element_assembly
   contact,               ///< contact search, segmentation and mortar integration
   linear_setup,          ///< factorization or preconditioner setup (both systems)
   linear_solve,          ///< linear solves (both systems)

@@ -100,8 +100,9 @@ TEST(ThermoViscoelastic, AlgorithmicTangentIsDerivativeOfUpdatedStress) {
           cm[j] -= h;
           State np, nm;
           Response rp, rm;
-          m.update(cp, cold.data(), theta, 0.01, s, np, rp);
-          m.update(cm, cold.data(), theta, 0.01, s, nm, rm);
+          // The stresses of the residual-only update (no derivatives carried).
+          m.update(cp, cold.data(), theta, 0.01, s, np, rp, false);
+          m.update(cm, cold.data(), theta, 0.01, s, nm, rm, false);
           for (int i = 0; i < 3; ++i) {
             // 𝔻 acts on (δE₁₁, δE₂₂, 2δE₁₂) = (½δc₁, ½δc₂, δc₁₂).
             const double fd = (rp.S[i] - rm.S[i]) / (2 * h) * fs[j];
@@ -113,6 +114,35 @@ TEST(ThermoViscoelastic, AlgorithmicTangentIsDerivativeOfUpdatedStress) {
         s = n;
       }
     }
+}
+
+TEST(ThermoViscoelastic, ResidualOnlyUpdateGivesTheSameValues) {
+  // The update without derivatives (tangent = false, the viscous branch in double) against the
+  // one carrying them in Sacado arithmetic, along a strain path with history.
+  for (bool dmg : {false, true}) {
+    const auto m = make(dmg);
+    State s;
+    std::array<double, 3> cold{1.0, 1.0, 0.0};
+    for (const auto& c : random_path(40, 11, 0.1)) {
+      State n1, n2;
+      Response r1, r2;
+      m.update(c.data(), cold.data(), 305.0, 0.01, s, n1, r1, true);
+      m.update(c.data(), cold.data(), 305.0, 0.01, s, n2, r2, false);
+      auto near = [](double a, double b) { return std::abs(a - b) <= 1e-14 * (1.0 + std::abs(a)); };
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(near(r1.S[i], r2.S[i])) << r1.S[i] << " " << r2.S[i];
+        EXPECT_TRUE(near(n1.V[i], n2.V[i]));
+      }
+      EXPECT_TRUE(near(n1.v33, n2.v33));
+      EXPECT_TRUE(near(n1.xi_v, n2.xi_v));
+      EXPECT_TRUE(near(r1.psi, r2.psi));
+      EXPECT_TRUE(near(r1.viscous, r2.viscous));
+      EXPECT_TRUE(near(r1.damage, r2.damage));
+      EXPECT_TRUE(near(r1.heating_v, r2.heating_v));
+      cold = c;
+      s = n1;
+    }
+  }
 }
 
 TEST(ThermoViscoelastic, ObjectiveBecauseMaterialForm) {

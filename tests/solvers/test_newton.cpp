@@ -140,6 +140,48 @@ TEST(InexactNewton, ForcingKeepsTheRootAndTheRateAndSavesLinearIterations) {
   EXPECT_LT(linear_its[1], linear_its[0]);
 }
 
+/// Counts the evaluations with and without the tangent.
+class Counting : public solvers::NonlinearProblem {
+ public:
+  explicit Counting(solvers::NonlinearProblem& p) : p_(p) {}
+  bool residual(const Vector& u, Vector& R) override {
+    ++residual_only;
+    return p_.residual(u, R);
+  }
+  bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override {
+    ++with_tangent;
+    return p_.residual_and_jacobian(u, R, K);
+  }
+  int residual_only = 0, with_tangent = 0;
+
+ private:
+  solvers::NonlinearProblem& p_;
+};
+
+// Where the quadratic rate predicts that a full step converges, Newton evaluates that trial
+// point without the tangent: from the upper branch it converges to the root with one
+// evaluation fewer with the tangent, the last one, and no wrong prediction.
+TEST(Newton, LastIterateEvaluatedWithoutTheTangent) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(40, 0, comm));
+  CubicFolds folds(map, 0.5);
+  Counting problem(folds);
+  solvers::LinearSolver linear(klu());
+  solvers::NewtonOptions opt;
+  opt.relative_tolerance = 1e-12;
+  Vector u(map);
+  u.putScalar(2.0);
+  const auto r = solvers::newton_solve(problem, linear, u, opt);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_GE(r.iterations, 4);
+  EXPECT_EQ(problem.residual_only, 1);
+  EXPECT_EQ(problem.with_tangent, r.iterations);  // the initial guess and every trial but the last
+  EXPECT_EQ(r.missed_predictions, 0);
+  auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < x.extent(0); ++i)
+    EXPECT_NEAR(x(i, 0), root(folds.lam(map->getGlobalElement(i))), 1e-12) << "dof " << i;
+}
+
 TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(10, 0, comm));
