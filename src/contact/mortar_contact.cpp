@@ -428,25 +428,38 @@ void MortarContact::commit(double dt) {
   lambda_t_ = traction_;
 }
 
+double MortarContact::shifted_force(const std::vector<double>& fu, double delta) {
+  const int nsx = disc_.body(0).num_cp_x();
+  std::vector<double> f = fu;
+  for (int i = 0; i < nsx; ++i) f[2 * i + 1] -= delta;
+  Evaluation ev;
+  evaluate(f, 0, ev);
+  if (weight0_.empty()) weight0_ = ev.w;
+  double total = 0.0;
+  for (int A = 0; A < nsx; ++A)
+    total += std::max(0.0, lambda_[A] - eps_n() * ev.g[A] / weight0_[A]) * weight0_[A];
+  return total;
+}
+
+double MortarContact::normal_force(const Vector& u, double delta) {
+  return shifted_force(face_values(u), delta);
+}
+
 double MortarContact::rigid_approach(const Vector& u, double force) {
   const std::vector<double> fu = face_values(u);
-  const int nsx = disc_.body(0).num_cp_x();
-  auto contact_force = [&](double delta) {
-    std::vector<double> f = fu;
-    for (int i = 0; i < nsx; ++i) f[2 * i + 1] -= delta;
-    Evaluation ev;
-    evaluate(f, 0, ev);
-    if (weight0_.empty()) weight0_ = ev.w;
-    double total = 0.0;
-    for (int A = 0; A < nsx; ++A)
-      total += std::max(0.0, lambda_[A] - eps_n() * ev.g[A] / weight0_[A]) * weight0_[A];
-    return total;
-  };
-  double lo = 0.0, hi = force / (eps_n() * disc_.body(0).length());
-  for (int k = 0; k < 60 && contact_force(hi) < force; ++k) lo = hi, hi *= 2.0;
+  // The force grows with the shift: bracket the root on the side the force at 0 asks for
+  // (doubling from ε_N-scale steps), then bisect.
+  const double step = force / (eps_n() * disc_.body(0).length());
+  double lo = 0.0, hi = step;
+  if (shifted_force(fu, 0.0) > force) {
+    hi = 0.0, lo = -step;
+    for (int k = 0; k < 60 && shifted_force(fu, lo) > force; ++k) hi = lo, lo *= 2.0;
+  } else {
+    for (int k = 0; k < 60 && shifted_force(fu, hi) < force; ++k) lo = hi, hi *= 2.0;
+  }
   for (int k = 0; k < 50; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (contact_force(mid) < force ? lo : hi) = mid;
+    (shifted_force(fu, mid) < force ? lo : hi) = mid;
   }
   return hi;
 }

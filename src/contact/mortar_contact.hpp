@@ -57,9 +57,13 @@ class MortarContact {
   double augment();
   /// \brief Accept the step of length dt: frictional power of the step and traction history.
   void commit(double dt);
-  /// \brief The smallest rigid downward shift of the slave (from u) at which the contact
-  /// forces Σ p_A w_A⁰ reach `force`: an initial guess that holds the slave from the start.
+  /// \brief The rigid downward shift of the slave (from u; negative: upward) at which the
+  /// contact forces Σ p_A w_A⁰ reach `force` (the smallest such shift): an initial guess in
+  /// which contact carries the load.
   double rigid_approach(const Vector& u, double force);
+  /// \brief The contact force Σ p_A w_A⁰ at u with the current multipliers (p_A from each
+  /// point's weighted gap alone, p_A = max(0, λ_A − ε_N g̃_A)), the slave lowered by delta.
+  double normal_force(const Vector& u, double delta = 0.0);
 
   /// \brief The history a step starts from (to restore after a failed step).
   struct Multipliers {
@@ -132,6 +136,8 @@ class MortarContact {
 
  private:
   double penalty_factor_ = 1.0;
+  /// normal_force of the face displacements fu.
+  double shifted_force(const std::vector<double>& fu, double delta);
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;
   /// prepare_points, reusing the last result for the same face displacements (the two passes of

@@ -132,13 +132,17 @@ std::string SlidingTest::attempt(const stepping::SubStep& sub, double t_target, 
   return "";
 }
 
-/// The predictor (stepping/predictor.hpp); at the very first step the slave is then lowered
-/// rigidly until contact carries the load (the slave is held by contact alone).
+/// The predictor (stepping/predictor.hpp). The slave is held by contact alone, so where contact
+/// carries none of the load at the predicted state, or more than twice it, the slave is then
+/// shifted rigidly until contact carries the load: at the very first step; where an
+/// extrapolation lifted the slave off a small spot by more than λ/ε_N (no active point: the
+/// tangent would be singular); where the ramp's linear extrapolation pressed it in too deep.
 void SlidingTest::predict(const StepPoint& p) {
   state_.predictor.predict(state_.u_committed, p.dt, p.dragging, state_.u);
-  if (state_.first)
-    state_.u.update(-model_.contact.rigid_approach(state_.u, p.pressure * model_.L),
-                    *model_.slave_y, 1.0);
+  const double load = p.pressure * model_.L;
+  const double force = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
+  if (!(force > 0.0) || force > 2.0 * load)
+    state_.u.update(-model_.contact.rigid_approach(state_.u, load), *model_.slave_y, 1.0);
 }
 
 /// An accepted step: reactions, dissipation and heating, the contact committed, the thermal

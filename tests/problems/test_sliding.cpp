@@ -63,6 +63,33 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
   EXPECT_NEAR(r.averages.at("k_m"), 0.0, 1e-3);
 }
 
+// A mild elastic frictional pair (issue 14: amplitude 0.5 µm, t̄_N = 0.1 MPa, k₀ = 0.2, the
+// default sample otherwise): its contact spot spans four slave control points, and a predicted
+// state that lifts the slave by more than λ/ε_N ≈ 1e-4 µm opens all of them, leaving the slave
+// (held by contact alone) free to float: a singular tangent. It halved 96 times in 100 steps
+// before the predictor lowered such a state rigidly until contact carries the load. Every step
+// must now pass at the nominal Δt, in a few Newton iterations.
+TEST(Sliding, MildElasticPairSlidesAtTheNominalStep) {
+  const auto r = run_sliding_yaml(R"(
+roughness: {type: unilateral, rms: 0.35355339}
+material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
+loading: {pressure: 0.1, drag_time: 0.5, time_step: 0.01}
+averaging: {start: 0.0, duration: 0.5}
+contact: {friction: 0.2}
+solver: {newton: {relative_tolerance: 1.0e-8}}
+)");
+  int cutbacks = 0, most = 0, nominal = 0;
+  for (const auto& s : r.steps) {
+    cutbacks += s.solver.cutbacks;
+    if (!s.point.dragging || s.point.t_drag < 0.01 + 1e-9) continue;  // after the start-up
+    nominal += std::abs(s.point.dt - 0.01) < 1e-12;
+    most = std::max(most, s.solver.newton_its);
+  }
+  EXPECT_EQ(cutbacks, 0);
+  EXPECT_EQ(nominal, 49);  // every step of (0.01, 0.5] T₀ at Δt = 0.01 T₀
+  EXPECT_LE(most, 8) << "Newton iterations of the hardest dragging step (measured: 7)";
+}
+
 using slipscale::testing::coarse_default;
 
 TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
