@@ -138,7 +138,9 @@ class SlidingTest {
   SlidingResult interrupted(int k, double wall_seconds);
   StepPoint point_at(double t_to, double dt) const;
   std::string attempt(const stepping::SubStep& sub, double t_target, double dt_nominal);
-  void predict(const StepPoint& p);
+  std::string attempt_from(const stepping::SubStep& sub, double t_target, double dt_nominal,
+                           bool balance, bool& over_pressed);
+  bool predict(const StepPoint& p, bool balance);
   void accept(const StepPoint& p, const contact::EnforcementResult& e, const Vector& u_pred,
               int cutbacks);
   void thermal_phase(const StepPoint& p, homogenization::SlidingStep& st);
