@@ -215,6 +215,39 @@ StabilizedResult stabilized_solve(NonlinearProblem& problem, LinearSolver& linea
 
 namespace {
 
+/// The accepted point of a backtracking line search: its step length, ‖R‖ and whether its
+/// tangent was evaluated.
+struct LineSearch {
+  bool accepted = false, have_jacobian = false;
+  double alpha = 1.0, norm = 0.0;
+};
+
+/// Backtracking on ‖R‖ along −du from u (‖R(u)‖ = norm) into trial, Rt (and K). The full step is
+/// evaluated with its tangent (it is accepted almost always, and then the next iteration needs
+/// no second evaluation there), unless `expect_converged` (predicts_convergence).
+template <class Converged>
+LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector& du, double norm,
+                       bool expect_converged, const NewtonOptions& opt, const Converged& converged,
+                       Vector& trial, Vector& Rt, Teuchos::RCP<CrsMatrix>& K) {
+  LineSearch out;
+  for (int k = 0; k <= (opt.line_search ? opt.max_backtracks : 0); ++k) {
+    trial.update(1.0, u, -out.alpha, du, 0.0);
+    const bool with_jacobian = k == 0 && !expect_converged;
+    const bool evaluated =
+        with_jacobian ? problem.residual_and_jacobian(trial, Rt, K) : problem.residual(trial, Rt);
+    out.have_jacobian = with_jacobian && evaluated;
+    if (evaluated) {
+      out.norm = Rt.norm2();
+      out.accepted =
+          std::isfinite(out.norm) &&
+          (!opt.line_search || out.norm <= (1.0 - 1e-4 * out.alpha) * norm || converged(out.norm));
+    }
+    if (out.accepted) return out;
+    out.alpha *= 0.5;
+  }
+  return out;
+}
+
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                const NewtonOptions& opt, double reference_scale) {
   NewtonResult res;
@@ -243,34 +276,17 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
       res.message = "linear solve failed: " + ls.message;
       return res;
     }
-    // Backtracking on ‖R‖ along −du. The full step is evaluated with its tangent (it is
-    // accepted almost always, and then the next iteration needs no second evaluation there),
-    // unless the quadratic rate of the last iteration predicts that it converges.
     const bool expect_converged = predicts_convergence(previous, norm, tolerance);
-    double alpha = 1.0, trial_norm = 0.0;
-    bool accepted = false, have_jacobian = false;
-    for (int k = 0; k <= (opt.line_search ? opt.max_backtracks : 0); ++k) {
-      trial.update(1.0, u, -alpha, du, 0.0);
-      const bool with_jacobian = k == 0 && !expect_converged;
-      const bool evaluated =
-          with_jacobian ? problem.residual_and_jacobian(trial, Rt, K) : problem.residual(trial, Rt);
-      have_jacobian = with_jacobian && evaluated;
-      if (evaluated) {
-        trial_norm = Rt.norm2();
-        if (std::isfinite(trial_norm) &&
-            (!opt.line_search || trial_norm <= (1.0 - 1e-4 * alpha) * norm ||
-             converged(trial_norm)))
-          accepted = true;
-      }
-      if (accepted) break;
-      alpha *= 0.5;
-    }
-    if (!accepted) {
+    const LineSearch ls_step =
+        line_search(problem, u, du, norm, expect_converged, opt, converged, trial, Rt, K);
+    if (!ls_step.accepted) {
       std::ostringstream msg;
       msg << "line search failed at iteration " << it + 1 << " (residual " << norm << ")";
       res.message = msg.str();
       return res;
     }
+    const double alpha = ls_step.alpha, trial_norm = ls_step.norm;
+    const bool have_jacobian = ls_step.have_jacobian;
     u.assign(trial);
     ++res.iterations;
     if (expect_converged && !converged(trial_norm)) ++res.missed_predictions;
