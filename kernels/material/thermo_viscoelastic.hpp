@@ -280,8 +280,8 @@ struct ThermoViscoelastic {
   /// The viscous branch's share of update() (added into r).
   template <class T>
   KOKKOS_INLINE_FUNCTION void viscous_branch(const double cin[3], const double cdot[3],
-                                             double theta, double dt, const State& old, State& next,
-                                             Response& r) const;
+                                             double theta, double fth, double dfth, double dt,
+                                             const State& old, State& next, Response& r) const;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -457,22 +457,23 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], cons
   r.heating_e = -theta * power(dS_dtheta_e);
   if (!viscous()) return;
   if (tangent)
-    viscous_branch<Fad>(cin, cdot, theta, dt, old, next, r);
+    viscous_branch<Fad>(cin, cdot, theta, fth, dfth, dt, old, next, r);
   else
-    viscous_branch<double>(cin, cdot, theta, dt, old, next, r);
+    viscous_branch<double>(cin, cdot, theta, fth, dfth, dt, old, next, r);
 }
 
 /// The viscous branch: flow with the damage factor of the last step (explicit in G_v), its
-/// stress, tangent (T = Fad), energy, dissipation and heating.
+/// stress, tangent (T = Fad), energy, dissipation and heating; fth, dfth = f(θ), f′(θ).
 template <class T>
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[3],
                                                                const double cdot[3], double theta,
-                                                               double dt, const State& old,
-                                                               State& next, Response& r) const {
+                                                               double fth, double dfth, double dt,
+                                                               const State& old, State& next,
+                                                               Response& r) const {
   using std::sqrt;
   constexpr bool with_derivatives = !std::is_same<T, double>::value;
   auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
-  const double fth = f(theta), dfth = df(theta), vth = theta - theta0;
+  const double vth = theta - theta0;
   const double fs[3] = {2.0, 2.0, 1.0};  // S_i = fs_i ∂ψ/∂c_i (C₁₂ = C₂₁ one variable)
   const double eta_th = eta(theta);
   const double Gv_n = damage ? damage_v.factor(old.xi_v) : 1.0;

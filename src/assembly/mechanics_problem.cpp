@@ -125,10 +125,11 @@ void MechanicsProblem::eliminate_in_matrix() {
 
 bool MechanicsProblem::reuse_bulk_tangent(const Vector& u, Vector& R) {
   if (!bulk_tangent_.valid || bulk_tangent_.generation != sys_.generation() ||
-      bulk_tangent_.dt != dt_)
+      bulk_tangent_.dt != dt_ || last_u_.is_null())
     return false;
+  // No assembly since the saved one (same generation), so last_u_ is still its u.
   Vector d(u, Teuchos::Copy);
-  d.update(-1.0, *bulk_tangent_.u, 1.0);
+  d.update(-1.0, *last_u_, 1.0);
   if (d.normInf() != 0.0) return false;  // a collective decision: the same on every rank
   R.assign(*bulk_tangent_.R);
   RCP<FECrsMatrix> K = sys_.matrix();
@@ -138,12 +139,8 @@ bool MechanicsProblem::reuse_bulk_tangent(const Vector& u, Vector& R) {
   return true;
 }
 
-void MechanicsProblem::save_bulk_tangent(const Vector& u, const Vector& R) {
-  if (bulk_tangent_.u.is_null()) {
-    bulk_tangent_.u = rcp(new Vector(u.getMap()));
-    bulk_tangent_.R = rcp(new Vector(R.getMap()));
-  }
-  bulk_tangent_.u->assign(u);
+void MechanicsProblem::save_bulk_tangent(const Vector& R) {
+  if (bulk_tangent_.R.is_null()) bulk_tangent_.R = rcp(new Vector(R.getMap()));
   bulk_tangent_.R->assign(R);
   auto values = sys_.matrix()->getLocalMatrixDevice().values;
   if (bulk_tangent_.values.extent(0) != values.extent(0))
@@ -160,7 +157,7 @@ bool MechanicsProblem::residual_and_jacobian(const Vector& u, Vector& R, RCP<Crs
   // solve's converged u, where only the contact terms changed: the bulk part is reused.
   if (!reuse_bulk_tangent(u, R)) {
     sys_.assemble_mechanics(materials_, dt_, u, R, true);
-    save_bulk_tangent(u, R);
+    save_bulk_tangent(R);
   }
   remember_bulk(u, R);
   if (!extra(u, R, true)) return false;

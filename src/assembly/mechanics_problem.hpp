@@ -73,14 +73,14 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   /// before the extra terms and the elimination), its time step and the system's generation
   /// after it.
   struct BulkTangent {
-    Teuchos::RCP<Vector> u, R;
+    Teuchos::RCP<Vector> R;  // its u is last_u_ while the generation holds
     Kokkos::View<double*> values;
     double dt = 0.0;
     unsigned long generation = 0;
     bool valid = false;
   } bulk_tangent_;
   bool reuse_bulk_tangent(const Vector& u, Vector& R);
-  void save_bulk_tangent(const Vector& u, const Vector& R);
+  void save_bulk_tangent(const Vector& R);
   void eliminate_rows(Vector& R) const;
   void eliminate_in_matrix();
   FESystem& sys_;
