@@ -119,7 +119,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
                       typename Vector::dual_view_type::t_dev r,
                       typename CrsMatrix::local_matrix_device_type K,
                       Kokkos::View<double***> committed, Kokkos::View<double***> trial,
-                      Kokkos::View<double[5]> sums, Kokkos::View<double**> point_theta,
+                      Kokkos::View<double* [5]> sums, Kokkos::View<double**> point_theta,
                       Kokkos::View<double**> dissipation, bool with_matrix) {
   using State = material::ThermoViscoelastic::State;
   constexpr int NB = (P + 1) * (P + 1);
@@ -175,7 +175,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
             acc[3] += pt.weight * mr.heating_v;
             acc[4] += pt.weight * mr.psi;
           }
-          for (int k = 0; k < 5; ++k) Kokkos::atomic_add(&sums(k), acc[k]);
+          for (int k = 0; k < 5; ++k) sums(l, k) = acc[k];
           for (int a = 0; a < nd; ++a) r(rl(l, a), 0) += Re[a];
           if (!with_matrix) return;
           Ke.finish();
@@ -227,7 +227,9 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
     typename CrsMatrix::local_matrix_device_type K;
     if (with_matrix) K = fe_.matrix->getLocalMatrixDevice();
     for (size_t b = 0; b < quad_.size(); ++b) {
-      Kokkos::View<double[5]> sums("slipscale::assembly::integrals");
+      // Per element, summed below in the colour order of the kernels: the same sums at every
+      // thread count (and the Serial build's).
+      Kokkos::View<double* [5]> sums("slipscale::assembly::integrals", quad_[b].num_elements());
       basis::with_degree(quad_[b].degree, [&](auto p) {
         constexpr int P = decltype(p)::value;
         if (materials[b].law.symmetric_tangent())
@@ -240,8 +242,11 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
                                      sums, point_theta_[b], point_dissipation_[b], with_matrix);
       });
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);
-      double local[5], global[5];
-      for (int k = 0; k < 5; ++k) local[k] = h(k);
+      auto order =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fe_.colours[b].elements);
+      double local[5] = {}, global[5];
+      for (size_t i = 0; i < order.extent(0); ++i)
+        for (int k = 0; k < 5; ++k) local[k] += h(order(i), k);
       Teuchos::reduceAll(*comm_, Teuchos::REDUCE_SUM, 5, local, global);
       integrals_[b] = {global[0], global[1], global[2], global[3], global[4]};
     }

@@ -9,6 +9,7 @@
 #include "contact/mortar_gap.hpp"
 #include "contact/mortar_segments.hpp"
 #include "contact/point_law_launch.hpp"
+#include "util/ordered_scatter.hpp"
 #include "util/timers.hpp"
 
 namespace slipscale::contact {
@@ -241,87 +242,111 @@ void MortarContact::evaluate(const std::vector<double>& fu, int order, Evaluatio
 
 namespace {
 
-/// The mortar integration kernel: one integration point (of a mortar segment) per work item;
-/// sums into the evaluation's arrays with atomics. Order 0: values; 1: gradients; 2: gradients
-/// and the Hessian term (nested SFad).
+/// One integration point's contributions to the weighted gaps, slips and weights of its slave
+/// functions a (order 0), to their gradients G, S (order ≥ 1) and to the Hessian term
+/// H = cg_A ∂²g̃_a + cs_A ∂²s̃_a (order 2), in plain numbers.
 template <int PS, int PM, int Order>
-int integrate(const std::vector<PointData>& points, bool with_slip, MortarContact::Evaluation& ev) {
-  constexpr int nd = 2 * (PS + 1) + 2 * (PM + 1);
+struct PointSums {
+  static constexpr int nd = 2 * (PS + 1) + 2 * (PM + 1);
+  static constexpr int NG = Order >= 1 ? nd : 1, NH = Order == 2 ? nd : 1;
+  double g[PS + 1], s[PS + 1], w[PS + 1];
+  double G[PS + 1][NG], S[PS + 1][NG];
+  double H[PS + 1][NH][NH];
+  bool hessian[PS + 1];
+};
+
+/// The mortar integrand of point d at order `Order` (0: values; 1: gradients; 2: gradients and
+/// the Hessian term, by nested SFad) into out; false if its projection onto the master failed.
+template <int PS, int PM, int Order>
+bool integrate_point(const PointData& d, bool with_slip, const double* cg, const double* cs,
+                     PointSums<PS, PM, Order>& out) {
+  constexpr int nd = PointSums<PS, PM, Order>::nd;
   using Inner = Sacado::Fad::SFad<double, nd>;
   using Outer = Sacado::Fad::SFad<Inner, nd>;
   using T = std::conditional_t<Order == 0, double, std::conditional_t<Order == 1, Inner, Outer>>;
-  using Exec = Kokkos::DefaultHostExecutionSpace;
+  auto seed = [](int i, double x) -> T {
+    if constexpr (Order == 0)
+      return x;
+    else if constexpr (Order == 1)
+      return Inner(nd, i, x);
+    else
+      return Outer(nd, i, Inner(nd, i, x));
+  };
+  PointInput<PS, PM, T> in;
+  int v = 0;
+  for (int a = 0; a <= PS; ++a)
+    for (int c = 0; c < 2; ++c, ++v) in.xs[a][c] = seed(v, d.X[v]);
+  for (int b = 0; b <= PM; ++b)
+    for (int c = 0; c < 2; ++c, ++v) in.xm[b][c] = seed(v, d.X[v]);
+  in.knots_s = d.knots_s;
+  in.knots_m = d.knots_m;
+  in.eta = d.eta;
+  in.weight = d.weight;
+  in.xi_start = d.xi_start;
+  in.with_slip = with_slip;
+  in.xi_old = d.xi_old;
+  T gap[PS + 1], slip[PS + 1], weight[PS + 1];
+  for (int a = 0; a <= PS; ++a) gap[a] = 0.0, slip[a] = 0.0, weight[a] = 0.0;
+  if (!point_contact<PS, PM, T>(in, gap, slip, weight)) return false;
+  for (int a = 0; a <= PS; ++a) {
+    if constexpr (Order == 0) {
+      out.g[a] = gap[a], out.w[a] = weight[a], out.s[a] = slip[a];
+    } else if constexpr (Order == 1) {
+      for (int p = 0; p < nd; ++p) out.G[a][p] = gap[a].dx(p), out.S[a][p] = slip[a].dx(p);
+    } else {
+      for (int p = 0; p < nd; ++p)
+        out.G[a][p] = gap[a].dx(p).val(), out.S[a][p] = slip[a].dx(p).val();
+      const double ca = cg[d.node[a]], cb = with_slip ? cs[d.node[a]] : 0.0;
+      out.hessian[a] = !(ca == 0.0 && cb == 0.0);
+      if (!out.hessian[a]) continue;
+      for (int p = 0; p < nd; ++p)
+        for (int q = 0; q < nd; ++q) {
+          double h = ca * gap[a].dx(p).dx(q);
+          if (cb != 0.0) h += cb * slip[a].dx(p).dx(q);
+          out.H[a][p][q] = h;
+        }
+    }
+  }
+  return true;
+}
+
+/// The mortar integration kernel: one integration point (of a mortar segment) per work item,
+/// its contributions summed into the evaluation's arrays in point order (util::ordered_scatter:
+/// the same sums for every thread count). Order 0: values; 1: gradients; 2: gradients and the
+/// Hessian term.
+template <int PS, int PM, int Order>
+int integrate(const std::vector<PointData>& points, bool with_slip, MortarContact::Evaluation& ev) {
+  using Sums = PointSums<PS, PM, Order>;
+  constexpr int nd = Sums::nd;
   const PointData* pts = points.data();
   const int n = ev.n;
-  double* g = ev.g.data();
-  double* s = ev.s.data();
-  double* w = ev.w.data();
-  double* G = ev.G.data();
-  double* S = ev.S.data();
-  double* K = ev.K.data();
   const double* cg = ev.cg.data();
   const double* cs = ev.cs.data();
-  int failures = 0;
-  Kokkos::parallel_reduce(
-      "slipscale::contact::mortar_integrate",
-      Kokkos::RangePolicy<Exec>(0, static_cast<int>(points.size())),
-      [=](const int k, int& fail) {
-        const PointData& d = pts[k];
-        auto seed = [](int i, double x) -> T {
-          if constexpr (Order == 0)
-            return x;
-          else if constexpr (Order == 1)
-            return Inner(nd, i, x);
-          else
-            return Outer(nd, i, Inner(nd, i, x));
-        };
-        PointInput<PS, PM, T> in;
-        int v = 0;
-        for (int a = 0; a <= PS; ++a)
-          for (int c = 0; c < 2; ++c, ++v) in.xs[a][c] = seed(v, d.X[v]);
-        for (int b = 0; b <= PM; ++b)
-          for (int c = 0; c < 2; ++c, ++v) in.xm[b][c] = seed(v, d.X[v]);
-        in.knots_s = d.knots_s;
-        in.knots_m = d.knots_m;
-        in.eta = d.eta;
-        in.weight = d.weight;
-        in.xi_start = d.xi_start;
-        in.with_slip = with_slip;
-        in.xi_old = d.xi_old;
-        T gap[PS + 1], slip[PS + 1], weight[PS + 1];
-        for (int a = 0; a <= PS; ++a) gap[a] = 0.0, slip[a] = 0.0, weight[a] = 0.0;
-        if (!point_contact<PS, PM, T>(in, gap, slip, weight)) {
-          ++fail;
-          return;
-        }
-        for (int a = 0; a <= PS; ++a) {
-          const int A = d.node[a];
-          if constexpr (Order == 0) {
-            Kokkos::atomic_add(&g[A], gap[a]);
-            Kokkos::atomic_add(&w[A], weight[a]);
-            if (with_slip) Kokkos::atomic_add(&s[A], slip[a]);
-          } else if constexpr (Order == 1) {
-            for (int p = 0; p < nd; ++p) {
-              Kokkos::atomic_add(&G[size_t(A) * n + d.loc[p]], gap[a].dx(p));
-              if (with_slip) Kokkos::atomic_add(&S[size_t(A) * n + d.loc[p]], slip[a].dx(p));
-            }
-          } else {
-            const double ca = cg[A], cb = with_slip ? cs[A] : 0.0;
-            for (int p = 0; p < nd; ++p) {
-              Kokkos::atomic_add(&G[size_t(A) * n + d.loc[p]], gap[a].dx(p).val());
-              if (with_slip) Kokkos::atomic_add(&S[size_t(A) * n + d.loc[p]], slip[a].dx(p).val());
-              if (ca == 0.0 && cb == 0.0) continue;
-              for (int q = 0; q < nd; ++q) {
-                double h = ca * gap[a].dx(p).dx(q);
-                if (cb != 0.0) h += cb * slip[a].dx(p).dx(q);
-                Kokkos::atomic_add(&K[size_t(d.loc[p]) * n + d.loc[q]], h);
-              }
-            }
+  auto compute = [=](int k, Sums& out) {
+    return integrate_point<PS, PM, Order>(pts[k], with_slip, cg, cs, out);
+  };
+  auto accumulate = [&](int k, const Sums& out) {
+    const PointData& d = pts[k];
+    for (int a = 0; a <= PS; ++a) {
+      const size_t A = size_t(d.node[a]);
+      if constexpr (Order == 0) {
+        ev.g[A] += out.g[a];
+        ev.w[A] += out.w[a];
+        if (with_slip) ev.s[A] += out.s[a];
+      } else {
+        for (int p = 0; p < nd; ++p) {
+          ev.G[A * n + d.loc[p]] += out.G[a][p];
+          if (with_slip) ev.S[A * n + d.loc[p]] += out.S[a][p];
+          if constexpr (Order == 2) {
+            if (!out.hessian[a]) continue;
+            for (int q = 0; q < nd; ++q) ev.K[size_t(d.loc[p]) * n + d.loc[q]] += out.H[a][p][q];
           }
         }
-      },
-      failures);
-  return failures;
+      }
+    }
+  };
+  return util::ordered_scatter<Sums>("slipscale::contact::mortar_integrate",
+                                     static_cast<int>(points.size()), compute, accumulate);
 }
 
 }  // namespace
@@ -506,36 +531,43 @@ namespace slipscale::contact {
 
 namespace {
 
-/// Mortar matrices kernel: one integration point per work item, D and M summed with atomics.
+/// One integration point's shape-function values and arc-length weight.
+template <int PS, int PM>
+struct MatrixPoint {
+  double Ns[PS + 1], Nm[PM + 1], dgamma;
+};
+
+/// Mortar matrices kernel: one integration point per work item, D and M summed in point order
+/// (util::ordered_scatter).
 template <int PS, int PM>
 void integrate_mortar_matrices(const std::vector<PointData>& points, int moff,
                                MortarContact::MortarMatrices& mm) {
-  using Exec = Kokkos::DefaultHostExecutionSpace;
+  using Point = MatrixPoint<PS, PM>;
   const PointData* pts = points.data();
-  double* D = mm.D.data();
-  double* M = mm.M.data();
   const int ns = mm.ns, nm = mm.nm;
-  Kokkos::parallel_for(
-      "slipscale::contact::mortar_matrices",
-      Kokkos::RangePolicy<Exec>(0, static_cast<int>(points.size())), [=](const int k) {
-        const PointData& d = pts[k];
-        double Ns[PS + 1], dNs[PS + 1], Nm[PM + 1], dNm[PM + 1];
-        basis::BSpline<PS>::eval(d.knots_s, d.eta, Ns, dNs);
-        basis::BSpline<PM>::eval(d.knots_m, d.xi_start, Nm, dNm);
-        double tx = 0.0, ty = 0.0;
-        for (int a = 0; a <= PS; ++a) tx += dNs[a] * d.X[2 * a], ty += dNs[a] * d.X[2 * a + 1];
-        const double dgamma = d.weight * std::sqrt(tx * tx + ty * ty);
-        for (int a = 0; a <= PS; ++a) {
-          const int A = d.node[a];
-          for (int b = 0; b <= PS; ++b)
-            Kokkos::atomic_add(&D[size_t(A) * ns + d.node[b]], Ns[a] * Ns[b] * dgamma);
-          for (int c = 0; c <= PM; ++c) {
-            const int C = (d.loc[2 * (PS + 1) + 2 * c] - moff) / 2;
-            Kokkos::atomic_add(&M[size_t(A) * nm + C], Ns[a] * Nm[c] * dgamma);
-          }
-        }
-      });
-  Kokkos::fence();
+  auto compute = [=](int k, Point& o) {
+    const PointData& d = pts[k];
+    double dNs[PS + 1], dNm[PM + 1];
+    basis::BSpline<PS>::eval(d.knots_s, d.eta, o.Ns, dNs);
+    basis::BSpline<PM>::eval(d.knots_m, d.xi_start, o.Nm, dNm);
+    double tx = 0.0, ty = 0.0;
+    for (int a = 0; a <= PS; ++a) tx += dNs[a] * d.X[2 * a], ty += dNs[a] * d.X[2 * a + 1];
+    o.dgamma = d.weight * std::sqrt(tx * tx + ty * ty);
+    return true;
+  };
+  auto accumulate = [&](int k, const Point& o) {
+    const PointData& d = pts[k];
+    for (int a = 0; a <= PS; ++a) {
+      const size_t A = size_t(d.node[a]);
+      for (int b = 0; b <= PS; ++b) mm.D[A * ns + d.node[b]] += o.Ns[a] * o.Ns[b] * o.dgamma;
+      for (int c = 0; c <= PM; ++c) {
+        const int C = (d.loc[2 * (PS + 1) + 2 * c] - moff) / 2;
+        mm.M[A * nm + C] += o.Ns[a] * o.Nm[c] * o.dgamma;
+      }
+    }
+  };
+  util::ordered_scatter<Point>("slipscale::contact::mortar_matrices",
+                               static_cast<int>(points.size()), compute, accumulate);
 }
 
 }  // namespace

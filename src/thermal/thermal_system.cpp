@@ -40,9 +40,13 @@ ThermalSystem::ThermalSystem(const assembly::FESystem& mech, const std::vector<G
 
 namespace {
 
+/// The conduction matrix of one body, one colour group of elements after another (plain adds:
+/// the elements of a group share no row, and every entry sums its elements in one order
+/// whatever the thread count); returns the body's current area.
 template <int P>
 double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_dt,
-                         Kokkos::View<LO**> dl, Kokkos::View<size_t**> off,
+                         const assembly::ElementColours& colours, Kokkos::View<LO**> dl,
+                         Kokkos::View<size_t**> off,
                          typename Vector::dual_view_type::t_dev::const_type u,
                          typename CrsMatrix::local_matrix_device_type K) {
   constexpr int NB = (P + 1) * (P + 1);
@@ -50,24 +54,31 @@ double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_
   const auto dNdX = q.dNdX;
   const auto weight = q.weight;
   const int nq = q.points;
+  const auto grouped = colours.elements;
   double area = 0.0;
-  Kokkos::parallel_reduce(
-      "slipscale::thermal::conduction", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
-      KOKKOS_LAMBDA(const int l, double& sum) {
-        double ue[NB][2];
-        for (int a = 0; a < 2 * NB; ++a) ue[a / 2][a % 2] = u(dl(l, a), 0);
-        double Ke[NB * NB];
-        for (int k2 = 0; k2 < NB * NB; ++k2) Ke[k2] = 0.0;
-        element::MechanicsPoint<NB> pt;
-        for (int iq = 0; iq < nq; ++iq) {
-          element::load_point<NB>(N, dNdX, weight, l, iq, pt);
-          double F[2][2];
-          element::deformation_gradient<NB>(pt, ue, F);
-          sum += pt.weight * element::conduction_point<NB>(pt, F, k, c0_dt, Ke);
-        }
-        for (int k2 = 0; k2 < NB * NB; ++k2) Kokkos::atomic_add(&K.values(off(l, k2)), Ke[k2]);
-      },
-      area);
+  for (int c = 0; c < colours.groups(); ++c) {
+    double group_area = 0.0;
+    Kokkos::parallel_reduce(
+        "slipscale::thermal::conduction",
+        Kokkos::RangePolicy<ExecSpace>(colours.start[c], colours.start[c + 1]),
+        KOKKOS_LAMBDA(const int i, double& sum) {
+          const int l = grouped(i);
+          double ue[NB][2];
+          for (int a = 0; a < 2 * NB; ++a) ue[a / 2][a % 2] = u(dl(l, a), 0);
+          double Ke[NB * NB];
+          for (int k2 = 0; k2 < NB * NB; ++k2) Ke[k2] = 0.0;
+          element::MechanicsPoint<NB> pt;
+          for (int iq = 0; iq < nq; ++iq) {
+            element::load_point<NB>(N, dNdX, weight, l, iq, pt);
+            double F[2][2];
+            element::deformation_gradient<NB>(pt, ue, F);
+            sum += pt.weight * element::conduction_point<NB>(pt, F, k, c0_dt, Ke);
+          }
+          for (int k2 = 0; k2 < NB * NB; ++k2) K.values(off(l, k2)) += Ke[k2];
+        },
+        group_area);
+    area += group_area;
+  }
   return area;
 }
 
@@ -89,8 +100,8 @@ std::vector<double> ThermalSystem::assemble(const Vector& u, const std::vector<d
     auto K = fe_.matrix->getLocalMatrixDevice();
     for (size_t b = 0; b < quad.size(); ++b)
       basis::with_degree(quad[b].degree, [&](auto p) {
-        local[b] = launch_conduction<decltype(p)::value>(quad[b], k[b], c0_dt[b], disp_lids_[b],
-                                                         fe_.value_offsets[b], uv, K);
+        local[b] = launch_conduction<decltype(p)::value>(
+            quad[b], k[b], c0_dt[b], fe_.colours[b], disp_lids_[b], fe_.value_offsets[b], uv, K);
       });
   }
   fe_.matrix->endAssembly();
@@ -136,16 +147,21 @@ void ThermalSystem::load(const Vector& theta_old, const std::vector<double>& c0_
       const double c = c0_dt[b];
       const auto s = b < source.size() ? source[b] : Kokkos::View<double**>();
       const bool has_source = s.extent(0) > 0;
-      Kokkos::parallel_for(
-          "slipscale::thermal::load", Kokkos::RangePolicy<ExecSpace>(0, q.num_elements()),
-          KOKKOS_LAMBDA(const int l) {
-            for (int iq = 0; iq < nq; ++iq) {
-              double th = 0.0;
-              for (int A = 0; A < nb; ++A) th += N(l, iq, A) * tv(nl(l, A), 0);
-              const double f = weight(l, iq) * (c * th + (has_source ? s(l, iq) : 0.0));
-              for (int A = 0; A < nb; ++A) Kokkos::atomic_add(&rv(nl(l, A), 0), N(l, iq, A) * f);
-            }
-          });
+      const auto& colours = fe_.colours[b];
+      const auto grouped = colours.elements;
+      for (int g = 0; g < colours.groups(); ++g)
+        Kokkos::parallel_for(
+            "slipscale::thermal::load",
+            Kokkos::RangePolicy<ExecSpace>(colours.start[g], colours.start[g + 1]),
+            KOKKOS_LAMBDA(const int i) {
+              const int l = grouped(i);
+              for (int iq = 0; iq < nq; ++iq) {
+                double th = 0.0;
+                for (int A = 0; A < nb; ++A) th += N(l, iq, A) * tv(nl(l, A), 0);
+                const double f = weight(l, iq) * (c * th + (has_source ? s(l, iq) : 0.0));
+                for (int A = 0; A < nb; ++A) rv(nl(l, A), 0) += N(l, iq, A) * f;
+              }
+            });
     }
     Kokkos::fence();
   }

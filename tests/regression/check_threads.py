@@ -1,0 +1,52 @@
+"""Thread-count independence of a driver's one-line summary (OpenMP build).
+
+usage: check_threads.py RTOL -- COMMAND ...
+
+Runs COMMAND with OMP_NUM_THREADS=1 and with OMP_NUM_THREADS=2 and compares every numeric
+value of the two SUMMARY lines: |a - b| <= RTOL |a| + 1e-15. The sums that threads scatter
+(element assembly by colour, mortar integrals by util::ordered_scatter) are summed in the same
+order at every thread count, so the two runs follow the same path even where the path turns
+round-off into differences far above it (coarse-bilateral: its Serial reference is not met by
+the OpenMP Trilinos build, whose library round-off differs; README, Verification).
+"""
+import os
+import subprocess
+import sys
+
+from check_summary import parse
+
+
+def summary(cmd, threads):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="false")
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    sys.stdout.write(proc.stdout)
+    sys.stderr.write(proc.stderr)
+    if proc.returncode != 0:
+        raise SystemExit(f"check_threads: command failed at {threads} thread(s) "
+                         f"with exit code {proc.returncode}")
+    lines = [l for l in proc.stdout.splitlines() if l.startswith("SUMMARY")]
+    if not lines:
+        raise SystemExit(f"check_threads: no SUMMARY line at {threads} thread(s)")
+    return parse(lines[-1])
+
+
+def main(argv):
+    sep = argv.index("--")
+    rtol, cmd = float(argv[0]), argv[sep + 1:]
+    one, two = summary(cmd, 1), summary(cmd, 2)
+    bad = 0
+    for k, a in sorted(one.items()):
+        if not isinstance(a, float):
+            continue
+        b = two.get(k)
+        ok = isinstance(b, float) and abs(a - b) <= rtol * abs(a) + 1e-15
+        diff = abs(a - b) if isinstance(b, float) else float("nan")
+        print(f"  {k:20s} 1 thread {a: .15e}  2 threads {b if b is not None else 'missing'}"
+              f"  diff {diff:.2e}  {'ok' if ok else 'FAIL'}")
+        bad += 0 if ok else 1
+    print(f"check_threads: {bad} value(s) differ by more than rtol {rtol:g}")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
