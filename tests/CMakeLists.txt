@@ -84,15 +84,17 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_PROC_BIND=false")
   slipscale_add_regression(compression ${PROJECT_SOURCE_DIR}/drivers/scenes/compression.yaml 1 2)
   slipscale_add_regression(coarse-default ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-default.yaml 1 2)
-  # The bilateral scene halves its step about 25 times, and its damped Newton iterations turn a
-  # round-off difference into a different path: the OpenMP Trilinos build (other library
-  # round-off) ends 1e-4 away from the Serial reference. There the check is instead that one
-  # and two threads give the same summary (README, Verification).
+  # The bilateral scene halves its step, and its damped Newton iterations can turn a round-off
+  # difference into a different path: the OpenMP Trilinos build (other library round-off)
+  # ended 1e-4 away from the Serial reference (25 halvings). There the check is instead that
+  # one and two threads take the same path: the regression tolerance, 1e-8 (measured 1.1e-12,
+  # thread-dependent norms moving a converged iterate within Newton's tolerance; with the
+  # atomic scatter of before, 1.2e-4: another path). README, Verification.
   if(SLIPSCALE_KOKKOS_OPENMP)
     set(_scene ${CMAKE_CURRENT_SOURCE_DIR}/regression/coarse-bilateral.yaml)
     add_test(NAME regression_coarse-bilateral_threads
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_threads.py
-                     1e-12 -- $<TARGET_FILE:slipscale_exe> run ${_scene} --force
+                     1e-8 -- $<TARGET_FILE:slipscale_exe> run ${_scene} --force
                      --out ${CMAKE_CURRENT_BINARY_DIR}/regression_coarse-bilateral_threads)
     set_tests_properties(regression_coarse-bilateral_threads PROPERTIES LABELS regression
                          PROCESSORS 2)

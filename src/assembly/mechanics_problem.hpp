@@ -30,6 +30,14 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   void set_extra_terms(std::function<void(const Vector&, Vector&, bool)> f) {
     extra_terms_ = std::move(f);
   }
+  /// \brief The switch of the extra terms' edge tangent (NonlinearProblem::set_edge_tangent),
+  /// e.g. MortarContact::set_edge_tangent.
+  void set_edge_tangent_switch(std::function<void(bool)> f) { edge_switch_ = std::move(f); }
+  bool set_edge_tangent(bool on) override {
+    if (!edge_switch_) return false;
+    edge_switch_(on);
+    return true;
+  }
   /// \brief Accept the converged step (material state and displacement).
   void commit(const Vector& u) { sys_.commit(u); }
 
@@ -87,6 +95,7 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   std::vector<BodyMaterial> materials_;
   double dt_ = 1.0;
   std::function<void(const Vector&, Vector&, bool)> extra_terms_;
+  std::function<void(bool)> edge_switch_;
   std::string last_failure_;
   Teuchos::RCP<Vector> mask_, values_, f_ext_;
   mutable Teuchos::RCP<Vector> keep_;  // 1 − mask, rebuilt when the prescribed set changes

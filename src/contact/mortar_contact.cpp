@@ -357,23 +357,15 @@ void MortarContact::add(const Vector& u, assembly::FESystem& sys, Vector& R, boo
   sys.add_block(dofs_, Rc, Kc, R, with_matrix);
 }
 
-void MortarContact::face_block(const std::vector<double>& fu, std::vector<double>& Rc,
-                               std::vector<double>& Kc, bool with_matrix) {
-  util::ScopedTimer timer(util::Phase::contact);
+std::vector<double> MortarContact::apply_point_law(Evaluation& ev) {
   const int nsx = disc_.body(0).num_cp_x();
-  const bool friction = opt_.friction > 0.0;
-  const double eN = eps_n(), eT = eps_t(), k0 = opt_.friction;
-  Evaluation ev;
-  ev.slip = friction;
-  // Pass 1: weighted gaps and slips → pressures, tractions, contact states.
-  evaluate(fu, 0, ev);
   if (weight0_.empty()) weight0_ = ev.w;  // reference mortar weights (first evaluation)
   PointInputs in{lambda_, lambda_t_, std::vector<double>(nsx), std::vector<double>(nsx)};
   for (int A = 0; A < nsx; ++A) {
     gap_[A] = in.gap_over_w[A] = ev.g[A] / weight0_[A];
     slip_[A] = in.slip_over_w[A] = ev.s[A] / weight0_[A];
   }
-  const PointLaw law{eN, eT, k0, disc_.body(0).length()};
+  const PointLaw law{eps_n(), eps_t(), opt_.friction, disc_.body(0).length()};
   const std::vector<PointResponse> r = evaluate_point_law(law, in);
   ev.cg.assign(nsx, 0.0);
   ev.cs.assign(nsx, 0.0);
@@ -387,37 +379,62 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
     ev.cg[A] = r[A].cg;
     ev.cs[A] = r[A].cs;
   }
+  return sgn;
+}
+
+void MortarContact::face_block(const std::vector<double>& fu, std::vector<double>& Rc,
+                               std::vector<double>& Kc, bool with_matrix) {
+  util::ScopedTimer timer(util::Phase::contact);
+  const int nsx = disc_.body(0).num_cp_x();
+  const bool friction = opt_.friction > 0.0;
+  const double eN = eps_n(), eT = eps_t(), k0 = opt_.friction;
+  Evaluation ev;
+  ev.slip = friction;
+  // Pass 1: weighted gaps and slips → pressures, tractions, contact states.
+  evaluate(fu, 0, ev);
+  const std::vector<double> sgn = apply_point_law(ev);
   // Pass 2: gradients (and the Hessian terms into K), only where an active point needs them.
+  // With the edge tangent, a point that is open but within the tolerance of touching
+  // (λ − ε_N g̃/w⁰ > −ε_N tol) enters the tangent as touching, without force: the augmented
+  // Lagrangian's solution puts the edge points of a contact zone exactly at the kink of
+  // ⟨λ − ε_N g̃/w⁰⟩ (λ → 0, g̃ → 0), and there Newton with the one-sided tangent of the open
+  // branch pushes them into the penalty and back (the line search then finds a decrease only
+  // within 1e-7 of the full step). The residual, and so every solution, is unchanged.
   ev.active.assign(nsx, 0);
-  for (int A = 0; A < nsx; ++A) ev.active[A] = state_[A] != open;
+  std::vector<char> near(nsx, 0);
+  for (int A = 0; A < nsx; ++A) {
+    near[A] =
+        edge_tangent_ && state_[A] == open && lambda_[A] - eN * gap_[A] > -eN * opt_.tolerance;
+    ev.active[A] = state_[A] != open || near[A];
+  }
   evaluate(fu, with_matrix ? 2 : 1, ev);
   const int n = ev.n;
   Rc.assign(n, 0.0);
   Kc.swap(ev.K);
+  auto add_outer = [&](double k, const double* x, const double* y) {
+    for (int a = 0; a < n; ++a)
+      if (x[a] != 0.0)
+        for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += k * x[a] * y[b];
+  };
   for (int A = 0; A < nsx; ++A) {
-    if (state_[A] == open) continue;
+    if (state_[A] == open && !near[A]) continue;
     const double* Ga = &ev.G[size_t(A) * n];
+    const double kn = eN / weight0_[A];
+    if (near[A]) {
+      if (with_matrix) add_outer(kn, Ga, Ga);
+      continue;
+    }
     const double* Sa = friction ? &ev.S[size_t(A) * n] : nullptr;
     for (int a = 0; a < n; ++a) Rc[a] += ev.cg[A] * Ga[a];
     if (friction)
       for (int a = 0; a < n; ++a) Rc[a] += traction_[A] * Sa[a];
     if (!with_matrix) continue;
-    const double kn = eN / weight0_[A];
-    for (int a = 0; a < n; ++a)
-      if (Ga[a] != 0.0)
-        for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += kn * Ga[a] * Ga[b];
+    add_outer(kn, Ga, Ga);
     if (!friction) continue;
-    if (state_[A] == stick) {  // stick: ∂t = (ε_T/w⁰) ∂s̃
-      const double kt = eT / weight0_[A];
-      for (int a = 0; a < n; ++a)
-        if (Sa[a] != 0.0)
-          for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += kt * Sa[a] * Sa[b];
-    } else {  // slip: ∂t = k₀ sign(τ) ∂p = −k₀ sign(τ) (ε_N/w⁰) ∂g̃
-      const double ks = -k0 * sgn[A] * kn;
-      for (int a = 0; a < n; ++a)
-        if (Sa[a] != 0.0)
-          for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += ks * Sa[a] * Ga[b];
-    }
+    if (state_[A] == stick)  // stick: ∂t = (ε_T/w⁰) ∂s̃
+      add_outer(eT / weight0_[A], Sa, Sa);
+    else  // slip: ∂t = k₀ sign(τ) ∂p = −k₀ sign(τ) (ε_N/w⁰) ∂g̃
+      add_outer(-k0 * sgn[A] * kn, Sa, Ga);
   }
 }
 

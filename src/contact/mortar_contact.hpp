@@ -104,6 +104,10 @@ class MortarContact {
   /// converged state satisfies the constraints to the tolerance whatever the penalty).
   void set_penalty_factor(double f) { penalty_factor_ = f; }
   double penalty_factor() const { return penalty_factor_; }
+  /// \brief The edge tangent (solvers::NonlinearProblem::set_edge_tangent): open points within
+  /// the tolerance of touching (λ − ε_N g̃/w⁰ > −ε_N tolerance) enter the tangent as touching,
+  /// without force; the residual is unchanged.
+  void set_edge_tangent(bool on) { edge_tangent_ = on; }
 
   /// Weighted gaps g̃, slips s̃, weights w (order 0), their gradients G, S over the face dofs
   /// (row-major per slave control point, order ≥ 1) and the Hessian part
@@ -136,8 +140,12 @@ class MortarContact {
 
  private:
   double penalty_factor_ = 1.0;
+  bool edge_tangent_ = false;
   /// normal_force of the face displacements fu.
   double shifted_force(const std::vector<double>& fu, double delta);
+  /// face_block's first pass: the point law at the weighted gaps and slips of ev (order 0) into
+  /// the contact states and ev's residual weights cg, cs; returns the slip signs.
+  std::vector<double> apply_point_law(Evaluation& ev);
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;
   /// prepare_points, reusing the last result for the same face displacements (the two passes of

@@ -228,6 +228,11 @@ void solver_keys(Schema& s) {
          "inexact Newton: an iterative linear solve (reuse factorization) stops at the relative "
          "residual min(1e-6, forcing |R|/scale); 0 (default) = every solve to 1e-12. Off by "
          "default: elastic pairs pass snap-throughs along a path that depends on it");
+  s.boolean("solver.newton.edge_tangent", n(&NewtonOptions::edge_tangent),
+            "after a failed line search, go on once with a tangent that counts contact points "
+            "within contact.tolerance of touching as touching (the residual is unchanged): the "
+            "contact-edge kink of the augmented Lagrangian; bilateral scenes use it. Off by "
+            "default: elastic pairs' snap-throughs then land differently from period to period");
   s.integer("solver.newton.max_cutbacks", f(&FallbackOptions::max_cutbacks), between(0, 30),
             "step halvings after a Newton failure before the run stops");
   s.integer("solver.newton.continuation_iterations", f(&FallbackOptions::continuation_iterations),

@@ -65,6 +65,7 @@ struct SlidingModel {
         thermal(thermal_phase(scene, sys)),
         linear(scene.linear_solver),
         L(scene.sample.length) {
+    prob.set_edge_tangent_switch([this](bool on) { contact.set_edge_tangent(on); });
     prob.set_extra_terms([this](const Vector& u, Vector& R, bool with_matrix) {
       contact.add(u, sys, R, with_matrix);
     });

@@ -62,6 +62,7 @@ class StabilizedProblem : public NonlinearProblem {
     add_to_diagonal(*K, shift_);
     return true;
   }
+  bool set_edge_tangent(bool on) override { return p_.set_edge_tangent(on); }
 
  private:
   void add(const Vector& u, Vector& R) const {
@@ -248,9 +249,45 @@ LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector&
   return out;
 }
 
+/// Switches the problem's edge tangent off when a solve that switched it on ends.
+struct EdgeTangentOff {
+  NonlinearProblem& problem;
+  const bool& on;
+  ~EdgeTangentOff() {
+    if (on) problem.set_edge_tangent(false);
+  }
+};
+
+/// The Newton direction du = K⁻¹ R (to the relative residual eta; 0: the solver's own);
+/// false, with the reason in res, if the linear solve failed.
+bool newton_direction(LinearSolver& linear, const Teuchos::RCP<CrsMatrix>& K, const Vector& R,
+                      double eta, Vector& du, NewtonResult& res) {
+  linear.set_matrix(K);
+  du.putScalar(0.0);
+  const LinearSolveResult ls = linear.solve(R, du, eta);
+  res.linear_iterations += ls.iterations;
+  if (!ls.converged) res.message = "linear solve failed: " + ls.message;
+  return ls.converged;
+}
+
+/// After a failed line search (with NewtonOptions::edge_tangent), once per solve: the same
+/// iterate again with the problem's edge
+/// tangent (newton.hpp), kept for the rest of the solve (EdgeTangentOff). Returns whether to
+/// iterate again; false with res.message set if u could not be evaluated again.
+bool switch_to_edge_tangent(NonlinearProblem& problem, const Vector& u, Vector& R,
+                            Teuchos::RCP<CrsMatrix>& K, const NewtonOptions& opt,
+                            NewtonResult& res) {
+  if (!opt.edge_tangent || res.edge_tangent || !problem.set_edge_tangent(true)) return false;
+  res.edge_tangent = true;
+  if (problem.residual_and_jacobian(u, R, K)) return true;
+  res.message = "residual cannot be evaluated at an accepted iterate";
+  return false;
+}
+
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                const NewtonOptions& opt, double reference_scale) {
   NewtonResult res;
+  const EdgeTangentOff edge_off{problem, res.edge_tangent};
   Vector R(u.getMap()), du(u.getMap()), trial(u.getMap()), Rt(u.getMap());
   Teuchos::RCP<CrsMatrix> K;
   if (!problem.residual_and_jacobian(u, R, K)) {
@@ -267,19 +304,17 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
       res.converged = true;
       return res;
     }
-    linear.set_matrix(K);
-    du.putScalar(0.0);
     const double eta = opt.forcing > 0.0 ? std::min(1e-6, opt.forcing * norm / scale) : 0.0;
-    const LinearSolveResult ls = linear.solve(R, du, eta);
-    res.linear_iterations += ls.iterations;
-    if (!ls.converged) {
-      res.message = "linear solve failed: " + ls.message;
-      return res;
-    }
+    if (!newton_direction(linear, K, R, eta, du, res)) return res;
     const bool expect_converged = predicts_convergence(previous, norm, tolerance);
     const LineSearch ls_step =
         line_search(problem, u, du, norm, expect_converged, opt, converged, trial, Rt, K);
     if (!ls_step.accepted) {
+      if (switch_to_edge_tangent(problem, u, R, K, opt, res)) {
+        previous = 0.0;
+        continue;
+      }
+      if (!res.message.empty()) return res;
       std::ostringstream msg;
       msg << "line search failed at iteration " << it + 1 << " (residual " << norm << ")";
       res.message = msg.str();

@@ -19,6 +19,12 @@ class NonlinearProblem {
   virtual bool residual(const Vector& u, Vector& R) = 0;
   /// \brief R(u) and the tangent ∂R/∂u.
   virtual bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) = 0;
+  /// \brief Optional: switch to (or back from) a tangent that counts the points at the edge of
+  /// an active set (contact points within the tolerance of touching) as active, without
+  /// changing R. Returns whether the problem has such a tangent. Newton switches it on for the
+  /// rest of a solve whose line search failed (newton_solve, NewtonOptions::edge_tangent) and
+  /// off at the end.
+  virtual bool set_edge_tangent(bool /*on*/) { return false; }
 };
 
 struct NewtonResult {
@@ -30,12 +36,16 @@ struct NewtonResult {
   /// Trial points evaluated without the tangent because the quadratic rate predicted
   /// convergence, that then did not converge (each cost one more evaluation).
   int missed_predictions = 0;
+  /// Whether a failed line search switched the problem to its edge tangent in this solve.
+  bool edge_tangent = false;
 };
 
 /// \brief Solve R(u) = 0 from the initial guess u. Convergence: ‖R‖ ≤ absolute tolerance or
 /// ‖R‖ ≤ relative tolerance × max(‖R(u₀)‖, reference_scale). A failed linear solve, a residual
 /// that cannot be evaluated along the whole backtracking path, or the iteration limit end it
-/// with the reason in `message`; u then holds the last accepted iterate.
+/// with the reason in `message`; u then holds the last accepted iterate. With
+/// options.edge_tangent a failed line search is retried once with the problem's edge tangent
+/// (NonlinearProblem::set_edge_tangent) when it has one, before it ends the solve.
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                           const NewtonOptions& options, double reference_scale = 0.0);
 

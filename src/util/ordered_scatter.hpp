@@ -3,6 +3,7 @@
 /// \brief A parallel loop whose scattered sums do not depend on the thread count.
 
 #include <Kokkos_Core.hpp>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -35,9 +36,10 @@ int ordered_scatter(const char* label, int n, const Compute& compute,
     return failures;
   }
 #endif
-  std::vector<Out> buffer(static_cast<size_t>(n));
+  // Not value-initialized: compute writes what accumulate reads (an Out may be kilobytes).
+  std::unique_ptr<Out[]> buffer(new Out[static_cast<size_t>(n)]);
   std::vector<char> ok(static_cast<size_t>(n), 0);
-  Out* b = buffer.data();
+  Out* b = buffer.get();
   char* f = ok.data();
   Kokkos::parallel_for(label, Kokkos::RangePolicy<Exec>(0, n),
                        [&](const int k) { f[k] = compute(k, b[k]) ? 1 : 0; });

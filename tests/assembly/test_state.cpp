@@ -37,8 +37,8 @@ TEST(MaterialState, TrialCommitAndNoStateForElasticBodies) {
   sys.assemble_mechanics(mats, dt, u3, Rb, true);  // a rejected trial
   sys.assemble_mechanics(mats, dt, u2, Rb, false);
   d.update(1.0, Ra, -1.0, Rb, 0.0);
-  // The committed state was not touched: equal up to the round-off of the threaded atomic
-  // scatter (bitwise on one thread).
+  // The committed state was not touched: equal up to round-off (the scatter sums in a fixed
+  // order, so this is bitwise in practice).
   EXPECT_LE(d.normInf(), 1e-13 * Ra.normInf());
   // Committing u3 changes the history, hence the response at u2.
   sys.assemble_mechanics(mats, dt, u3, Rb, false);

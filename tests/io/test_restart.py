@@ -160,9 +160,9 @@ r = run("--out", "full")
 full_wall = time.time() - t0
 check(r.returncode == 0 and status("full") == "finished", f"uninterrupted run ({full_wall:.1f} s)")
 if "Kokkos Serial" not in r.stdout:
-    # Threads sum the assembly atomically in no fixed order: two uninterrupted runs already
-    # differ at round-off, which Newton's tolerance lets grow (test_sweep measured 1e-10). The
-    # regression tests' tolerance then, and newton.log compared line by line in length only.
+    # Threads: the scattered sums follow a fixed order (element colours, util::ordered_scatter),
+    # but bitwise equality of two threaded runs has not been established (Kokkos reductions),
+    # so the regression tests' tolerance, and newton.log compared line by line in length only.
     # Values that are round-off themselves (the thermal solve's energy balance, ~1e-12) get
     # 1e-10 absolute.
     RTOL, ATOL, BITWISE = 1e-8, 1e-10, False

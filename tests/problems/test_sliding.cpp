@@ -90,6 +90,35 @@ solver: {newton: {relative_tolerance: 1.0e-8}}
   EXPECT_LE(most, 8) << "Newton iterations of the hardest dragging step (measured: 7)";
 }
 
+// The bilateral pair (regression scene coarse-bilateral, viscoelastic, k₀ = 0.2): the augmented
+// Lagrangian leaves the edge points of its contact spots at the kink of ⟨λ − ε_N g̃/w⁰⟩, where
+// Newton with the open branch's tangent pushes them into the penalty and back; the line search
+// then finds a decrease only within 1e-7 of the full step and the step halved (steps 9, 9, 10,
+// 34 and 44 of this window without the edge tangent, MortarContact::set_edge_tangent). With
+// the edge tangent after a failed line search (solver.newton.edge_tangent), the window passes at
+// the nominal steps.
+TEST(Sliding, BilateralContactEdgesDoNotHalveTheStep) {
+  const auto r = run_sliding_yaml(R"(
+roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}
+sample:
+  slave:  {degree: 3, elements: [12, 5]}
+  master: {degree: 3, elements: [12, 5]}
+loading: {ramp_steps: 10, drag_time: 0.7, time_step: 0.02}
+averaging: {start: 0.0, duration: 0.7}
+contact: {friction: 0.2}
+solver:
+  newton: {relative_tolerance: 1.0e-8, edge_tangent: true}
+)");
+  int cutbacks = 0, nominal = 0;
+  for (const auto& s : r.steps) {
+    cutbacks += s.solver.cutbacks;
+    if (s.point.dragging && s.point.t_drag > 0.02 + 1e-9)  // after the start-up
+      nominal += std::abs(s.point.dt - 0.02) < 1e-12;
+  }
+  EXPECT_EQ(cutbacks, 0);
+  EXPECT_EQ(nominal, 34);  // every step of (0.02, 0.7] T₀ at Δt = 0.02 T₀
+}
+
 using slipscale::testing::coarse_default;
 
 TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {

@@ -5,9 +5,11 @@ usage: check_threads.py RTOL -- COMMAND ...
 Runs COMMAND with OMP_NUM_THREADS=1 and with OMP_NUM_THREADS=2 and compares every numeric
 value of the two SUMMARY lines: |a - b| <= RTOL |a| + 1e-15. The sums that threads scatter
 (element assembly by colour, mortar integrals by util::ordered_scatter) are summed in the same
-order at every thread count, so the two runs follow the same path even where the path turns
-round-off into differences far above it (coarse-bilateral: its Serial reference is not met by
-the OpenMP Trilinos build, whose library round-off differs; README, Verification).
+order at every thread count, so the two runs follow the same path even in a scene whose path
+turns round-off into differences far above it (coarse-bilateral). What is left differs within
+Newton's tolerance: the residual norms are reduced per thread, which can move a converged
+iterate (measured 1.1e-12 on k_m; with atomic scatter, 1.2e-4: another path). README,
+Verification.
 """
 import os
 import subprocess

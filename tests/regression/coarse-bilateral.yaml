@@ -1,6 +1,7 @@
 # Regression scene: bilateral roughness (Fig. 7) on a coarse sample (cubic, 12 x 5 elements per
 # body), mechanical phase only, 2 T0 of dragging averaged over the second. Its SUMMARY line is
-# compared with tests/regression/coarse-bilateral.json (README, Verification).
+# compared with tests/regression/coarse-bilateral.json (README, Verification). With the edge
+# tangent after a failed line search (7 halvings; 25 without).
 name: coarse-bilateral
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}
 sample:
@@ -10,4 +11,4 @@ loading: {ramp_steps: 10, drag_time: 2.0, time_step: 0.02}
 averaging: {start: 1.0, duration: 1.0}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, edge_tangent: true}

@@ -6,8 +6,8 @@ continuation), run on NP ranks (one rank per case). Asserted:
 - the table equals the single-scene runs: every average of each finished row equals the
   summary.json of `slipscale run` with the same overrides, to the regression tests' tolerance
   (rtol 1e-8, atol 1e-12). Measured: the Serial build 0 and 3e-15 (the same code on one rank);
-  the OpenMP build with two threads up to 9.5e-11, because its atomic sums are not
-  bit-reproducible and Newton's 1e-8 tolerance amplifies the round-off;
+  the OpenMP build with two threads up to 9.5e-11 (measured while its sums were atomic, in no
+  fixed order; they follow a fixed order since the ordered scatter);
 - resumable: a sweep killed (SIGKILL to the whole process group) right after its first finished
   case (a failed one does not count: a rerun runs it again) and rerun skips that case ('finished earlier', its summary.json byte-identical) and
   finishes the rest;

@@ -58,8 +58,7 @@ TEST(ThermalPhase, LargeConductanceLimit) {
   const double j4 = r4.averages.at("theta_c_macro"), j5 = r5.averages.at("theta_c_macro");
   std::printf("k_c 1e4: theta_c %.6f, <theta_c> %.3e;  k_c 1e5: theta_c %.6f, <theta_c> %.3e\n", j4,
               c4, j5, c5);
-  // The mechanics does not see k_c: the same contact in both runs (to round-off: threaded
-  // atomic sums are not bit-reproducible).
+  // The mechanics does not see k_c: the same contact in both runs (to round-off).
   EXPECT_NEAR(r4.averages.at("k_m"), r5.averages.at("k_m"), 1e-12 * r5.averages.at("k_m"));
   // ⟨ϑ_c⟩ k_c → const (the contact spots' conductance resistance 1/(k_c p) scales out) ...
   EXPECT_NEAR(c4 * 1e4, c5 * 1e5, 0.05 * c5 * 1e5);
