@@ -229,7 +229,9 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
     for (size_t b = 0; b < quad_.size(); ++b) {
       // Per element, summed below in the colour order of the kernels: the same sums at every
       // thread count (and the Serial build's).
-      Kokkos::View<double* [5]> sums("slipscale::assembly::integrals", quad_[b].num_elements());
+      Kokkos::View<double* [5]> sums(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "slipscale::assembly::integrals"),
+          quad_[b].num_elements());  // every element writes its row
       basis::with_degree(quad_[b].degree, [&](auto p) {
         constexpr int P = decltype(p)::value;
         if (materials[b].law.symmetric_tangent())

@@ -417,13 +417,10 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
         for (int b = 0; b < n; ++b) Kc[size_t(a) * n + b] += k * x[a] * y[b];
   };
   for (int A = 0; A < nsx; ++A) {
-    if (state_[A] == open && !near[A]) continue;
     const double* Ga = &ev.G[size_t(A) * n];
     const double kn = eN / weight0_[A];
-    if (near[A]) {
-      if (with_matrix) add_outer(kn, Ga, Ga);
-      continue;
-    }
+    if (near[A] && with_matrix) add_outer(kn, Ga, Ga);  // near ⇒ open: no residual term
+    if (state_[A] == open) continue;
     const double* Sa = friction ? &ev.S[size_t(A) * n] : nullptr;
     for (int a = 0; a < n; ++a) Rc[a] += ev.cg[A] * Ga[a];
     if (friction)

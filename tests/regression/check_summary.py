@@ -22,22 +22,30 @@ def parse(line):
     return out
 
 
+def run_summary(cmd, env=None, who="check_summary"):
+    """Runs cmd (echoing its output) and returns its last SUMMARY line parsed, or None with the
+    reason printed."""
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    sys.stdout.write(proc.stdout)
+    sys.stderr.write(proc.stderr)
+    if proc.returncode != 0:
+        print(f"{who}: command failed with exit code {proc.returncode}")
+        return None
+    lines = [l for l in proc.stdout.splitlines() if l.startswith("SUMMARY")]
+    if not lines:
+        print(f"{who}: no SUMMARY line in the output")
+        return None
+    return parse(lines[-1])
+
+
 def main(argv):
     regen = "--regenerate" in argv
     argv = [a for a in argv if a != "--regenerate"]
     sep = argv.index("--")
     ref_path, cmd = argv[0], argv[sep + 1:]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    sys.stdout.write(proc.stdout)
-    sys.stderr.write(proc.stderr)
-    if proc.returncode != 0:
-        print(f"check_summary: command failed with exit code {proc.returncode}")
+    got = run_summary(cmd)
+    if got is None:
         return 1
-    lines = [l for l in proc.stdout.splitlines() if l.startswith("SUMMARY")]
-    if not lines:
-        print("check_summary: no SUMMARY line in the output")
-        return 1
-    got = parse(lines[-1])
     if regen:
         try:
             ref = json.load(open(ref_path))

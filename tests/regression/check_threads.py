@@ -12,24 +12,17 @@ iterate (measured 1.1e-12 on k_m; with atomic scatter, 1.2e-4: another path). RE
 Verification.
 """
 import os
-import subprocess
 import sys
 
-from check_summary import parse
+from check_summary import run_summary
 
 
 def summary(cmd, threads):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="false")
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
-    sys.stdout.write(proc.stdout)
-    sys.stderr.write(proc.stderr)
-    if proc.returncode != 0:
-        raise SystemExit(f"check_threads: command failed at {threads} thread(s) "
-                         f"with exit code {proc.returncode}")
-    lines = [l for l in proc.stdout.splitlines() if l.startswith("SUMMARY")]
-    if not lines:
-        raise SystemExit(f"check_threads: no SUMMARY line at {threads} thread(s)")
-    return parse(lines[-1])
+    got = run_summary(cmd, env, f"check_threads ({threads} thread(s))")
+    if got is None:
+        raise SystemExit(1)
+    return got
 
 
 def main(argv):
