@@ -51,97 +51,72 @@ struct PointInput {
   double xi_old = 0.0;  ///< master parameter ξₙ of the material point at the step start
 };
 
-/// \brief Adds the point's contributions to, for the PS+1 slave functions of its span,
-///   gap[a]    += N_a g_N dΓ,   g_N = (x_s − x_m)·n_m at the closest master point ξ,
-///   slip[a]   += N_a (ξ − ξₙ) ‖∂x_m/∂ξ‖ dΓ   (only with_slip),
-///   weight[a] += N_a dΓ.
-/// The slip is the relative tangential motion of the slave material point over the step,
-/// measured in the master's convective coordinate: invariant under rigid motions of the pair
-/// (frame-indifferent), zero for a rigid motion of both bodies together.
-/// The projection converges in double (Newton with the exact second derivative, Gauss–Newton
-/// where the curvature term dominates), then Newton steps in T at the solution carry the
-/// derivatives of ξ: one step gives dξ/dx exactly (all the gap needs to second order: g_N is
-/// stationary in ξ at the closest point), a second gives d²ξ exactly (the Newton map has zero
-/// ξ-derivative at its fixed point), which the slip needs. Returns false if the projection does
-/// not converge.
-template <int PS, int PM, class T>
-KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap[PS + 1],
-                                          T slip[PS + 1], T weight[PS + 1]) {
-  using std::sqrt;
-  auto val = [](const T& v) { return Sacado::ScalarValue<T>::eval(v); };
-  double Ns[PS + 1], dNs[PS + 1];
-  basis::BSpline<PS>::eval(in.knots_s, in.eta, Ns, dNs);
-  T p[2] = {0.0, 0.0}, dp[2] = {0.0, 0.0};
-  for (int a = 0; a <= PS; ++a)
-    for (int i = 0; i < 2; ++i) {
-      p[i] += Ns[a] * in.xs[a][i];
-      dp[i] += dNs[a] * in.xs[a][i];
+namespace detail {
+
+/// The master curve c(ξ) = Σ_b N_b(ξ) x_b of one span at a double ξ and f(ξ) = (c − p)·c′,
+/// f′ = c′·c′ + (c − p)·c″ (the closest-point condition and its derivative).
+template <int PM>
+KOKKOS_INLINE_FUNCTION void master_curve(const double* knots_m, double xi, const double (*xm)[2],
+                                         const double pt[2], double c[2], double dc[2], double& f,
+                                         double& df) {
+  double Nm[PM + 1], dNm[PM + 1], d2Nm[PM + 1];
+  basis::bspline_second_derivatives<PM>(knots_m, xi, Nm, dNm, d2Nm);
+  double d2c[2];
+  for (int i = 0; i < 2; ++i) {
+    c[i] = 0.0, dc[i] = 0.0, d2c[i] = 0.0;
+    for (int b = 0; b <= PM; ++b) {
+      c[i] += Nm[b] * xm[b][i];
+      dc[i] += dNm[b] * xm[b][i];
+      d2c[i] += d2Nm[b] * xm[b][i];
     }
-  const T dgamma = in.weight * sqrt(dp[0] * dp[0] + dp[1] * dp[1]);
-  // f(ξ) = (c(ξ) − p)·c′(ξ) = 0, f′ = c′·c′ + (c − p)·c″ at a double ξ (control points and p
-  // in double or, for T = double, in T).
-  auto master = [&](double xi, const auto& xm, const auto* pt, auto* c, auto* dc, auto& f,
-                    auto& df) {
-    double Nm[PM + 1], dNm[PM + 1], d2Nm[PM + 1];
-    basis::bspline_second_derivatives<PM>(in.knots_m, xi, Nm, dNm, d2Nm);
-    std::decay_t<decltype(c[0])> d2c[2];
-    for (int i = 0; i < 2; ++i) {
-      c[i] = 0.0, dc[i] = 0.0, d2c[i] = 0.0;
-      for (int b = 0; b <= PM; ++b) {
-        c[i] += Nm[b] * xm[b][i];
-        dc[i] += dNm[b] * xm[b][i];
-        d2c[i] += d2Nm[b] * xm[b][i];
-      }
-    }
-    f = (c[0] - pt[0]) * dc[0] + (c[1] - pt[1]) * dc[1];
-    df = dc[0] * dc[0] + dc[1] * dc[1] + (c[0] - pt[0]) * d2c[0] + (c[1] - pt[1]) * d2c[1];
-  };
-  // The closest point in double (values only), then Newton steps in T.
-  double xmv[PM + 1][2], pv[2] = {val(p[0]), val(p[1])};
-  for (int b = 0; b <= PM; ++b) xmv[b][0] = val(in.xm[b][0]), xmv[b][1] = val(in.xm[b][1]);
-  double xi = in.xi_start;
-  const double hm = in.knots_m[PM] - in.knots_m[PM - 1];
-  bool ok = false, regular = true;
+  }
+  f = (c[0] - pt[0]) * dc[0] + (c[1] - pt[1]) * dc[1];
+  df = dc[0] * dc[0] + dc[1] * dc[1] + (c[0] - pt[0]) * d2c[0] + (c[1] - pt[1]) * d2c[1];
+}
+
+/// The closest master point of p on the span, in double: Newton with the exact second
+/// derivative, Gauss–Newton where the curvature term dominates (`regular` false: f′ ≈ 0, a
+/// degenerate point at the master's center of curvature), steps capped at one span width.
+/// Returns whether it converged; xi is the last iterate.
+template <int PM>
+KOKKOS_INLINE_FUNCTION bool closest_point(const double* knots_m, const double (*xm)[2],
+                                          const double pv[2], double& xi, bool& regular) {
+  const double hm = knots_m[PM] - knots_m[PM - 1];
+  regular = true;
   for (int it = 0; it < 60; ++it) {
     double cv[2], dcv[2], fv, dfv;
-    master(xi, xmv, pv, cv, dcv, fv, dfv);
+    master_curve<PM>(knots_m, xi, xm, pv, cv, dcv, fv, dfv);
     const double tt = dcv[0] * dcv[0] + dcv[1] * dcv[1];
     regular = dfv > 1e-8 * tt;  // a strict local minimum: ξ(x) is smooth there
     double step = fv / (regular ? dfv : tt);
     step = step > hm ? hm : (step < -hm ? -hm : step);
     xi -= step;
-    if (std::abs(step) < 1e-15 * (1.0 + std::abs(xi)) || std::abs(fv) < 1e-15 * tt) {
-      ok = true;
-      break;
-    }
+    if (std::abs(step) < 1e-15 * (1.0 + std::abs(xi)) || std::abs(fv) < 1e-15 * tt) return true;
   }
-  // Not converged on this span's polynomial (a closest point just beyond the span's end, or a
-  // degenerate one at the master's center of curvature, f′ ≈ 0): keep the start, the host's
-  // closest point on the whole curve. At a degenerate point ξ is held fixed in the derivatives
-  // (exact to first order since g_N is stationary in ξ); such points are far from contact.
-  if (!ok) xi = in.xi_start;
-  if (!ok && !(in.xi_start == in.xi_start)) return false;
-  const int steps = !regular ? 0 : (in.with_slip ? 2 : 1);
-  // In T the master curve is evaluated by its Taylor polynomial about the double ξ (exact: the
-  // span's curve is a polynomial of degree PM), c⁽ᵏ⁾(ξ + δ) = Σⱼ c⁽ᵏ⁺ʲ⁾(ξ) δʲ/j! by Horner, with
-  // the coefficients c⁽ʲ⁾(ξ) = Σ_b N_b⁽ʲ⁾(ξ) x_b: a few products in T instead of the Cox–de Boor
-  // recursion on a T argument (the costliest part of the Hessian pass).
-  T ck[PM + 1][2];
-  if constexpr (!std::is_same_v<T, double>) {
-    double D[PM + 1][PM + 1];
-    basis::bspline_all_derivatives<PM>(in.knots_m, xi, D);
-    for (int k = 0; k <= PM; ++k)
-      for (int i = 0; i < 2; ++i) {
-        ck[k][i] = 0.0;
-        for (int b = 0; b <= PM; ++b) ck[k][i] += D[k][b] * in.xm[b][i];
-      }
-  }
-  auto master_t = [&](const T& x, T* c, T* dc, T& f, T& df) {
-    if constexpr (std::is_same_v<T, double>) {
-      master(x, in.xm, p, c, dc, f, df);
+  return false;
+}
+
+/// In T the master curve is evaluated by its Taylor polynomial about the double ξ (exact: the
+/// span's curve is a polynomial of degree PM), c⁽ᵏ⁾(ξ + δ) = Σⱼ c⁽ᵏ⁺ʲ⁾(ξ) δʲ/j! by Horner, from
+/// the coefficients ck[j] = c⁽ʲ⁾(ξ) = Σ_b N_b⁽ʲ⁾(ξ) x_b: a few products in T instead of the
+/// Cox–de Boor recursion on a T argument (the costliest part of the Hessian pass). From ξ, `steps`
+/// Newton steps in T on f = (c − p)·c′ = 0 carry the derivatives of ξ into xit (one step gives
+/// dξ exactly, a second d²ξ: the Newton map has zero ξ-derivative at its fixed point); then
+/// the curve's c and c′ at xit.
+template <int PM, class T>
+KOKKOS_INLINE_FUNCTION void closest_point_derivatives(const T (*ck)[2], double xi, const T p[2],
+                                                      int steps, T& xit, T c[2], T dc[2]) {
+  // c, c′ (and c″ with f, f′ when `newton`) at x = ξ + δ; at δ = 0 (the first step: xit = ξ,
+  // a constant) the polynomials are their leading coefficients, exactly what Horner gives.
+  auto master_t = [&](const T& x, bool at_xi, bool newton, T& f, T& df) {
+    T d2c[2];
+    if (at_xi) {
+      for (int i = 0; i < 2; ++i) c[i] = ck[0][i], dc[i] = ck[1][i];
+      if (newton)
+        for (int i = 0; i < 2; ++i) d2c[i] = PM >= 2 ? ck[2][i] : T(0.0);
     } else {
       const T dl = x - xi;
-      T dlj[PM + 1], d2c[2];  // δ/j
+      T dlj[PM + 1];  // δ/j
       for (int j = 1; j <= PM; ++j) dlj[j] = dl / double(j);
       // The k-th derivative's polynomial: Σⱼ ck[k + j] dlʲ/j!, j = 0..PM − k, by Horner.
       auto derivative = [&](int k, int i) {
@@ -152,19 +127,103 @@ KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap
       for (int i = 0; i < 2; ++i) {
         c[i] = derivative(0, i);
         dc[i] = derivative(1, i);
-        d2c[i] = PM >= 2 ? derivative(2, i) : T(0.0);
+        if (newton) d2c[i] = PM >= 2 ? derivative(2, i) : T(0.0);
       }
-      f = (c[0] - p[0]) * dc[0] + (c[1] - p[1]) * dc[1];
-      df = dc[0] * dc[0] + dc[1] * dc[1] + (c[0] - p[0]) * d2c[0] + (c[1] - p[1]) * d2c[1];
     }
+    if (!newton) return;
+    f = (c[0] - p[0]) * dc[0] + (c[1] - p[1]) * dc[1];
+    df = dc[0] * dc[0] + dc[1] * dc[1] + (c[0] - p[0]) * d2c[0] + (c[1] - p[1]) * d2c[1];
   };
-  T c[2], dc[2], f, df;
-  T xit = xi;
+  T f, df;
+  xit = xi;
   for (int s = 0; s < steps; ++s) {
-    master_t(xit, c, dc, f, df);
+    master_t(xit, s == 0, true, f, df);
     xit = xit - f / df;
   }
-  master_t(xit, c, dc, f, df);
+  master_t(xit, steps == 0, false, f, df);
+}
+
+/// The double part of a point: its slave functions (N_a, N_a′ at η), the closest master point ξ
+/// and how many Newton steps in T its derivatives need (0 at a degenerate point: ξ held fixed,
+/// exact to first order since g_N is stationary in ξ; such points are far from contact).
+template <int PS>
+struct PointFrame {
+  double Ns[PS + 1], dNs[PS + 1];
+  double xi;
+  int steps;
+};
+
+/// The closest point of the slave point pv (fr.Ns set) into fr; false if the projection failed
+/// and the start is not a number.
+template <int PS, int PM, class T>
+KOKKOS_INLINE_FUNCTION bool point_frame(const PointInput<PS, PM, T>& in, const double pv[2],
+                                        PointFrame<PS>& fr) {
+  auto val = [](const T& v) { return Sacado::ScalarValue<T>::eval(v); };
+  double xmv[PM + 1][2];
+  for (int b = 0; b <= PM; ++b) xmv[b][0] = val(in.xm[b][0]), xmv[b][1] = val(in.xm[b][1]);
+  fr.xi = in.xi_start;
+  bool regular = true;
+  const bool ok = closest_point<PM>(in.knots_m, xmv, pv, fr.xi, regular);
+  // Not converged on this span's polynomial (a closest point just beyond the span's end, or a
+  // degenerate one, f′ ≈ 0): keep the start, the host's closest point on the whole curve.
+  if (!ok) fr.xi = in.xi_start;
+  if (!ok && !(in.xi_start == in.xi_start)) return false;
+  fr.steps = !regular ? 0 : (in.with_slip ? 2 : 1);
+  return true;
+}
+
+}  // namespace detail
+
+/// \brief Adds the point's contributions to, for the PS+1 slave functions of its span,
+///   gap[a]    += N_a g_N dΓ,   g_N = (x_s − x_m)·n_m at the closest master point ξ,
+///   slip[a]   += N_a (ξ − ξₙ) ‖∂x_m/∂ξ‖ dΓ   (only with_slip),
+///   weight[a] += N_a dΓ.
+/// The slip is the relative tangential motion of the slave material point over the step,
+/// measured in the master's convective coordinate: invariant under rigid motions of the pair
+/// (frame-indifferent), zero for a rigid motion of both bodies together.
+/// The projection converges in double (detail::closest_point), then Newton steps in T at the
+/// solution carry the derivatives of ξ (detail::closest_point_derivatives): one step gives
+/// dξ/dx exactly (all the gap needs to second order: g_N is stationary in ξ at the closest
+/// point), a second gives d²ξ exactly, which the slip needs. Returns false if the projection
+/// does not converge. The mortar kernel differentiates the same integrand in fewer variables
+/// (point_contact_reduced).
+template <int PS, int PM, class T>
+KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap[PS + 1],
+                                          T slip[PS + 1], T weight[PS + 1]) {
+  using std::sqrt;
+  auto val = [](const T& v) { return Sacado::ScalarValue<T>::eval(v); };
+  detail::PointFrame<PS> fr;
+  const double *Ns = fr.Ns, *dNs = fr.dNs;
+  basis::BSpline<PS>::eval(in.knots_s, in.eta, fr.Ns, fr.dNs);
+  T p[2] = {0.0, 0.0}, dp[2] = {0.0, 0.0};
+  for (int a = 0; a <= PS; ++a)
+    for (int i = 0; i < 2; ++i) {
+      p[i] += Ns[a] * in.xs[a][i];
+      dp[i] += dNs[a] * in.xs[a][i];
+    }
+  const T dgamma = in.weight * sqrt(dp[0] * dp[0] + dp[1] * dp[1]);
+  const double pv[2] = {val(p[0]), val(p[1])};
+  if (!detail::point_frame<PS, PM, T>(in, pv, fr)) return false;
+  T c[2], dc[2], xit;
+  if constexpr (std::is_same_v<T, double>) {
+    double f, df;
+    xit = fr.xi;
+    for (int s = 0; s < fr.steps; ++s) {
+      detail::master_curve<PM>(in.knots_m, xit, in.xm, p, c, dc, f, df);
+      xit = xit - f / df;
+    }
+    detail::master_curve<PM>(in.knots_m, xit, in.xm, p, c, dc, f, df);
+  } else {
+    double D[PM + 1][PM + 1];
+    basis::bspline_all_derivatives<PM>(in.knots_m, fr.xi, D);
+    T ck[PM + 1][2];
+    for (int k = 0; k <= PM; ++k)
+      for (int i = 0; i < 2; ++i) {
+        ck[k][i] = 0.0;
+        for (int b = 0; b <= PM; ++b) ck[k][i] += D[k][b] * in.xm[b][i];
+      }
+    detail::closest_point_derivatives<PM, T>(ck, fr.xi, p, fr.steps, xit, c, dc);
+  }
   const T tn = sqrt(dc[0] * dc[0] + dc[1] * dc[1]);
   const T g = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / tn;
   for (int a = 0; a <= PS; ++a) {
@@ -175,6 +234,53 @@ KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap
     const T s = (xit - in.xi_old) * tn;
     for (int a = 0; a <= PS; ++a) slip[a] += Ns[a] * s * dgamma;
   }
+  return true;
+}
+
+/// \brief The point's integrand in its reduced variables, for the derivatives. Every quantity of
+/// a point depends on the 20 control-point coordinates (quartic/quartic) only through
+/// y = (p, p′, c⁽⁰⁾(ξ), …, c⁽ᴾᴹ⁾(ξ)) ∈ ℝ^{4 + 2(PM+1)}: the slave point and tangent are linear in
+/// the slave coordinates (N_a, N_a′) and the master's Taylor coefficients at the double ξ are
+/// linear in the master's (N_b⁽ᵏ⁾(ξ)), with the same ξ as point_contact. So T differentiates in
+/// those 14 variables (`seed(r, value)` makes variable r), and the caller maps derivatives back
+/// with the chain rule through the constant matrix ∂y/∂x, whose entries this writes:
+/// `ys[a]` = (N_a, N_a′) for slave coordinate (a, i) onto y_i, y_{2+i}, and `ym[b][k]` =
+/// N_b⁽ᵏ⁾(ξ) for master coordinate (b, i) onto y_{4+2k+i}. Returns the point scalars
+/// G = g_N dΓ, Sl = (ξ − ξₙ) ‖c′‖ dΓ (with_slip) and W = dΓ, so that gap[a] = N_a G etc.
+template <int PS, int PM, class T, class Seed>
+KOKKOS_INLINE_FUNCTION bool point_contact_reduced(const PointInput<PS, PM, double>& in,
+                                                  const Seed& seed, double Ns[PS + 1],
+                                                  double ys[PS + 1][2], double ym[PM + 1][PM + 1],
+                                                  T& G, T& Sl, T& W) {
+  using std::sqrt;
+  detail::PointFrame<PS> fr;
+  basis::BSpline<PS>::eval(in.knots_s, in.eta, fr.Ns, fr.dNs);
+  double pv[2] = {0.0, 0.0}, dpv[2] = {0.0, 0.0};
+  for (int a = 0; a <= PS; ++a)
+    for (int i = 0; i < 2; ++i) {
+      pv[i] += fr.Ns[a] * in.xs[a][i];
+      dpv[i] += fr.dNs[a] * in.xs[a][i];
+    }
+  if (!detail::point_frame<PS, PM, double>(in, pv, fr)) return false;
+  for (int a = 0; a <= PS; ++a) Ns[a] = fr.Ns[a], ys[a][0] = fr.Ns[a], ys[a][1] = fr.dNs[a];
+  double D[PM + 1][PM + 1];
+  basis::bspline_all_derivatives<PM>(in.knots_m, fr.xi, D);
+  for (int b = 0; b <= PM; ++b)
+    for (int k = 0; k <= PM; ++k) ym[b][k] = D[k][b];
+  const T p[2] = {seed(0, pv[0]), seed(1, pv[1])}, dp[2] = {seed(2, dpv[0]), seed(3, dpv[1])};
+  T ck[PM + 1][2];
+  for (int k = 0; k <= PM; ++k)
+    for (int i = 0; i < 2; ++i) {
+      double v = 0.0;
+      for (int b = 0; b <= PM; ++b) v += D[k][b] * in.xm[b][i];
+      ck[k][i] = seed(4 + 2 * k + i, v);
+    }
+  T c[2], dc[2], xit;
+  detail::closest_point_derivatives<PM, T>(ck, fr.xi, p, fr.steps, xit, c, dc);
+  const T tn = sqrt(dc[0] * dc[0] + dc[1] * dc[1]);
+  W = in.weight * sqrt(dp[0] * dp[0] + dp[1] * dp[1]);
+  G = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / tn * W;
+  Sl = in.with_slip ? T((xit - in.xi_old) * tn * W) : T(0.0);
   return true;
 }
 

@@ -243,41 +243,86 @@ void MortarContact::evaluate(const std::vector<double>& fu, int order, Evaluatio
 namespace {
 
 /// One integration point's contributions to the weighted gaps, slips and weights of its slave
-/// functions a (order 0), to their gradients G, S (order ≥ 1) and to the Hessian term
-/// H = cg_A ∂²g̃_a + cs_A ∂²s̃_a (order 2), in plain numbers.
+/// functions a (order 0), and, through the point scalars G = g_N dΓ and Sl (gap[a] = N_a G,
+/// point_contact_reduced), to their gradients (∂g̃_a = N_a ∂G, order ≥ 1) and to the Hessian
+/// term H = Σ_a N_a (cg_A ∂²G + cs_A ∂²Sl) (order 2), in the point's nd local variables.
 template <int PS, int PM, int Order>
 struct PointSums {
   static constexpr int nd = 2 * (PS + 1) + 2 * (PM + 1);
   static constexpr int NG = Order >= 1 ? nd : 1, NH = Order == 2 ? nd : 1;
   double g[PS + 1], s[PS + 1], w[PS + 1];
-  double G[PS + 1][NG], S[PS + 1][NG];
-  double H[PS + 1][NH][NH];
-  bool hessian[PS + 1];
+  double Ns[PS + 1];
+  double dG[NG], dS[NG];
+  double H[NH][NH];
+  bool hessian;
+};
+
+/// The chain rule from the point's reduced variables y (point_contact_reduced) to its local
+/// variables x: column v of ∂y/∂x as at most PM + 1 (row, coefficient) pairs.
+template <int PS, int PM>
+struct ReducedMap {
+  static constexpr int nd = 2 * (PS + 1) + 2 * (PM + 1);
+  int count[nd];
+  int row[nd][PM + 1];
+  double coef[nd][PM + 1];
+
+  ReducedMap(const double (*ys)[2], const double (*ym)[PM + 1]) {
+    for (int a = 0; a <= PS; ++a)
+      for (int i = 0; i < 2; ++i) {
+        const int v = 2 * a + i;
+        count[v] = 2;
+        row[v][0] = i, coef[v][0] = ys[a][0];      // p_i
+        row[v][1] = 2 + i, coef[v][1] = ys[a][1];  // p′_i
+      }
+    for (int b = 0; b <= PM; ++b)
+      for (int i = 0; i < 2; ++i) {
+        const int v = 2 * (PS + 1) + 2 * b + i;
+        count[v] = PM + 1;
+        for (int k = 0; k <= PM; ++k) row[v][k] = 4 + 2 * k + i, coef[v][k] = ym[b][k];  // c⁽ᵏ⁾_i
+      }
+  }
+  /// out[v] = Σ_r (∂y_r/∂x_v) d(r).
+  template <class D>
+  void gradient(const D& d, double* out) const {
+    for (int v = 0; v < nd; ++v) {
+      double x = 0.0;
+      for (int j = 0; j < count[v]; ++j) x += coef[v][j] * d(row[v][j]);
+      out[v] = x;
+    }
+  }
+  /// H = (∂y/∂x)ᵀ Hy (∂y/∂x), Hy(r, s) the Hessian in y.
+  template <int NR, class Hy>
+  void hessian(const Hy& hy, double (*H)[nd]) const {
+    double T1[NR][nd];  // Hy ∂y/∂x
+    for (int r = 0; r < NR; ++r)
+      for (int w = 0; w < nd; ++w) {
+        double x = 0.0;
+        for (int j = 0; j < count[w]; ++j) x += hy(r, row[w][j]) * coef[w][j];
+        T1[r][w] = x;
+      }
+    for (int v = 0; v < nd; ++v)
+      for (int w = 0; w < nd; ++w) {
+        double x = 0.0;
+        for (int j = 0; j < count[v]; ++j) x += coef[v][j] * T1[row[v][j]][w];
+        H[v][w] = x;
+      }
+  }
 };
 
 /// The mortar integrand of point d at order `Order` (0: values; 1: gradients; 2: gradients and
-/// the Hessian term, by nested SFad) into out; false if its projection onto the master failed.
+/// the Hessian term) into out; false if its projection onto the master failed. The derivatives
+/// are taken by Sacado (SFad, nested for the Hessian) in the 4 + 2(PM + 1) reduced variables of
+/// point_contact_reduced (14 against the 20 local coordinates of a quartic pair; the nested
+/// pass costs about the square of that count) and mapped back by the chain rule.
 template <int PS, int PM, int Order>
 bool integrate_point(const PointData& d, bool with_slip, const double* cg, const double* cs,
                      PointSums<PS, PM, Order>& out) {
-  constexpr int nd = PointSums<PS, PM, Order>::nd;
-  using Inner = Sacado::Fad::SFad<double, nd>;
-  using Outer = Sacado::Fad::SFad<Inner, nd>;
-  using T = std::conditional_t<Order == 0, double, std::conditional_t<Order == 1, Inner, Outer>>;
-  auto seed = [](int i, double x) -> T {
-    if constexpr (Order == 0)
-      return x;
-    else if constexpr (Order == 1)
-      return Inner(nd, i, x);
-    else
-      return Outer(nd, i, Inner(nd, i, x));
-  };
-  PointInput<PS, PM, T> in;
+  PointInput<PS, PM, double> in;
   int v = 0;
   for (int a = 0; a <= PS; ++a)
-    for (int c = 0; c < 2; ++c, ++v) in.xs[a][c] = seed(v, d.X[v]);
+    for (int c = 0; c < 2; ++c, ++v) in.xs[a][c] = d.X[v];
   for (int b = 0; b <= PM; ++b)
-    for (int c = 0; c < 2; ++c, ++v) in.xm[b][c] = seed(v, d.X[v]);
+    for (int c = 0; c < 2; ++c, ++v) in.xm[b][c] = d.X[v];
   in.knots_s = d.knots_s;
   in.knots_m = d.knots_m;
   in.eta = d.eta;
@@ -285,29 +330,46 @@ bool integrate_point(const PointData& d, bool with_slip, const double* cg, const
   in.xi_start = d.xi_start;
   in.with_slip = with_slip;
   in.xi_old = d.xi_old;
-  T gap[PS + 1], slip[PS + 1], weight[PS + 1];
-  for (int a = 0; a <= PS; ++a) gap[a] = 0.0, slip[a] = 0.0, weight[a] = 0.0;
-  if (!point_contact<PS, PM, T>(in, gap, slip, weight)) return false;
-  for (int a = 0; a <= PS; ++a) {
-    if constexpr (Order == 0) {
-      out.g[a] = gap[a], out.w[a] = weight[a], out.s[a] = slip[a];
-    } else if constexpr (Order == 1) {
-      for (int p = 0; p < nd; ++p) out.G[a][p] = gap[a].dx(p), out.S[a][p] = slip[a].dx(p);
-    } else {
-      for (int p = 0; p < nd; ++p)
-        out.G[a][p] = gap[a].dx(p).val(), out.S[a][p] = slip[a].dx(p).val();
-      const double ca = cg[d.node[a]], cb = with_slip ? cs[d.node[a]] : 0.0;
-      out.hessian[a] = !(ca == 0.0 && cb == 0.0);
-      if (!out.hessian[a]) continue;
-      for (int p = 0; p < nd; ++p)
-        for (int q = 0; q < nd; ++q) {
-          double h = ca * gap[a].dx(p).dx(q);
-          if (cb != 0.0) h += cb * slip[a].dx(p).dx(q);
-          out.H[a][p][q] = h;
-        }
+  if constexpr (Order == 0) {
+    for (int a = 0; a <= PS; ++a) out.g[a] = 0.0, out.s[a] = 0.0, out.w[a] = 0.0;
+    return point_contact<PS, PM, double>(in, out.g, out.s, out.w);
+  } else {
+    constexpr int nr = 4 + 2 * (PM + 1);
+    using Inner = Sacado::Fad::SFad<double, nr>;
+    using Outer = Sacado::Fad::SFad<Inner, nr>;
+    using T = std::conditional_t<Order == 1, Inner, Outer>;
+    auto seed = [](int r, double x) -> T {
+      if constexpr (Order == 1)
+        return Inner(nr, r, x);
+      else
+        return Outer(nr, r, Inner(nr, r, x));
+    };
+    double ys[PS + 1][2], ym[PM + 1][PM + 1];
+    T G, Sl, W;
+    if (!point_contact_reduced<PS, PM, T>(in, seed, out.Ns, ys, ym, G, Sl, W)) return false;
+    const ReducedMap<PS, PM> map(ys, ym);
+    auto first = [](const T& x, int r) {
+      if constexpr (Order == 1)
+        return x.dx(r);
+      else
+        return x.dx(r).val();
+    };
+    map.gradient([&](int r) { return first(G, r); }, out.dG);
+    if (with_slip) map.gradient([&](int r) { return first(Sl, r); }, out.dS);
+    if constexpr (Order == 2) {
+      double cgw = 0.0, csw = 0.0;
+      for (int a = 0; a <= PS; ++a) {
+        cgw += out.Ns[a] * cg[d.node[a]];
+        if (with_slip) csw += out.Ns[a] * cs[d.node[a]];
+      }
+      out.hessian = !(cgw == 0.0 && csw == 0.0);
+      if (out.hessian) {
+        const T phi = csw != 0.0 ? T(cgw * G + csw * Sl) : T(cgw * G);
+        map.template hessian<nr>([&](int r, int s) { return phi.dx(r).dx(s); }, out.H);
+      }
     }
+    return true;
   }
-  return true;
 }
 
 /// The mortar integration kernel: one integration point (of a mortar segment) per work item,
@@ -335,14 +397,15 @@ int integrate(const std::vector<PointData>& points, bool with_slip, MortarContac
         if (with_slip) ev.s[A] += out.s[a];
       } else {
         for (int p = 0; p < nd; ++p) {
-          ev.G[A * n + d.loc[p]] += out.G[a][p];
-          if (with_slip) ev.S[A * n + d.loc[p]] += out.S[a][p];
-          if constexpr (Order == 2) {
-            if (!out.hessian[a]) continue;
-            for (int q = 0; q < nd; ++q) ev.K[size_t(d.loc[p]) * n + d.loc[q]] += out.H[a][p][q];
-          }
+          ev.G[A * n + d.loc[p]] += out.Ns[a] * out.dG[p];
+          if (with_slip) ev.S[A * n + d.loc[p]] += out.Ns[a] * out.dS[p];
         }
       }
+    }
+    if constexpr (Order == 2) {
+      if (!out.hessian) return;
+      for (int p = 0; p < nd; ++p)
+        for (int q = 0; q < nd; ++q) ev.K[size_t(d.loc[p]) * n + d.loc[q]] += out.H[p][q];
     }
   };
   return util::ordered_scatter<Sums>("slipscale::contact::mortar_integrate",
