@@ -193,4 +193,77 @@ TEST(MortarSlip, FirstAndSecondDerivativesEqualFiniteDifferences) {
   EXPECT_GT(max_slip, 1e-3);  // the configuration does slip
 }
 
+// The mortar kernel differentiates a point in its reduced variables y = (p, p′, c⁽ᵏ⁾(ξ))
+// (point_contact_reduced); by the chain rule through ∂y/∂x its gradients and Hessians of
+// N_a G and N_a Sl are those of point_contact's gap[a] and slip[a] in the 2(PS+1) + 2(PM+1)
+// control-point coordinates (nested SFad there): equal to round-off (1e-12 relative).
+TEST(MortarGap, ReducedVariablesGiveTheSameDerivativesAsTheCoordinates) {
+  constexpr int n = nd, nr = 4 + 2 * (PM + 1);
+  using Inner = Sacado::Fad::SFad<double, n>;
+  using Outer = Sacado::Fad::SFad<Inner, n>;
+  using RInner = Sacado::Fad::SFad<double, nr>;
+  using ROuter = Sacado::Fad::SFad<RInner, nr>;
+  const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
+  const auto d = configuration(s, m, 0.03, 13);
+  for (double eta : {0.21, 0.5, 0.83}) {
+    contact::PointInput<PS, PM, Outer> full;
+    contact::PointInput<PS, PM, double> plain;
+    for (auto* in : {&full.knots_s, &plain.knots_s}) *in = s.knots;
+    for (auto* in : {&full.knots_m, &plain.knots_m}) *in = m.knots;
+    int k = 0;
+    for (int a = 0; a <= PS; ++a)
+      for (int i = 0; i < 2; ++i, ++k) {
+        full.xs[a][i] = Outer(n, k, Inner(n, k, d[k]));
+        plain.xs[a][i] = d[k];
+      }
+    for (int b = 0; b <= PM; ++b)
+      for (int i = 0; i < 2; ++i, ++k) {
+        full.xm[b][i] = Outer(n, k, Inner(n, k, d[k]));
+        plain.xm[b][i] = d[k];
+      }
+    full.eta = plain.eta = eta;
+    full.weight = plain.weight = 0.4;
+    full.xi_start = plain.xi_start = 0.5 * (m.knots[PM - 1] + m.knots[PM]);
+    full.with_slip = plain.with_slip = true;
+    full.xi_old = plain.xi_old = 0.3;
+    Outer gap[PS + 1] = {}, slip[PS + 1] = {}, w[PS + 1] = {};
+    ASSERT_TRUE((contact::point_contact<PS, PM, Outer>(full, gap, slip, w)));
+    auto seed = [](int r, double x) { return ROuter(nr, r, RInner(nr, r, x)); };
+    double Ns[PS + 1], ys[PS + 1][2], ym[PM + 1][PM + 1];
+    ROuter G, Sl, W;
+    ASSERT_TRUE(
+        (contact::point_contact_reduced<PS, PM, ROuter>(plain, seed, Ns, ys, ym, G, Sl, W)));
+    // ∂y/∂x, dense.
+    double A[nr][n] = {};
+    for (int a = 0; a <= PS; ++a)
+      for (int i = 0; i < 2; ++i) A[i][2 * a + i] = ys[a][0], A[2 + i][2 * a + i] = ys[a][1];
+    for (int b = 0; b <= PM; ++b)
+      for (int i = 0; i < 2; ++i)
+        for (int q = 0; q <= PM; ++q) A[4 + 2 * q + i][2 * (PS + 1) + 2 * b + i] = ym[b][q];
+    for (int a = 0; a <= PS; ++a) {
+      for (const auto& [x, y] : {std::pair<const Outer&, const ROuter&>{gap[a], G},
+                                 std::pair<const Outer&, const ROuter&>{slip[a], Sl},
+                                 std::pair<const Outer&, const ROuter&>{w[a], W}}) {
+        EXPECT_NEAR(x.val().val(), Ns[a] * y.val().val(), 1e-14);
+        double scale1 = 0.0, scale2 = 0.0;
+        for (int v = 0; v < n; ++v) {
+          scale1 = std::max(scale1, std::abs(x.dx(v).val()));
+          for (int u = 0; u < n; ++u) scale2 = std::max(scale2, std::abs(x.dx(v).dx(u)));
+        }
+        for (int v = 0; v < n; ++v) {
+          double g = 0.0;
+          for (int r = 0; r < nr; ++r) g += A[r][v] * y.dx(r).val();
+          EXPECT_NEAR(x.dx(v).val(), Ns[a] * g, 1e-12 * scale1) << eta << " " << a << " " << v;
+          for (int u = 0; u < n; ++u) {
+            double h = 0.0;
+            for (int r = 0; r < nr; ++r)
+              for (int q = 0; q < nr; ++q) h += A[r][v] * y.dx(r).dx(q) * A[q][u];
+            EXPECT_NEAR(x.dx(v).dx(u), Ns[a] * h, 1e-12 * scale2) << eta << " " << a;
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
