@@ -75,16 +75,20 @@ class StabilizedProblem : public NonlinearProblem {
   Vector shift_;
 };
 
-/// Whether a full Newton step from ‖R_k‖ = norm, after ‖R_{k−1}‖ = previous, lands below the
-/// tolerance if it only keeps the last step's ratio, ‖R_{k+1}‖ ≈ ‖R_k‖²/‖R_{k−1}‖²
-/// · ‖R_{k−1}‖ (a linear model: conservative for Newton's quadratic rate, and right after a
-/// first step that mostly removed a linear part, e.g. a multiplier update, where a quadratic
-/// model from that step predicts too much). Its trial point is then evaluated without the
-/// tangent, which a converged iterate does not need; a wrong prediction costs one more
-/// evaluation there.
+/// Whether a full Newton step from ‖R_k‖ = norm, after ‖R_{k−1}‖ = previous, lands near enough
+/// the tolerance that its trial point is evaluated without the tangent: the last step's ratio
+/// kept, ‖R_{k+1}‖ ≈ ‖R_k‖²/‖R_{k−1}‖ (a linear model: conservative for Newton's quadratic
+/// rate, and right after a first step that mostly removed a linear part, e.g. a multiplier
+/// update, where a quadratic model from that step predicts too much), within 10³ × the
+/// tolerance. A converged trial point needs no tangent; one that misses takes a chord step on
+/// the last tangent's factors (chord_step), which from there reaches the tolerance, so a wrong
+/// prediction costs one residual evaluation instead of a tangent and its factorization. On the
+/// default scene (1141 Newton iterations) 10³ against 1 (the model itself) takes 1037 tangents
+/// instead of 1400 and 973 factorizations instead of 1141.
 bool predicts_convergence(double previous, double norm, double tolerance) {
+  constexpr double margin = 1e3;
   if (!(previous > 0.0) || !(norm < previous)) return false;
-  return norm * (norm / previous) <= tolerance;
+  return norm * (norm / previous) <= margin * tolerance;
 }
 
 /// ‖R‖ ≤ absolute tolerance or ≤ relative tolerance × scale (the documented test of both solvers).
@@ -284,6 +288,35 @@ bool switch_to_edge_tangent(NonlinearProblem& problem, const Vector& u, Vector& 
   return false;
 }
 
+/// After a full step whose trial point was evaluated without the tangent (predicted to converge)
+/// and missed: one chord step du = K⁻¹ R(u) on the factors of the last tangent, which the
+/// linear solver still holds (the trial's residual-only evaluation left them), evaluated
+/// without the tangent. From a residual that small the last tangent is as good as a new one to
+/// the tolerance (the chord step's contraction is O(‖Δu‖) of the last step), and it saves the
+/// tangent and its factorization. Accepted (u, norm updated; true) if it converges or at least
+/// halves ‖R‖; otherwise u is left and the caller evaluates the tangent there.
+template <class Converged>
+bool chord_step(NonlinearProblem& problem, LinearSolver& linear, Vector& u, const Vector& R,
+                double& norm, const Converged& converged, Vector& du, Vector& trial,
+                NewtonResult& res) {
+  du.putScalar(0.0);
+  const LinearSolveResult ls = linear.solve(R, du);
+  res.linear_iterations += ls.iterations;
+  if (!ls.converged) return false;
+  trial.update(1.0, u, -1.0, du, 0.0);
+  Vector Rt(u.getMap());
+  if (!problem.residual(trial, Rt)) return false;
+  const double n = Rt.norm2();
+  if (!std::isfinite(n) || !(converged(n) || n <= 0.5 * norm)) return false;
+  u.assign(trial);
+  norm = n;
+  ++res.iterations;
+  ++res.chord_steps;
+  res.residual_norms.push_back(norm);
+  res.converged = converged(norm);
+  return true;
+}
+
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                const NewtonOptions& opt, double reference_scale) {
   NewtonResult res;
@@ -334,7 +367,14 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     }
     if (have_jacobian) {
       R.assign(Rt);
-    } else if (!problem.residual_and_jacobian(u, R, K)) {
+      continue;
+    }
+    if (expect_converged && alpha == 1.0 &&
+        chord_step(problem, linear, u, Rt, norm, converged, du, trial, res)) {
+      if (res.converged) return res;
+      previous = 0.0;  // a chord step's rate predicts nothing
+    }
+    if (!problem.residual_and_jacobian(u, R, K)) {
       res.message = "residual cannot be evaluated after an accepted step";
       return res;
     }

@@ -36,6 +36,8 @@ struct NewtonResult {
   /// Trial points evaluated without the tangent because the quadratic rate predicted
   /// convergence, that then did not converge (each cost one more evaluation).
   int missed_predictions = 0;
+  /// Chord steps taken after a missed prediction (the last tangent's factors reused).
+  int chord_steps = 0;
   /// Whether a failed line search switched the problem to its edge tangent in this solve.
   bool edge_tangent = false;
 };

@@ -182,6 +182,34 @@ TEST(Newton, LastIterateEvaluatedWithoutTheTangent) {
     EXPECT_NEAR(x(i, 0), root(folds.lam(map->getGlobalElement(i))), 1e-12) << "dof " << i;
 }
 
+// A trial point evaluated without the tangent that misses the tolerance takes a chord step on
+// the last tangent's factors instead of a new tangent: from u = 1.5 at tolerance 1e-9 the
+// fifth iterate (1.1e-8) misses; the chord step lands at 5e-13, a contraction of O(‖Δu‖) of
+// the last step (a fresh tangent would give 1e-15), and every dof is at its root.
+TEST(Newton, MissedPredictionTakesAChordStep) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(40, 0, comm));
+  CubicFolds folds(map, 0.5);
+  Counting problem(folds);
+  solvers::LinearSolver linear(klu());
+  solvers::NewtonOptions opt;
+  opt.relative_tolerance = 1e-9;
+  Vector u(map);
+  u.putScalar(1.5);
+  const auto r = solvers::newton_solve(problem, linear, u, opt);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(r.missed_predictions, 1);
+  EXPECT_EQ(r.chord_steps, 1);
+  EXPECT_EQ(problem.with_tangent, r.iterations - r.chord_steps);  // no tangent for the chord
+  EXPECT_EQ(problem.residual_only, 2);  // the missed trial and the chord step's point
+  const auto& n = r.residual_norms;
+  ASSERT_GE(n.size(), 2u);
+  EXPECT_LT(n.back(), 1e-3 * n[n.size() - 2]);
+  auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t i = 0; i < x.extent(0); ++i)
+    EXPECT_NEAR(x(i, 0), root(folds.lam(map->getGlobalElement(i))), 1e-12) << "dof " << i;
+}
+
 TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(10, 0, comm));
