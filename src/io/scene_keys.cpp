@@ -233,6 +233,11 @@ void solver_keys(Schema& s) {
             "within contact.tolerance of touching as touching (the residual is unchanged): the "
             "contact-edge kink of the augmented Lagrangian; bilateral scenes use it. Off by "
             "default: elastic pairs' snap-throughs then land differently from period to period");
+  s.boolean("solver.newton.periodic_predictor", n(&NewtonOptions::periodic_predictor),
+            "while dragging, also predict each step from the state one slip period L/v_T back "
+            "(where that would have predicted the last step best): one Newton iteration a step "
+            "once the response repeats. Off by default: elastic pairs' snap-throughs then land "
+            "differently from period to period");
   s.integer("solver.newton.max_cutbacks", f(&FallbackOptions::max_cutbacks), between(0, 30),
             "step halvings after a Newton failure before the run stops");
   s.integer("solver.newton.continuation_iterations", f(&FallbackOptions::continuation_iterations),

@@ -26,6 +26,7 @@ SlidingResult SlidingTest::run() {
            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   out_.num_dofs = model_.disc.num_dofs();
+  state_.predictor.set_period(scene_.newton.periodic_predictor ? steady_.period() : 0.0);
   obs_->started(header());
   int k = 1;
   if (control_.restart) {
@@ -152,7 +153,7 @@ std::string SlidingTest::attempt_from(const stepping::SubStep& sub, double t_tar
 /// `unilateral-elastic`, but the elastic pair's snap-throughs then land differently from one
 /// slip period to the next (test_sliding_periodic: periods 1.5e-3 apart instead of 1e-15).
 bool SlidingTest::predict(const StepPoint& p, bool balance) {
-  state_.predictor.predict(state_.u_committed, p.dt, p.dragging, state_.u);
+  state_.predictor.predict(state_.u_committed, state_.t_done, p.dt, p.dragging, state_.u);
   const double load = p.pressure * model_.L;
   const double force = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
   if (!(force > 0.0) || balance) {
@@ -192,7 +193,7 @@ void SlidingTest::accept(const StepPoint& p, const contact::EnforcementResult& e
     fields->write(model_, state_.u, at);
   }
   model_.prob.commit(state_.u);
-  state_.predictor.accept(state_.u_committed, p.dt, p.dragging, state_.first);
+  state_.predictor.accept(state_.u_committed, state_.u, p.t, p.dt, p.dragging, state_.first);
   state_.previous_stabilized = e.stabilization > 0.0;
   state_.u_committed.assign(state_.u);
   state_.t_done = p.t;

@@ -85,9 +85,14 @@ class StabilizedProblem : public NonlinearProblem {
 /// prediction costs one residual evaluation instead of a tangent and its factorization. On the
 /// default scene (1141 Newton iterations) 10³ against 1 (the model itself) takes 1037 tangents
 /// instead of 1400 and 973 factorizations instead of 1141.
+/// Without a last step to take the ratio from (the first iteration, or after a damped step) the
+/// prediction is that a full step from within the same 10³ of the tolerance gets there (it
+/// only asks for a reduction by 10³, which a Newton step near the solution gives): a state
+/// predicted one slip period back starts there (‖R‖ ≈ 10⁻⁶ in the default scene's fourth period).
 bool predicts_convergence(double previous, double norm, double tolerance) {
   constexpr double margin = 1e3;
-  if (!(previous > 0.0) || !(norm < previous)) return false;
+  if (!(previous > 0.0)) return norm <= margin * tolerance;
+  if (!(norm < previous)) return false;
   return norm * (norm / previous) <= margin * tolerance;
 }
 

@@ -31,6 +31,12 @@ struct NewtonOptions {
   /// 25 → 7), but the elastic pair's snap-throughs then land differently from one slip period
   /// to the next (test_sliding_periodic).
   bool edge_tangent = false;
+  /// While dragging, also predict a step from the state one slip period back (stepping::
+  /// Predictor::set_period), taken where it would have predicted the last state best. Off by
+  /// default: the default scene's viscoelastic pair then needs 906 Newton iterations instead of
+  /// 1141 (one per step once the response repeats), but elastic pairs' snap-throughs land
+  /// differently from one period to the next (test_sliding_periodic: 1e-3 apart).
+  bool periodic_predictor = false;
 };
 
 /// \brief What a time-stepping loop does when Newton fails in a step (DESIGN.md §7): halve the

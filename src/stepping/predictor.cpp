@@ -21,7 +21,8 @@ void extrapolate(int q, const Vector& newest, const State* older, Vector& out) {
 
 }  // namespace
 
-void Predictor::predict(const Vector& u_committed, double dt, bool dragging, Vector& u) const {
+void Predictor::predict(const Vector& u_committed, double t_committed, double dt, bool dragging,
+                        Vector& u) const {
   u.assign(u_committed);
   if (history_.empty() || dragging != previous_dragging_) return;
   auto equal = [&](int j, double h) { return std::abs(history_[j].dt - h) <= 1e-9 * h; };
@@ -47,14 +48,50 @@ void Predictor::predict(const Vector& u_committed, double dt, bool dragging, Vec
     const double e = trial.norm2();
     if (e < best_error) best_error = e, best = k;
   }
+  if (dragging && periodic(u_committed, t_committed, dt, best_error, u)) return;
   extrapolate(best, u_committed, &history_[0], u);
 }
 
-void Predictor::accept(const Vector& u_before, double dt, bool dragging, bool first) {
-  if (first || dragging != previous_dragging_) history_.clear();
+const Vector* Predictor::state_at(double t, double dt) const {
+  for (auto it = periodic_.rbegin(); it != periodic_.rend(); ++it)
+    if (std::abs(it->t - t) <= 1e-6 * dt) return &it->u;
+  return nullptr;
+}
+
+bool Predictor::periodic(const Vector& u_committed, double t_committed, double dt, double error,
+                         Vector& u) const {
+  if (!(period_ > 0.0)) return false;
+  const double dt_last = history_[0].dt;
+  const Vector* next = state_at(t_committed + dt - period_, dt);            // u(t_{n+1} − P)
+  const Vector* now = state_at(t_committed - period_, dt);                  // u(t_n − P)
+  const Vector* last = state_at(t_committed - dt_last - period_, dt_last);  // u(t_{n−1} − P)
+  if (!next || !now || !last) return false;
+  // The same test as the orders': u_n ≈ u_{n−1} + (u(t_n − P) − u(t_{n−1} − P)).
+  Vector trial(history_[0].u, Teuchos::Copy);
+  trial.update(1.0, *now, -1.0, *last, 1.0);
+  trial.update(-1.0, u_committed, 1.0);
+  if (!(trial.norm2() < error)) return false;
+  u.assign(u_committed);
+  u.update(1.0, *next, -1.0, *now, 1.0);
+  return true;
+}
+
+void Predictor::accept(const Vector& u_before, const Vector& u_after, double t_after, double dt,
+                       bool dragging, bool first) {
+  if (first || dragging != previous_dragging_) {
+    history_.clear();
+    periodic_.clear();
+  }
   if (!first) {
     if (history_.size() == 4) history_.pop_back();
     history_.insert(history_.begin(), {Vector(u_before, Teuchos::Copy), dt});
+  }
+  if (dragging && period_ > 0.0) {
+    // Kept: back to one period and two steps before the newest (what the next lookups need).
+    periodic_.push_back({Vector(u_after, Teuchos::Copy), t_after});
+    size_t drop = 0;
+    while (drop < periodic_.size() && periodic_[drop].t < t_after - period_ - 2.5 * dt) ++drop;
+    periodic_.erase(periodic_.begin(), periodic_.begin() + static_cast<long>(drop));
   }
   previous_dragging_ = dragging;
 }
@@ -65,6 +102,11 @@ std::vector<double> Predictor::save() const {
   w.put(static_cast<double>(history_.size()));
   for (const PastState& p : history_) {
     w.put(p.dt);
+    w.put(assembly::local_values(p.u));
+  }
+  w.put(static_cast<double>(periodic_.size()));
+  for (const TimedState& p : periodic_) {
+    w.put(p.t);
     w.put(assembly::local_values(p.u));
   }
   return std::move(w.values());
@@ -79,6 +121,15 @@ void Predictor::restore(const std::vector<double>& flat, Teuchos::RCP<const Map>
     PastState p{Vector(map), r.get()};
     assembly::set_local_values(p.u, r.get_vector(), "predictor");
     history_.push_back(std::move(p));
+  }
+  periodic_.clear();
+  if (!r.at_end()) {
+    const int m = r.get_int();
+    for (int j = 0; j < m; ++j) {
+      TimedState p{Vector(map), r.get()};
+      assembly::set_local_values(p.u, r.get_vector(), "predictor");
+      periodic_.push_back(std::move(p));
+    }
   }
   r.done();
 }

@@ -13,6 +13,15 @@
 /// The first step of each phase starts from the last state (at the onset of dragging that is a
 /// sticking interface, from which Newton finds the stick/slip split more reliably than from a
 /// rigidly shifted, fully slipping slave).
+///
+/// While dragging, one slip period P = L/v̄_T (set_period) after its start, the state one period
+/// back is a further candidate: u_{n+1} ≈ u_n + (u(t_{n+1} − P) − u(t_n − P)), the step's
+/// increment of one period before, exact once the response repeats (the slave then meets the
+/// same master roughness at the same phase). It is taken where it would have predicted the last
+/// state better than the best extrapolation order (the same test), which is the case from the
+/// second period on in the default scene: its residual falls from about 0.2–0.6 to 10⁻⁴–10⁻⁶ and
+/// a step needs one or two Newton iterations instead of two or three. Accepted dragging states
+/// of the last period and a few steps are kept for it (about P/Δt + 3 vectors).
 
 #include <vector>
 
@@ -22,15 +31,25 @@ namespace slipscale::stepping {
 
 class Predictor {
  public:
-  /// \brief u for a step of length dt (in the phase `dragging`) from the committed state.
-  void predict(const Vector& u_committed, double dt, bool dragging, Vector& u) const;
-  /// \brief Record an accepted step of length dt that started from u_before. The first step of
-  /// the run (a rigid approach of the slave, no trend) and a change of phase clear the history.
-  void accept(const Vector& u_before, double dt, bool dragging, bool first);
-  void clear() { history_.clear(); }
+  /// \brief The slip period P (the time of one sample length of slip); 0: no periodic candidate.
+  void set_period(double period) { period_ = period; }
+  /// \brief u for a step of length dt (in the phase `dragging`) from the committed state at
+  /// time t_committed.
+  void predict(const Vector& u_committed, double t_committed, double dt, bool dragging,
+               Vector& u) const;
+  /// \brief Record an accepted step of length dt that started from u_before and ended in u_after
+  /// at time t_after. The first step of the run (a rigid approach of the slave, no trend) and a
+  /// change of phase clear the history.
+  void accept(const Vector& u_before, const Vector& u_after, double t_after, double dt,
+              bool dragging, bool first);
+  void clear() {
+    history_.clear();
+    periodic_.clear();
+  }
   /// \brief The history as doubles (this rank's values), for a checkpoint.
   std::vector<double> save() const;
-  /// \brief Back from save(); `map` is the displacement map of the run.
+  /// \brief Back from save(); `map` is the displacement map of the run. A checkpoint of a version
+  /// without the periodic states restores without them (the candidate returns a period later).
   void restore(const std::vector<double>& flat, Teuchos::RCP<const Map> map);
 
  private:
@@ -38,7 +57,18 @@ class Predictor {
     Vector u;   ///< the state before an accepted step
     double dt;  ///< that step's length
   };
-  std::vector<PastState> history_;  // newest first, at most 4
+  struct TimedState {
+    Vector u;  ///< an accepted dragging state
+    double t;  ///< its time
+  };
+  /// The kept dragging state at time t (within 10⁻⁶ of the last step), or null.
+  const Vector* state_at(double t, double dt) const;
+  /// Whether the periodic candidate predicts u_committed better than `error`; then into u.
+  bool periodic(const Vector& u_committed, double t_committed, double dt, double error,
+                Vector& u) const;
+  std::vector<PastState> history_;    // newest first, at most 4
+  std::vector<TimedState> periodic_;  // oldest first: the last period's accepted dragging states
+  double period_ = 0.0;
   bool previous_dragging_ = false;
 };
 

@@ -38,6 +38,8 @@ class FlatReader {
     i_ += n;
     return x;
   }
+  /// \brief Whether every value was read (a section that an older version wrote may end early).
+  bool at_end() const { return i_ == v_.size(); }
   /// \brief Every value was read (else the section does not match this run).
   void done() const {
     if (i_ != v_.size()) fail();

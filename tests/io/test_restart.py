@@ -2,6 +2,8 @@
 
 The scene: the coarse unilateral pair (cubic, 8 x 5 elements per body) with the thermal phase
 and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. Asserted:
+- the same with the periodic predictor, stopped in the second slip period (its states of the
+  first period come back from the checkpoint: newton.log bitwise equal);
 - stopped after nominal step K (SLIPSCALE_STOP_AFTER_STEP, the same path as a signal) the run
   exits 128 with status 'interrupted'; `run --restart` then finishes, and every summary average
   and identity (relative 1e-12), every series.csv value (1e-12 of its column's largest
@@ -180,6 +182,28 @@ for K in (6, 17):
     check(json.load(open(d + "/summary.json")).get("restarted_after_steps") is not None,
           "summary.json records the restart")
     equal_to_full(d, f"stopped after step {K}")
+
+# The periodic predictor's states of the last slip period (solver.newton.periodic_predictor)
+# travel with the checkpoint: 2.4 T0 of dragging (120 steps, a period is 50), stopped after
+# nominal step 120, in the third period, where steps are predicted from the second (this pair
+# from its third period on: 67 Newton iterations there instead of 168).
+periodic = ["--set", "solver.newton.periodic_predictor=true", "--set", "loading.drag_time=2.4",
+            "--set", "fields.interval=0"]
+r = run("--out", "full_periodic", *periodic)
+check(r.returncode == 0 and status("full_periodic") == "finished",
+      "uninterrupted run with the periodic predictor")
+r = run("--out", "stop_periodic", *periodic, env={"SLIPSCALE_STOP_AFTER_STEP": "120"})
+check(r.returncode == 128, f"periodic predictor: stopped after step 120: exit {r.returncode}")
+r = run("--restart", "stop_periodic", *periodic)
+check(r.returncode == 0 and status("stop_periodic") == "finished",
+      f"periodic predictor: restart after step 120: exit {r.returncode}")
+bad = same_summary("full_periodic", "stop_periodic")
+check(not bad, f"periodic predictor: summary equals the uninterrupted run's {bad}")
+s_ = same_series("full_periodic", "stop_periodic")
+check(not s_, f"periodic predictor: series.csv equals the uninterrupted run's {s_}")
+if BITWISE:
+    check(filecmp.cmp("full_periodic/newton.log", "stop_periodic/newton.log", shallow=False),
+          "periodic predictor: newton.log equals the uninterrupted run's")
 
 # A real SIGTERM at a random moment of the run.
 random.seed(16)

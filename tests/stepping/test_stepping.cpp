@@ -100,16 +100,52 @@ TEST(Predictor, ExtrapolatesPolynomialMotionExactlyWithinAPhase) {
   };
   stepping::Predictor p;
   const double dt = 0.1;
-  p.accept(motion(0.0), dt, true, true);  // the run's first step: no trend
-  for (int k = 1; k <= 4; ++k) p.accept(motion((k - 1) * dt), dt, true, false);
+  p.accept(motion(0.0), motion(0.0), 0.0, dt, true, true);  // the run's first step: no trend
+  for (int k = 1; k <= 4; ++k)
+    p.accept(motion((k - 1) * dt), motion(k * dt), k * dt, dt, true, false);
   Vector u(map), error(map);
-  p.predict(motion(4 * dt), dt, true, u);
+  p.predict(motion(4 * dt), 4 * dt, dt, true, u);
   error.update(1.0, u, -1.0, motion(5 * dt), 0.0);
   EXPECT_LT(error.normInf(), 1e-12);
   // A change of phase (the ramp ends): no extrapolation from the other phase's trend.
-  p.predict(motion(4 * dt), dt, false, u);
+  p.predict(motion(4 * dt), 4 * dt, dt, false, u);
   error.update(1.0, u, -1.0, motion(4 * dt), 0.0);
   EXPECT_EQ(error.normInf(), 0.0);
+}
+
+// Steady sliding repeats with the slip period P: u(t) = a + b t + periodic part. Once the
+// predictor holds a period of accepted dragging states, the state one period back predicts
+// the next step exactly (u_n + u(t_{n+1} − P) − u(t_n − P)), where the cubic extrapolation
+// is off by O((2π Δt/P)⁴); without a period (set_period(0)) it stays the extrapolation.
+TEST(Predictor, OnePeriodBackPredictsARepeatingMotionExactly) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(8, 0, comm));
+  const double P = 1.0, dt = 0.05, pi = std::acos(-1.0);
+  auto motion = [&](double t) {
+    Vector u(map);
+    auto h = u.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t l = 0; l < h.extent(0); ++l) {
+      const double x = static_cast<double>(map->getGlobalElement(l));
+      h(l, 0) = x + 0.7 * t + 0.2 * std::sin(2 * pi * (t / P + 0.1 * x)) +
+                0.05 * std::cos(6 * pi * t / P);
+    }
+    return u;
+  };
+  for (double period : {P, 0.0}) {
+    stepping::Predictor p;
+    p.set_period(period);
+    p.accept(motion(0.0), motion(0.0), 0.0, dt, true, true);
+    const int n = 30;  // 1.5 periods
+    for (int k = 1; k <= n; ++k)
+      p.accept(motion((k - 1) * dt), motion(k * dt), k * dt, dt, true, false);
+    Vector u(map), error(map);
+    p.predict(motion(n * dt), n * dt, dt, true, u);
+    error.update(1.0, u, -1.0, motion((n + 1) * dt), 0.0);
+    if (period > 0.0)
+      EXPECT_LT(error.normInf(), 1e-12);
+    else
+      EXPECT_GT(error.normInf(), 1e-5);  // the cubic extrapolation's error
+  }
 }
 
 }  // namespace
