@@ -47,6 +47,8 @@ thermal:
 solver:
   # linear: {type: ...} by default by size: the banded LU (LAPACK) up to 4000 dofs (this
   # sample: 780), else KLU2; or Belos GMRES + MueLu smoothed aggregation (default-amg.yaml)
-  newton: {max_iterations: 25, relative_tolerance: 1.0e-8}
+  # periodic_predictor: from the third slip period on, each step predicted from the state one
+  # period back (one Newton iteration a step once the response repeats; README "Performance")
+  newton: {max_iterations: 25, relative_tolerance: 1.0e-8, periodic_predictor: true}
 fields: {interval: 0.5}  # a frame every 0.5 T0 in fields/ + fields.xdmf (ParaView; docs/fields.md)
 checkpoint: {interval_seconds: 60}  # continue a stopped run with --restart (also at the end, SIGINT/SIGTERM)

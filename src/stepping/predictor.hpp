@@ -18,9 +18,10 @@
 /// back is a further candidate: u_{n+1} ≈ u_n + (u(t_{n+1} − P) − u(t_n − P)), the step's
 /// increment of one period before, exact once the response repeats (the slave then meets the
 /// same master roughness at the same phase). It is taken where it would have predicted the last
-/// state better than the best extrapolation order (the same test), which is the case from the
-/// second period on in the default scene: its residual falls from about 0.2–0.6 to 10⁻⁴–10⁻⁶ and
-/// a step needs one or two Newton iterations instead of two or three. Accepted dragging states
+/// state better than the best extrapolation order (the same test). In the default scene it wins
+/// from the third period of dragging on (the first is the transient from sticking): the median
+/// residual of a step's prediction falls from 0.24 to 6e-3 in the third period and to 1e-6 in
+/// the fourth, and Newton iterations per step from 2.45 to 1.55 and 0.98. Accepted dragging states
 /// of the last period and a few steps are kept for it (about P/Δt + 3 vectors).
 
 #include <vector>
