@@ -322,6 +322,16 @@ bool chord_step(NonlinearProblem& problem, LinearSolver& linear, Vector& u, cons
   return true;
 }
 
+/// "<what> <n> (residual <norm>)" or, with a target, "<what> <n> iterations (residual <norm>,
+/// target <target>)": the reasons newton_iterations gives.
+std::string failure(const char* what, int n, double norm, double target = -1.0) {
+  std::ostringstream msg;
+  msg << what << " " << n << (target >= 0.0 ? " iterations" : "") << " (residual " << norm;
+  if (target >= 0.0) msg << ", target " << target;
+  msg << ")";
+  return msg.str();
+}
+
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                                const NewtonOptions& opt, double reference_scale) {
   NewtonResult res;
@@ -352,10 +362,8 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
         previous = 0.0;
         continue;
       }
-      if (!res.message.empty()) return res;
-      std::ostringstream msg;
-      msg << "line search failed at iteration " << it + 1 << " (residual " << norm << ")";
-      res.message = msg.str();
+      if (res.message.empty())
+        res.message = failure("line search failed at iteration", it + 1, norm);
       return res;
     }
     const double alpha = ls_step.alpha, trial_norm = ls_step.norm;
@@ -388,10 +396,7 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     res.converged = true;
     return res;
   }
-  std::ostringstream msg;
-  msg << "no convergence in " << opt.max_iterations << " iterations (residual " << norm
-      << ", target " << std::max(opt.absolute_tolerance, opt.relative_tolerance * scale) << ")";
-  res.message = msg.str();
+  res.message = failure("no convergence in", opt.max_iterations, norm, tolerance);
   return res;
 }
 
