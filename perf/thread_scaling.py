@@ -17,7 +17,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-BENCHES = ["BM_FmaLoop", "BM_Assembly/4/15/9", "BM_AssemblyViscoelastic"]
+BENCHES = ["BM_FmaLoop", "BM_Assembly/4/15/9", "BM_AssemblyViscoelastic/1"]  # /1: with the tangent
 
 
 def env_for(threads):
@@ -72,7 +72,7 @@ def main():
         r = rows[t]
         fma = rows[base]["BM_FmaLoop"] / r["BM_FmaLoop"]
         el = rows[base]["BM_Assembly/4/15/9"] / r["BM_Assembly/4/15/9"]
-        ve = rows[base]["BM_AssemblyViscoelastic"] / r["BM_AssemblyViscoelastic"]
+        ve = rows[base]["BM_AssemblyViscoelastic/1"] / r["BM_AssemblyViscoelastic/1"]
         sc = runs[base][0] / runs[t][0]
         print("| %d | %s | %.2f | %.2f | %.2f, %.2f | %.2f |" % (
             t, " | ".join("%.2f" % (1e3 * r[b]) for b in BENCHES), runs[t][0], fma, el / fma,
