@@ -204,7 +204,8 @@ void thermal_keys(Schema& s) {
   s.integer("thermal.self_consistent_iterations", t(&ThermalOptions::self_consistent_iterations),
             between(1, 100), "the most runs of the self-consistent iteration");
   s.verbatim("thermal.linear",
-             "LinearSolver parameters of the thermal system (KLU2 default; Belos CG + MueLu)",
+             "LinearSolver parameters of the thermal system; without a type the banded LU "
+             "(LAPACK) up to 4000 dofs, else KLU2; or Belos CG + MueLu",
              [](Scene& c, const Teuchos::ParameterList& p) { c.thermal.linear = p; });
 }
 

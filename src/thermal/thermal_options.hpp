@@ -12,7 +12,7 @@ struct ThermalOptions {
   double k_c = 10.0;       ///< contact conductance coefficient: hᶜ = k_c p_N^a ϑ_c
   double exponent = 1.0;   ///< a of p_N^a
   double heat_flux = 1.0;  ///< h̄ᶜ imposed on the slave's outer face (µW/µm²), into the slave
-  Teuchos::ParameterList linear;  ///< LinearSolver parameters (KLU2 by default)
+  Teuchos::ParameterList linear;  ///< LinearSolver parameters (a scene sets the type by size)
   /// Coupled variant (DESIGN.md §1.7): backward-Euler transient conduction with the bulk and
   /// frictional dissipation as sources, the temperatures fed back into the materials.
   bool coupled = false;
