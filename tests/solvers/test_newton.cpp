@@ -158,28 +158,44 @@ class Counting : public solvers::NonlinearProblem {
   solvers::NonlinearProblem& p_;
 };
 
-// Where the quadratic rate predicts that a full step converges, Newton evaluates that trial
-// point without the tangent: from the upper branch it converges to the root with one
-// evaluation fewer with the tangent, the last one, and no wrong prediction.
-TEST(Newton, LastIterateEvaluatedWithoutTheTangent) {
+// Newton on 40 cubic folds (λ = 0.5) from u = u0 at relative tolerance tol, the evaluations
+// counted; every dof is checked at its root (Cardano, 1e-12).
+struct CountedSolve {
+  solvers::NewtonResult result;
+  int residual_only = 0, with_tangent = 0;
+};
+
+CountedSolve counted_solve(double u0, double tol) {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(40, 0, comm));
   CubicFolds folds(map, 0.5);
   Counting problem(folds);
   solvers::LinearSolver linear(klu());
   solvers::NewtonOptions opt;
-  opt.relative_tolerance = 1e-12;
+  opt.relative_tolerance = tol;
   Vector u(map);
-  u.putScalar(2.0);
-  const auto r = solvers::newton_solve(problem, linear, u, opt);
-  ASSERT_TRUE(r.converged) << r.message;
-  EXPECT_GE(r.iterations, 4);
-  EXPECT_EQ(problem.residual_only, 1);
-  EXPECT_EQ(problem.with_tangent, r.iterations);  // the initial guess and every trial but the last
-  EXPECT_EQ(r.missed_predictions, 0);
+  u.putScalar(u0);
+  CountedSolve out{solvers::newton_solve(problem, linear, u, opt)};
+  out.residual_only = problem.residual_only;
+  out.with_tangent = problem.with_tangent;
+  EXPECT_TRUE(out.result.converged) << out.result.message;
   auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
   for (size_t i = 0; i < x.extent(0); ++i)
     EXPECT_NEAR(x(i, 0), root(folds.lam(map->getGlobalElement(i))), 1e-12) << "dof " << i;
+  return out;
+}
+
+// Where the quadratic rate predicts that a full step converges, Newton evaluates that trial
+// point without the tangent: from the upper branch it converges to the root with one
+// evaluation fewer with the tangent, the last one, and no wrong prediction.
+TEST(Newton, LastIterateEvaluatedWithoutTheTangent) {
+  const CountedSolve c = counted_solve(2.0, 1e-12);
+  const auto& r = c.result;
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_GE(r.iterations, 4);
+  EXPECT_EQ(c.residual_only, 1);
+  EXPECT_EQ(c.with_tangent, r.iterations);  // the initial guess and every trial but the last
+  EXPECT_EQ(r.missed_predictions, 0);
 }
 
 // A trial point evaluated without the tangent that misses the tolerance takes a chord step on
@@ -187,27 +203,16 @@ TEST(Newton, LastIterateEvaluatedWithoutTheTangent) {
 // fifth iterate (1.1e-8) misses; the chord step lands at 5e-13, a contraction of O(‖Δu‖) of
 // the last step (a fresh tangent would give 1e-15), and every dof is at its root.
 TEST(Newton, MissedPredictionTakesAChordStep) {
-  auto comm = Tpetra::getDefaultComm();
-  auto map = Teuchos::rcp(new Map(40, 0, comm));
-  CubicFolds folds(map, 0.5);
-  Counting problem(folds);
-  solvers::LinearSolver linear(klu());
-  solvers::NewtonOptions opt;
-  opt.relative_tolerance = 1e-9;
-  Vector u(map);
-  u.putScalar(1.5);
-  const auto r = solvers::newton_solve(problem, linear, u, opt);
+  const CountedSolve c = counted_solve(1.5, 1e-9);
+  const auto& r = c.result;
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_EQ(r.missed_predictions, 1);
   EXPECT_EQ(r.chord_steps, 1);
-  EXPECT_EQ(problem.with_tangent, r.iterations - r.chord_steps);  // no tangent for the chord
-  EXPECT_EQ(problem.residual_only, 2);  // the missed trial and the chord step's point
+  EXPECT_EQ(c.with_tangent, r.iterations - r.chord_steps);  // no tangent for the chord
+  EXPECT_EQ(c.residual_only, 2);  // the missed trial and the chord step's point
   const auto& n = r.residual_norms;
   ASSERT_GE(n.size(), 2u);
   EXPECT_LT(n.back(), 1e-3 * n[n.size() - 2]);
-  auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (size_t i = 0; i < x.extent(0); ++i)
-    EXPECT_NEAR(x(i, 0), root(folds.lam(map->getGlobalElement(i))), 1e-12) << "dof " << i;
 }
 
 TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
