@@ -60,6 +60,7 @@ add_library(slipscale
   contact/weighted_gap.cpp
   contact/mortar_contact.cpp
   thermal/thermal_system.cpp
+  thermal/nitsche_contact.cpp
   thermal/thermal_phase.cpp
   util/timers.cpp
   util/profile.cpp

@@ -671,3 +671,62 @@ MortarContact::MortarMatrices MortarContact::mortar_matrices(const std::vector<d
 }
 
 }  // namespace slipscale::contact
+
+namespace slipscale::contact {
+
+namespace {
+
+/// InterfacePoint of one prepared point (host): functions, dγ and the pointwise gap as the
+/// gap kernel computes it (mortar_gap.hpp point_contact, in double).
+template <int PS, int PM>
+MortarContact::InterfacePoint interface_point(const PointData& d, int moff) {
+  MortarContact::InterfacePoint ip;
+  ip.ns = PS + 1;
+  ip.nm = PM + 1;
+  ip.eta = d.eta;
+  basis::BSpline<PS>::eval(d.knots_s, d.eta, ip.Ns, ip.dNs);
+  double dNm[PM + 1];
+  basis::BSpline<PM>::eval(d.knots_m, d.xi_start, ip.Nm, dNm);
+  double p[2] = {0, 0}, t[2] = {0, 0}, c[2] = {0, 0}, dc[2] = {0, 0};
+  for (int a = 0; a <= PS; ++a) {
+    ip.slave_cp[a] = d.node[a];
+    for (int i = 0; i < 2; ++i)
+      p[i] += ip.Ns[a] * d.X[2 * a + i], t[i] += ip.dNs[a] * d.X[2 * a + i];
+  }
+  for (int b = 0; b <= PM; ++b) {
+    const int v = 2 * (PS + 1) + 2 * b;
+    ip.master_cp[b] = (d.loc[v] - moff) / 2;
+    for (int i = 0; i < 2; ++i) c[i] += ip.Nm[b] * d.X[v + i], dc[i] += dNm[b] * d.X[v + i];
+  }
+  ip.dgamma = d.weight * std::sqrt(t[0] * t[0] + t[1] * t[1]);
+  ip.gap = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / std::hypot(dc[0], dc[1]);
+  return ip;
+}
+
+}  // namespace
+
+std::vector<MortarContact::InterfacePoint> MortarContact::interface_points(const Vector& u) const {
+  util::ScopedTimer timer(util::Phase::thermal_contact);
+  const std::vector<double> fu = face_values(u);
+  int num_segments = 0;
+  const std::vector<PointData> data = prepare_points(fu, false, num_segments);
+  const int moff = 2 * disc_.body(0).num_cp_x();
+  std::vector<InterfacePoint> out(data.size());
+  basis::with_degree(disc_.body(0).degree(), [&](auto ps) {
+    basis::with_degree(disc_.body(1).degree(), [&](auto pm) {
+      constexpr int PS = decltype(ps)::value, PM = decltype(pm)::value;
+      for (size_t k = 0; k < data.size(); ++k) {
+        out[k] = interface_point<PS, PM>(data[k], moff);
+        // The slave functions' reference abscissae, unwrapped like the span's coordinates.
+        for (int a = 0; a <= PS; ++a) {
+          const int iw = data[k].node[a];
+          const double X = data[k].X[2 * a] - fu[2 * iw];
+          out[k].slave_x[a] = X;
+        }
+      }
+    });
+  });
+  return out;
+}
+
+}  // namespace slipscale::contact

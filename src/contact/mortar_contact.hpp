@@ -138,6 +138,20 @@ class MortarContact {
   MortarMatrices mortar_matrices(const Vector& u) const;
   MortarMatrices mortar_matrices(const std::vector<double>& fu) const;
 
+  /// \brief One mortar integration point of the slave face at u (segments, Gauss points and
+  /// closest points exactly as the mechanical evaluation), for the thermal contact integrated
+  /// within elements: the slave functions of its span (column index of the slave's face control
+  /// point, its reference abscissa unwrapped, value and η-derivative), the master functions at
+  /// its closest point, the current arc-length weight dγ and the pointwise normal gap g_N
+  /// (x_s − x_m)·n_m (> 0 open).
+  struct InterfacePoint {
+    int ns = 0, nm = 0;
+    int slave_cp[5], master_cp[5];
+    double slave_x[5], Ns[5], dNs[5], Nm[5];
+    double eta = 0.0, dgamma = 0.0, gap = 0.0;
+  };
+  std::vector<InterfacePoint> interface_points(const Vector& u) const;
+
  private:
   double penalty_factor_ = 1.0;
   bool edge_tangent_ = false;

@@ -34,6 +34,7 @@ Sums window(const std::vector<SlidingStep>& steps, const AveragingSetup& setup, 
       a["theta_c_macro"] += s.heat.jump * p.dt;
       a["theta_c_micro"] += s.heat.contact_jump * p.dt;
       a["contact_heat"] += s.heat.contact_heat * p.dt;
+      a["conducting_fraction"] += s.heat.contact_fraction * p.dt;
       a["outflow"] += s.heat.outflow * p.dt;
     }
     pen = std::max(pen, m.max_penetration);
@@ -183,6 +184,9 @@ const std::vector<SeriesColumn>& series_columns() {
        [](const S& s, const A&) { return s.heat.contact_jump; }, true},
       {"contact_heat", "W/mm^2", "heat conducted across the contact per projected length / L",
        [](const S& s, const A&) { return s.heat.contact_heat; }, true},
+      {"conducting_fraction", "1",
+       "share of the slave's current arc length that conducts in the thermal phase",
+       [](const S& s, const A&) { return s.heat.contact_fraction; }, true},
       {"outflow", "W/mm^2", "heat leaving the master's outer face / L",
        [](const S& s, const A&) { return s.heat.outflow; }, true},
       {"heat_balance", "1", "(outflow + storage - supplied) / supplied of the thermal solve",

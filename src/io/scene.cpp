@@ -257,6 +257,19 @@ void check_consistency(const Scene& s) {
   }
 }
 
+/// Nitsche's thermal contact is coercive for a stabilization c below the inverse trace bound
+/// 1/P² of rectangular elements of the slave's degree P; scenes may set up to a quarter of it,
+/// for curved and sheared elements (thermal/nitsche_contact.hpp).
+void check_nitsche(const Scene& s) {
+  const double c = s.thermal.nitsche_stabilization;
+  const int P = s.sample.slave.degree;
+  if (c > 0.0 && !(c < 1.0 / (4.0 * P * P)))
+    fail(s, "key 'thermal.nitsche_stabilization' = " + schema::number_text(c) +
+                " is unstable for the slave's degree " + std::to_string(P) +
+                "; allowed: 0 (the default 1/(8P²)) or below 1/(4P²) = " +
+                schema::number_text(1.0 / (4.0 * P * P)));
+}
+
 /// The self-consistent temperature jump sets θ̄⁽¹⁾ itself, on the stationary two-phase test
 /// (needs the keys' sources: after they are known).
 void check_self_consistent(const Scene& s) {
@@ -282,6 +295,7 @@ Scene to_scene(const Teuchos::ParameterList& p) {
   check_linear_solver(s);
   default_thermal_solver(s);
   check_consistency(s);
+  check_nitsche(s);
   return s;
 }
 

@@ -186,6 +186,18 @@ void thermal_keys(Schema& s) {
   s.real("thermal.heat_flux", t(&ThermalOptions::heat_flux), any(),
          "h̄ᶜ into the slave's outer face (µW/µm² = W/mm²); the master's outer face is held "
          "at θ_ABP⁽²⁾");
+  s.choice("thermal.contact_scheme", Scene().thermal.nodal_contact ? "nodal" : "nitsche",
+           {"nitsche", "nodal"},
+           "nitsche: the Robin condition q = k_c p^a ϑ_c by Nitsche's method at the mortar "
+           "integration points in contact (interpolated pressure > 0, gap closed to "
+           "contact.tolerance or to the spot's own gap oscillation; robust as k_c grows); "
+           "nodal: the conductance per active slave control point on its mortar-weighted jump",
+           [](Scene& c, const std::string& v) { c.thermal.nodal_contact = v == "nodal"; });
+  s.real("thermal.nitsche_stabilization", t(&ThermalOptions::nitsche_stabilization),
+         between(0, 1.0),
+         "c of Nitsche's stabilization length s = c h_n/k (h_n: the slave element's thickness "
+         "normal to the face), below 1/(4P²) of the slave's degree P (coercive below 1/P² on "
+         "rectangular elements); 0: 1/(8P²)");
   s.choice("thermal.mode", thermal::mode_name(Scene().thermal),
            {"two_phase", "two_phase_transient", "coupled"},
            "two_phase: stationary, frozen, never fed back (§1.6); two_phase_transient: the same "

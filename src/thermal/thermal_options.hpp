@@ -12,6 +12,13 @@ struct ThermalOptions {
   double k_c = 10.0;       ///< contact conductance coefficient: hᶜ = k_c p_N^a ϑ_c
   double exponent = 1.0;   ///< a of p_N^a
   double heat_flux = 1.0;  ///< h̄ᶜ imposed on the slave's outer face (µW/µm²), into the slave
+  /// The thermal contact: true (default), the nodal scheme (conductance per active slave
+  /// control point on the mortar-weighted jump); false, Nitsche's method at the integration
+  /// points in contact (nitsche_contact.hpp; issue 12, docs/verification/constriction.md).
+  bool nodal_contact = true;
+  /// c of Nitsche's s = c h_n/k; 0: 1/(8P²), half the bound 1/(4P²) that scenes may set
+  /// (coercive below 1/P² on rectangular elements; nitsche_contact.hpp)
+  double nitsche_stabilization = 0.0;
   Teuchos::ParameterList linear;  ///< LinearSolver parameters (a scene sets the type by size)
   /// Coupled variant (DESIGN.md §1.7): backward-Euler transient conduction with the bulk and
   /// frictional dissipation as sources, the temperatures fed back into the materials.

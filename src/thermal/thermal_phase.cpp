@@ -9,6 +9,7 @@
 #include "assembly/vector_values.hpp"
 #include "contact/mortar_contact.hpp"
 #include "solvers/linear_solver.hpp"
+#include "thermal/nitsche_contact.hpp"
 #include "thermal/thermal_system.hpp"
 #include "util/flat_state.hpp"
 #include "util/timers.hpp"
@@ -42,6 +43,16 @@ struct FixedRow {
 
 using MortarMatrices = contact::MortarContact::MortarMatrices;
 
+/// The thermal contact of a step: the mortar matrices and weights w_A (the frictional heat's
+/// partition, both schemes) and either the nodal scheme's H_A and block Kc (contact_conductance)
+/// or Nitsche's (nitsche_contact.hpp).
+struct ContactConductance {
+  MortarMatrices mm;
+  std::vector<double> H, w, Kc;
+  bool nodal = true;
+  NitscheContact nitsche;
+};
+
 }  // namespace
 
 struct ThermalPhase::Impl {
@@ -50,27 +61,30 @@ struct ThermalPhase::Impl {
   std::vector<double> theta_bar;
   double theta0;
   std::vector<GO> slave_face, master_face, slave_top, master_bottom, contact_nodes;
+  std::vector<GO> slave_row1, interface_nodes;  // Nitsche's block: contact nodes, second row
+  std::vector<GO> row1_dofs;                    // mechanical dofs of the slave's second row
   std::unique_ptr<ThermalSystem> system;
   std::unique_ptr<solvers::LinearSolver> linear;
   RCP<Vector> theta, theta_old, flux, rhs, prescribed, rmask, cmask;
   bool started = false, solved = false;
   RCP<const Map> face_map;     // slave top nodes, replicated on every rank
   RCP<const Map> contact_map;  // slave face then master face nodes, replicated
-  RCP<const Import> face_import, contact_import, col_import;
+  RCP<const Import> face_import, contact_import, col_import, row1_import;
+  RCP<const Map> row1_map;         // row1_dofs, replicated
   std::vector<double> top_weight;  // ∫ N_a dx over the slave's outer face (Σ = L)
   std::vector<double> conductivity;
   double L = 1.0;
 
+  ContactConductance conductance(const Vector& u, const contact::MortarContact& contact);
+  std::vector<double> row1_displacements(const Vector& u) const;
   double loads(const contact::MortarContact& contact, const MortarMatrices& mm,
                const std::vector<double>& w, double c_dt, double gamma1, bool transient,
                bool with_sources, Vector& load);
   std::vector<FixedRow> eliminate_prescribed(const Vector& load);
   void solve_linear(ThermalStep& out);
-  void results(const std::vector<FixedRow>& fixed, const MortarMatrices& mm,
-               const std::vector<double>& H, const std::vector<double>& w, double c_dt,
+  void results(const std::vector<FixedRow>& fixed, const ContactConductance& cc, double c_dt,
                bool transient, ThermalStep& out);
-  void interface_results(const MortarMatrices& mm, const std::vector<double>& H,
-                         const std::vector<double>& w, ThermalStep& out);
+  void interface_results(const ContactConductance& cc, ThermalStep& out);
 
   Impl(assembly::FESystem& m, const ThermalOptions& o, std::vector<double> tb, double t0)
       : mech(m), opt(o), theta_bar(std::move(tb)), theta0(t0) {
@@ -84,7 +98,14 @@ struct ThermalPhase::Impl {
     master_bottom = face_nodes(d, master, geometry::outer_face(master));
     contact_nodes = slave_face;
     contact_nodes.insert(contact_nodes.end(), master_face.begin(), master_face.end());
-    system = std::make_unique<ThermalSystem>(mech, contact_nodes);
+    const auto& sp = d.body(slave);
+    for (int i = 0; i < sp.num_cp_x(); ++i) {
+      slave_row1.push_back(d.node(slave, sp.cp(i, 1)));
+      for (int c = 0; c < 2; ++c) row1_dofs.push_back(2 * slave_row1.back() + c);
+    }
+    interface_nodes = contact_nodes;
+    interface_nodes.insert(interface_nodes.end(), slave_row1.begin(), slave_row1.end());
+    system = std::make_unique<ThermalSystem>(mech, interface_nodes);
     linear = std::make_unique<solvers::LinearSolver>(with_default_solver(opt.linear));
     auto map = system->owned_map();
     theta = rcp(new Vector(map));
@@ -96,7 +117,9 @@ struct ThermalPhase::Impl {
     const Tpetra::global_size_t invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
     auto comm = mech.comm();
     face_map = rcp(new Map(invalid, slave_top.data(), slave_top.size(), 0, comm));
-    contact_map = rcp(new Map(invalid, contact_nodes.data(), contact_nodes.size(), 0, comm));
+    contact_map = rcp(new Map(invalid, interface_nodes.data(), interface_nodes.size(), 0, comm));
+    row1_map = rcp(new Map(invalid, row1_dofs.data(), row1_dofs.size(), 0, comm));
+    row1_import = rcp(new Import(mech.owned_map(), row1_map));
     face_import = rcp(new Import(map, face_map));
     contact_import = rcp(new Import(map, contact_map));
     conductivity.resize(2);
@@ -182,15 +205,11 @@ Kokkos::View<double**> ThermalPhase::point_temperatures(int b) {
 
 namespace {
 
-/// The thermal contact of a step (DESIGN.md §1.5; paper (5.16), (2.14)) through the frozen
-/// pressure and active set:
+/// The nodal thermal contact of a step (DESIGN.md §1.5; paper (5.16), (2.14)) through the
+/// frozen pressure and active set:
 /// per active slave control point the conductance H_A = k_c p_A^a acting on the weighted jump
 /// ϑ̃_A = Σ_B D_AB θ_B − Σ_C M_AC θ_C, from the energy Σ_A H_A ϑ̃_A²/(2 w_A): a uniform jump ϑ
 /// carries the flux k_c p^a ϑ per unit area. Kc over the contact nodes (slave face, master face).
-struct ContactConductance {
-  contact::MortarContact::MortarMatrices mm;
-  std::vector<double> H, w, Kc;
-};
 
 ContactConductance contact_conductance(const contact::MortarContact& contact, const Vector& u,
                                        const ThermalOptions& opt) {
@@ -218,6 +237,44 @@ ContactConductance contact_conductance(const contact::MortarContact& contact, co
 
 }  // namespace
 
+/// Displacements of the slave's second row of control points (x, y by column), on every rank.
+std::vector<double> ThermalPhase::Impl::row1_displacements(const Vector& u) const {
+  Vector r1(row1_map);
+  r1.doImport(u, *row1_import, Tpetra::INSERT);
+  std::vector<double> out(row1_dofs.size());
+  auto v = r1.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (size_t k = 0; k < out.size(); ++k) out[k] = v(row1_map->getLocalElement(row1_dofs[k]), 0);
+  return out;
+}
+
+/// The thermal contact of a step by the scene's scheme (ThermalOptions::nodal_contact); both
+/// keep the weights w_A that partition the frictional heat.
+ContactConductance ThermalPhase::Impl::conductance(const Vector& u,
+                                                   const contact::MortarContact& contact) {
+  if (opt.nodal_contact) return contact_conductance(contact, u, opt);
+  ContactConductance c;
+  c.nodal = false;
+  c.mm = contact.mortar_matrices(u);
+  const int ns = c.mm.ns, nm = c.mm.nm;
+  const auto& p = contact.pressure();
+  c.w.assign(ns, 0.0);
+  for (int A = 0; A < ns; ++A)
+    for (int B = 0; B < ns; ++B) c.w[A] += c.mm.D[size_t(A) * ns + B];
+  const std::vector<double> fu = contact.face_values(u);
+  const std::vector<double> face_u(fu.begin(), fu.begin() + 2 * ns);
+  const std::vector<double> row1_u = row1_displacements(u);
+  NitscheSettings st;
+  st.k_c = opt.k_c;
+  st.exponent = opt.exponent;
+  st.conductivity = conductivity[geometry::slave];
+  st.gap_tolerance = contact.options().tolerance;
+  const auto& sp = mech.discretization().body(geometry::slave);
+  st.stabilization = opt.nitsche_stabilization > 0.0 ? opt.nitsche_stabilization
+                                                     : 1.0 / (8.0 * sp.degree() * sp.degree());
+  c.nitsche = nitsche_contact(contact.interface_points(u), p, nm, sp, face_u, row1_u, st);
+  return c;
+}
+
 ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarContact& contact,
                                      double dt, double gamma1, bool with_sources) {
   Impl& m = *impl_;
@@ -236,8 +293,11 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
   // 1. Conduction on the frozen configuration (paper §4.2: k at θ̄⁽ˡ⁾), capacity if transient.
   const std::vector<double> area = m.system->assemble(u, m.conductivity, {c_dt, c_dt});
   // 2. Thermal contact through the frozen pressure and active set.
-  const ContactConductance cc = contact_conductance(contact, u, m.opt);
-  m.system->add_block(m.contact_nodes, cc.Kc);
+  const ContactConductance cc = m.conductance(u, contact);
+  if (cc.nodal)
+    m.system->add_block(m.contact_nodes, cc.Kc);
+  else
+    m.system->add_block(m.interface_nodes, cc.nitsche.K);
   // 3. ABP: flat bars of the current mean heights in perfect contact at θ̄⁽²⁾.
   const double H1 = area[0] / m.L, H2 = area[1] / m.L, h = m.opt.heat_flux;
   out.theta_abp_master = m.theta_bar[1] - h * H2 / m.conductivity[1];
@@ -250,7 +310,7 @@ ThermalStep ThermalPhase::solve_step(const Vector& u, const contact::MortarConta
   const std::vector<FixedRow> fixed = m.eliminate_prescribed(load);
   m.solve_linear(out);
   // 5. Results.
-  m.results(fixed, cc.mm, cc.H, cc.w, c_dt, transient, out);
+  m.results(fixed, cc, c_dt, transient, out);
   return out;
 }
 
@@ -349,8 +409,7 @@ void ThermalPhase::Impl::solve_linear(ThermalStep& out) {
 /// equals inflow + sources − storage, the balance checked with the storage ∫ c₀(θ − θₙ)/Δt dV
 /// computed on its own. The macroscopic jump (4.1), the mean temperatures, and over the
 /// contact the conducted heat, the mean microscopic jump and the conducting fraction.
-void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const MortarMatrices& mm,
-                                 const std::vector<double>& H, const std::vector<double>& w,
+void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const ContactConductance& cc,
                                  double c_dt, bool transient, ThermalStep& out) {
   Impl& m = *this;
   auto& sys = *m.system;
@@ -382,12 +441,13 @@ void ThermalPhase::Impl::results(const std::vector<FixedRow>& fixed, const Morta
   const auto means = sys.body_means(*m.theta);
   out.mean_slave = means[0];
   out.mean_master = means[1];
-  m.interface_results(mm, H, w, out);
+  m.interface_results(cc, out);
 }
 
-void ThermalPhase::Impl::interface_results(const MortarMatrices& mm, const std::vector<double>& H,
-                                           const std::vector<double>& w, ThermalStep& out) {
+void ThermalPhase::Impl::interface_results(const ContactConductance& cc, ThermalStep& out) {
   Impl& m = *this;
+  const MortarMatrices& mm = cc.mm;
+  const std::vector<double>&H = cc.H, &w = cc.w;
   const int ns = mm.ns, nm = mm.nm;
   Vector top(m.face_map), face(m.contact_map);
   top.doImport(*m.theta, *m.face_import, Tpetra::INSERT);
@@ -399,8 +459,18 @@ void ThermalPhase::Impl::interface_results(const MortarMatrices& mm, const std::
   out.jump = mean / m.L - out.theta_abp_slave;  // (4.1)
   auto fv = face.getLocalViewHost(Tpetra::Access::ReadOnly);
   auto node_theta = [&](int i) {
-    return fv(m.contact_map->getLocalElement(m.contact_nodes[i]), 0);
+    return fv(m.contact_map->getLocalElement(m.interface_nodes[i]), 0);
   };
+  if (!cc.nodal) {
+    std::vector<double> theta(m.interface_nodes.size());
+    for (size_t i = 0; i < theta.size(); ++i) theta[i] = node_theta(static_cast<int>(i));
+    const NitscheResults r = nitsche_results(cc.nitsche, theta);
+    const NitscheContact& nc = cc.nitsche;
+    out.contact_heat = r.heat / m.L;
+    out.contact_jump = r.mean_jump;
+    out.contact_fraction = nc.total_length > 0.0 ? nc.conducting_length / nc.total_length : 0.0;
+    return;
+  }
   double heat = 0.0, jump_w = 0.0, active_w = 0.0, total_w = 0.0;
   for (int A = 0; A < ns; ++A) {
     total_w += w[A];

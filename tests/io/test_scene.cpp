@@ -217,6 +217,17 @@ TEST(Scene, ThermalKeys) {
     EXPECT_NE(std::string(e.what()).find("thermal.k_theta1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_scene("thermal: {k_theta0: 0.0}", "x.yaml"), SceneError);
+  // Nitsche's contact: the scheme by name, the stabilization below 1/(4P²) of the slave's P.
+  EXPECT_TRUE(parse_scene("{}", "x.yaml").thermal.nodal_contact);
+  EXPECT_FALSE(parse_scene("thermal: {contact_scheme: nitsche}", "x.yaml").thermal.nodal_contact);
+  expect_contains(message_of("thermal: {contact_scheme: mortar}"),
+                  "key 'thermal.contact_scheme' = mortar: not allowed; allowed:");
+  EXPECT_EQ(parse_scene("thermal: {nitsche_stabilization: 0.015}", "x.yaml")
+                .thermal.nitsche_stabilization,
+            0.015);
+  expect_contains(message_of("thermal: {nitsche_stabilization: 0.02}"),
+                  "key 'thermal.nitsche_stabilization' = 0.02 is unstable for the slave's degree "
+                  "4; allowed: 0 (the default 1/(8P²)) or below 1/(4P²) = 0.015625");
 }
 
 TEST(Scene, EveryShippedSceneParses) {

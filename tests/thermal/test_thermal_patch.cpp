@@ -19,7 +19,7 @@ namespace {
 using namespace slipscale;
 using slipscale::testing::flat_stack;
 
-void series_conduction(const Teuchos::ParameterList& linear) {
+void series_conduction(const Teuchos::ParameterList& linear, bool nodal = true) {
   auto comm = Tpetra::getDefaultComm();
   const double tN = 1.5;
   auto f = flat_stack(tN, 1e3, 0.2);
@@ -46,6 +46,7 @@ void series_conduction(const Teuchos::ParameterList& linear) {
   to.exponent = 2.0;
   to.heat_flux = 0.7;
   to.linear = linear;
+  to.nodal_contact = nodal;
   const double theta0 = 293.15, th1 = theta0 + 10.0, th2 = theta0 - 5.0;
   const double k1 = 1.0 + 0.02 * 10.0, k2 = 1.0 - 0.02 * 5.0;
   thermal::ThermalPhase phase(*f.sys, to, {th1, th2}, theta0);
@@ -93,13 +94,20 @@ void series_conduction(const Teuchos::ParameterList& linear) {
   EXPECT_LT(std::abs(ts.balance), 1e-10);
   EXPECT_NEAR(ts.contact_fraction, 1.0, 1e-12);
   if (comm->getRank() == 0)
-    std::printf("%s: max |theta - exact| %.3e K (jump %.6f K), jump error %.3e, balance %.3e\n",
+    std::printf("%s, %s: max |theta - exact| %.3e K (jump %.6f K), jump error %.3e, balance %.3e\n",
                 linear.isParameter("type") ? linear.get<std::string>("type").c_str() : "KLU2",
-                max_err, jump, ts.jump - jump, ts.balance);
+                nodal ? "nodal" : "Nitsche", max_err, jump, ts.jump - jump, ts.balance);
 }
 
 TEST(ThermalPatch, SeriesConductionThroughNonMatchingMeshesIsExact) {
   series_conduction(Teuchos::ParameterList());  // KLU2
+}
+
+// Nitsche's method is consistent: the linear series solution satisfies its interface terms
+// exactly (σ = −hᶜ ϑ_c pointwise), so the discrete solution is that solution again, whatever
+// the stabilization, on the same non-matching meshes.
+TEST(ThermalPatch, SeriesConductionIsExactWithNitschesThermalContact) {
+  series_conduction(Teuchos::ParameterList(), false);
 }
 
 TEST(ThermalPatch, SameWithConjugateGradientsAndMueLu) {

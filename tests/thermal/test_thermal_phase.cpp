@@ -15,8 +15,10 @@ namespace {
 using namespace slipscale;
 using slipscale::testing::run_sliding_yaml;
 
-std::string coarse(double k_c) {
-  return R"(
+std::string coarse(double k_c, const char* scheme = "nodal") {
+  return std::string("thermal: {contact_scheme: ") + scheme +
+         ", heat_flux: 1.5, k_c: " + std::to_string(k_c) + R"(}
+
 roughness: {type: unilateral}
 sample:
   slave:  {degree: 3, elements: [8, 5]}
@@ -25,14 +27,12 @@ loading: {ramp_steps: 10, drag_time: 0.3, time_step: 0.02}
 averaging: {start: 0.1, duration: 0.2}
 contact: {friction: 0.2}
 outputs: {temperature_jump: true}
-thermal: {heat_flux: 1.5, k_c: )" +
-         std::to_string(k_c) + R"(}
 solver: {newton: {relative_tolerance: 1.0e-8}}
 )";
 }
 
-TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
-  const auto r = run_sliding_yaml(coarse(10.0));
+void every_solve_balances(const char* scheme) {
+  const auto r = run_sliding_yaml(coarse(10.0, scheme));
   const double h = 1.5;
   ASSERT_FALSE(r.steps.empty());
   for (const auto& s : r.steps) {
@@ -47,6 +47,16 @@ TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
   // (mortar conductance × jump) equals the heat leaving the master's outer face (reactions),
   // averaged; the dissipative parts of h̄⁽ˡ⁾ cancel by construction.
   EXPECT_LT(std::abs(r.identities.at("h_sum_vs_F")), 1e-11);
+}
+
+TEST(ThermalPhase, EveryThermalSolveBalancesItsEnergy) {
+  every_solve_balances("nodal");
+}
+
+// Nitsche's interface terms vanish for a uniform test function: the heat leaving the slave
+// enters the master exactly here too.
+TEST(ThermalPhase, EveryNitscheSolveBalancesItsEnergy) {
+  every_solve_balances("nitsche");
 }
 
 TEST(ThermalPhase, LargeConductanceLimit) {
@@ -67,6 +77,22 @@ TEST(ThermalPhase, LargeConductanceLimit) {
   EXPECT_GT(j5, 100.0 * c5);
 }
 
+// Nitsche's thermal contact as k_c grows: the Robin condition tends to continuity of θ on the
+// conducting set, which the method imposes consistently (no constraint per control point or per
+// integration point that could lock, docs/verification/constriction.md): ϑ̄_c converges.
+// Measured on this scene: 2.5668, 2.5654 K at k_c = 1e5, 1e6 (0.05 %); the same interface
+// imposed by a pointwise penalty fell by 0.3–0.5 K per decade. Asserted: 0.2 %, and the same
+// contact for the mechanics.
+TEST(ThermalPhase, NitscheLargeConductanceLimitConverges) {
+  const auto r5 = run_sliding_yaml(coarse(1e5, "nitsche"));
+  const auto r6 = run_sliding_yaml(coarse(1e6, "nitsche"));
+  const double j5 = r5.averages.at("theta_c_macro"), j6 = r6.averages.at("theta_c_macro");
+  std::printf("Nitsche: k_c 1e5: theta_c %.6f;  k_c 1e6: theta_c %.6f\n", j5, j6);
+  EXPECT_NEAR(r5.averages.at("k_m"), r6.averages.at("k_m"), 1e-12 * r6.averages.at("k_m"));
+  EXPECT_NEAR(j5, j6, 2e-3 * j6);
+  EXPECT_GT(j6, 0.0);
+}
+
 }  // namespace
 
 namespace {
@@ -75,8 +101,8 @@ TEST(ThermalPhase, CoupledVariantHeatsUpAndBalancesSourcesAndStorage) {
   std::string yaml = coarse(10.0);
   yaml += "\n";
   // Appending a second 'thermal' map would repeat a key: rebuild the scene with mode coupled.
-  const std::string from = "thermal: {heat_flux: 1.5, k_c: ";
-  yaml.replace(yaml.find(from), from.size(), "thermal: {mode: coupled, heat_flux: 1.5, k_c: ");
+  const std::string from = "thermal: {";
+  yaml.replace(yaml.find(from), from.size(), "thermal: {mode: coupled, ");
   const auto coupled = run_sliding_yaml(yaml);
   const auto two_phase = run_sliding_yaml(coarse(10.0));
   ASSERT_FALSE(coupled.steps.empty());
