@@ -343,9 +343,12 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const T c[3], const
   const double mean_tr = (val(etr[0]) + val(etr[1]) + val(etr[2])) / 3.0;
   double e[3];
   for (int a = 0; a < 3; ++a) e[a] = mean_tr + (val(etr[a]) - mean_tr) / (1.0 + 2.0 * k);
+  // Newton in double until ‖r‖ < 1e-9; the last step is the one taken in T below, which from
+  // there lands within C‖r‖² ≈ 1e-17 of the root (quadratic rate), so no evaluation is spent
+  // on confirming convergence (about one of three per point).
   double tau[3], J[3][3], A[3][3], Ainv[3][3];
-  bool converged = false;
-  for (int it = 0; it < 50 && !converged; ++it) {
+  bool close = false;
+  for (int it = 0; it < 50 && !close; ++it) {
     deviatoric_tau(e, 1.0, tau, J);
     double res[3], nrm = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -355,19 +358,19 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const T c[3], const
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
     invert3(A, Ainv);
-    converged = std::sqrt(nrm) < 1e-15;
-    if (!converged)
+    close = std::sqrt(nrm) < 1e-9;
+    if (!close)
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) e[a] -= Ainv[a][b] * res[b];
   }
-  if (!converged) {  // iteration limit: τ, A⁻¹ at the final iterate
+  if (!close) {  // iteration limit: τ, A⁻¹ at the final iterate
     deviatoric_tau(e, 1.0, tau, J);
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
     invert3(A, Ainv);
   }
-  // One Newton step in Fad at the converged point (τ, A⁻¹ from the last iteration there):
-  // exact derivatives dε/dc.
+  // The last Newton step in T (τ, A⁻¹ at e): ε to round-off and, with T = Fad, the derivatives
+  // dε/dc = A⁻¹ dε^tr/dc (A at e, within 1e-9 of the root: the tangent to that order).
   T ef[3];
   {
     T res[3];
@@ -377,9 +380,11 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const T c[3], const
       for (int b = 0; b < 3; ++b) ef[a] -= Ainv[a][b] * res[b];
     }
   }
+  // ε and τ̂ at the root (τ̂ linearized from e: exact to O(|Δε|²) ≈ 1e-18).
+  for (int a = 0; a < 3; ++a) eps_out[a] = val(ef[a]);
   for (int a = 0; a < 3; ++a) {
-    eps_out[a] = e[a];
     tau_out[a] = tau[a];
+    for (int b = 0; b < 3; ++b) tau_out[a] += J[a][b] * (eps_out[b] - e[b]);
   }
   const T y1 = exp(2.0 * ef[0]), y2 = exp(2.0 * ef[1]);
   T alpha_, beta_;

@@ -213,7 +213,8 @@ namespace {
 
 ContactConductance contact_conductance(const contact::MortarContact& contact, const Vector& u,
                                        const ThermalOptions& opt) {
-  ContactConductance c{contact.mortar_matrices(u), {}, {}, {}};
+  ContactConductance c;
+  c.mm = contact.mortar_matrices(u);
   const auto& mm = c.mm;
   const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
   const auto& p = contact.pressure();
