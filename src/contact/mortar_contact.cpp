@@ -683,7 +683,6 @@ MortarContact::InterfacePoint interface_point(const PointData& d, int moff) {
   MortarContact::InterfacePoint ip;
   ip.ns = PS + 1;
   ip.nm = PM + 1;
-  ip.eta = d.eta;
   basis::BSpline<PS>::eval(d.knots_s, d.eta, ip.Ns, ip.dNs);
   double dNm[PM + 1];
   basis::BSpline<PM>::eval(d.knots_m, d.xi_start, ip.Nm, dNm);
@@ -705,9 +704,9 @@ MortarContact::InterfacePoint interface_point(const PointData& d, int moff) {
 
 }  // namespace
 
-std::vector<MortarContact::InterfacePoint> MortarContact::interface_points(const Vector& u) const {
+std::vector<MortarContact::InterfacePoint> MortarContact::interface_points(
+    const std::vector<double>& fu) const {
   util::ScopedTimer timer(util::Phase::thermal_contact);
-  const std::vector<double> fu = face_values(u);
   int num_segments = 0;
   const std::vector<PointData> data = prepare_points(fu, false, num_segments);
   const int moff = 2 * disc_.body(0).num_cp_x();
@@ -719,9 +718,7 @@ std::vector<MortarContact::InterfacePoint> MortarContact::interface_points(const
         out[k] = interface_point<PS, PM>(data[k], moff);
         // The slave functions' reference abscissae, unwrapped like the span's coordinates.
         for (int a = 0; a <= PS; ++a) {
-          const int iw = data[k].node[a];
-          const double X = data[k].X[2 * a] - fu[2 * iw];
-          out[k].slave_x[a] = X;
+          out[k].slave_x[a] = data[k].X[2 * a] - fu[2 * data[k].node[a]];
         }
       }
     });

@@ -148,9 +148,10 @@ class MortarContact {
     int ns = 0, nm = 0;
     int slave_cp[5], master_cp[5];
     double slave_x[5], Ns[5], dNs[5], Nm[5];
-    double eta = 0.0, dgamma = 0.0, gap = 0.0;
+    double dgamma = 0.0, gap = 0.0;
   };
-  std::vector<InterfacePoint> interface_points(const Vector& u) const;
+  /// \param fu the face values at u (face_values), as mortar_matrices(fu) takes them
+  std::vector<InterfacePoint> interface_points(const std::vector<double>& fu) const;
 
  private:
   double penalty_factor_ = 1.0;

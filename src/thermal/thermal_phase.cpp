@@ -43,6 +43,14 @@ struct FixedRow {
 
 using MortarMatrices = contact::MortarContact::MortarMatrices;
 
+/// w_A = Σ_B D_AB: the slave control points' current mortar weights.
+std::vector<double> mortar_weights(const MortarMatrices& mm) {
+  std::vector<double> w(mm.ns, 0.0);
+  for (int A = 0; A < mm.ns; ++A)
+    for (int B = 0; B < mm.ns; ++B) w[A] += mm.D[size_t(A) * mm.ns + B];
+  return w;
+}
+
 /// The thermal contact of a step: the mortar matrices and weights w_A (the frictional heat's
 /// partition, both schemes) and either the nodal scheme's H_A and block Kc (contact_conductance)
 /// or Nitsche's (nitsche_contact.hpp).
@@ -68,7 +76,7 @@ struct ThermalPhase::Impl {
   RCP<Vector> theta, theta_old, flux, rhs, prescribed, rmask, cmask;
   bool started = false, solved = false;
   RCP<const Map> face_map;     // slave top nodes, replicated on every rank
-  RCP<const Map> contact_map;  // slave face then master face nodes, replicated
+  RCP<const Map> contact_map;  // interface_nodes, replicated
   RCP<const Import> face_import, contact_import, col_import, row1_import;
   RCP<const Map> row1_map;         // row1_dofs, replicated
   std::vector<double> top_weight;  // ∫ N_a dx over the slave's outer face (Σ = L)
@@ -105,7 +113,9 @@ struct ThermalPhase::Impl {
     }
     interface_nodes = contact_nodes;
     interface_nodes.insert(interface_nodes.end(), slave_row1.begin(), slave_row1.end());
-    system = std::make_unique<ThermalSystem>(mech, interface_nodes);
+    // The dense interface block: Nitsche's couples the slave's second row too.
+    system =
+        std::make_unique<ThermalSystem>(mech, opt.nodal_contact ? contact_nodes : interface_nodes);
     linear = std::make_unique<solvers::LinearSolver>(with_default_solver(opt.linear));
     auto map = system->owned_map();
     theta = rcp(new Vector(map));
@@ -215,15 +225,14 @@ ContactConductance contact_conductance(const contact::MortarContact& contact, co
                                        const ThermalOptions& opt) {
   ContactConductance c;
   c.mm = contact.mortar_matrices(u);
+  c.w = mortar_weights(c.mm);
   const auto& mm = c.mm;
   const int ns = mm.ns, nm = mm.nm, nc = ns + nm;
   const auto& p = contact.pressure();
   c.H.assign(ns, 0.0);
-  c.w.assign(ns, 0.0);
   c.Kc.assign(size_t(nc) * nc, 0.0);
   std::vector<double> v(nc);
   for (int A = 0; A < ns; ++A) {
-    for (int B = 0; B < ns; ++B) c.w[A] += mm.D[size_t(A) * ns + B];
     if (!(p[A] > 0.0) || !(c.w[A] > 0.0)) continue;
     c.H[A] = opt.k_c * std::pow(p[A], opt.exponent);
     for (int B = 0; B < ns; ++B) v[B] = mm.D[size_t(A) * ns + B];
@@ -255,13 +264,10 @@ ContactConductance ThermalPhase::Impl::conductance(const Vector& u,
   if (opt.nodal_contact) return contact_conductance(contact, u, opt);
   ContactConductance c;
   c.nodal = false;
-  c.mm = contact.mortar_matrices(u);
-  const int ns = c.mm.ns, nm = c.mm.nm;
-  const auto& p = contact.pressure();
-  c.w.assign(ns, 0.0);
-  for (int A = 0; A < ns; ++A)
-    for (int B = 0; B < ns; ++B) c.w[A] += c.mm.D[size_t(A) * ns + B];
   const std::vector<double> fu = contact.face_values(u);
+  c.mm = contact.mortar_matrices(fu);
+  c.w = mortar_weights(c.mm);
+  const int ns = c.mm.ns, nm = c.mm.nm;
   const std::vector<double> face_u(fu.begin(), fu.begin() + 2 * ns);
   const std::vector<double> row1_u = row1_displacements(u);
   NitscheSettings st;
@@ -272,7 +278,8 @@ ContactConductance ThermalPhase::Impl::conductance(const Vector& u,
   const auto& sp = mech.discretization().body(geometry::slave);
   st.stabilization = opt.nitsche_stabilization > 0.0 ? opt.nitsche_stabilization
                                                      : 1.0 / (8.0 * sp.degree() * sp.degree());
-  c.nitsche = nitsche_contact(contact.interface_points(u), p, nm, sp, face_u, row1_u, st);
+  c.nitsche =
+      nitsche_contact(contact.interface_points(fu), contact.pressure(), nm, sp, face_u, row1_u, st);
   return c;
 }
 
