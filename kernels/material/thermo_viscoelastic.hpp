@@ -9,10 +9,11 @@
 /// Everything is written in material form on the in-plane components c = (C₁₁, C₂₂, C₁₂) of
 /// C = FᵀF (C₃₃ = 1) and the viscous internal variable C_v⁻¹ = (V₁₁, V₂₂, V₁₂; V₃₃): b_e =
 /// F C_v⁻¹ Fᵀ has the eigenvalues of C C_v⁻¹, and the exponential-map update of b_e is the
-/// isotropic function b_e = α I + β b_e^tr, i.e. C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹. Stresses come from
-/// closed-form energy gradients; the algorithmic tangent ∂S/∂C of the whole update (local Newton
-/// included, through one extra Newton step in Sacado arithmetic at the converged point) from
-/// forward AD with three derivative directions.
+/// isotropic function b_e = α I + β b_e^tr, i.e. C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹. The elastic
+/// branch's stress comes from closed-form energy gradients, the viscous branch's from its
+/// principal Kirchhoff stresses, coaxial with b_e^tr (S_v = g₀ C⁻¹ + g₁ C_v,n⁻¹); the algorithmic
+/// tangent ∂S/∂C of the whole update (local Newton included, through its last Newton step in
+/// Sacado arithmetic) from forward AD with three derivative directions.
 
 #include <Sacado.hpp>
 #include <cmath>
@@ -134,6 +135,19 @@ struct DamageModel {
   }
 };
 
+/// \brief The viscous branch's exponential-map update at a point (A.4): the in-plane trial
+/// eigenvalues x₁, x₂ of C C_v,n⁻¹ (their half sum m; x₁ = x₂ = m unless `separated`), the
+/// principal logarithmic strains ε of the updated b_e (T = Fad: with their derivatives with
+/// respect to c), and, in double at the local Newton's last iterate e: τ̂ = τ^dev/scale,
+/// ∂τ̂/∂ε, Ψ̂ = Ψ^dev/scale and A⁻¹ = (I + k ∂τ̂/∂ε)⁻¹.
+template <class T>
+struct ViscousFlow {
+  T x1, x2, m;
+  bool separated;
+  T eps[3];
+  double e[3], tau[3], J[3][3], psi, Ainv[3][3];
+};
+
 /// \brief Material parameters of one body (DESIGN.md §1.4, Table 1).
 struct ThermoViscoelastic {
   double mu_e = 5.0, kappa_e = 60.0;  ///< elastic branch μ_oe, κ_oe (MPa)
@@ -228,9 +242,10 @@ struct ThermoViscoelastic {
   }
 
   /// \brief Principal deviatoric Kirchhoff stress of the Ogden series at principal
-  /// logarithmic strains ε, τ_A = scale Σ_p γ_p (E_pA − ⅓ Σ_i E_pi), and ∂τ_A/∂ε_B.
+  /// logarithmic strains ε, τ_A = scale Σ_p γ_p (E_pA − ⅓ Σ_i E_pi), and ∂τ_A/∂ε_B; with `psi`,
+  /// also the energy scale Ψ^dev = scale Σ_p γ_p/β_p (Σ_i E_pi − 3) (A.1), whose ε-gradient τ is.
   KOKKOS_INLINE_FUNCTION void deviatoric_tau(const double eps[3], double scale, double tau[3],
-                                             double J[3][3]) const;
+                                             double J[3][3], double* psi = nullptr) const;
 
   /// \brief Inverse of a 3×3 matrix by cofactors.
   KOKKOS_INLINE_FUNCTION static void invert3(const double A[3][3], double Ainv[3][3]) {
@@ -275,8 +290,11 @@ struct ThermoViscoelastic {
  private:
   /// T = Fad: with the derivatives with respect to c; T = double: values only.
   template <class T>
-  KOKKOS_INLINE_FUNCTION void viscous_flow(const T c[3], const State& old, double k, T V[3], T& v33,
-                                           double eps[3], double tau_unit[3]) const;
+  KOKKOS_INLINE_FUNCTION ViscousFlow<T> viscous_flow(const T c[3], const State& old,
+                                                     double k) const;
+  template <class T>
+  KOKKOS_INLINE_FUNCTION void commit_viscous_state(const ViscousFlow<T>& fl, const double Ci[3],
+                                                   const State& old, State& next) const;
   /// The viscous branch's share of update() (added into r).
   template <class T>
   KOKKOS_INLINE_FUNCTION void viscous_branch(const double cin[3], const double cdot[3],
@@ -289,18 +307,20 @@ struct ThermoViscoelastic {
 /// τ_A^dev = scale Σ_p γ_p (E_pA − ⅓ Σ_i E_pi), E_pA = exp(β_p ε̄_A), and its Jacobian
 /// ∂τ_A/∂ε_B, for principal logarithmic strains ε (ε̄ = ε − ⅓ Σ ε).
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[3], double scale,
-                                                               double tau[3],
-                                                               double J[3][3]) const {
+                                                               double tau[3], double J[3][3],
+                                                               double* psi) const {
   const double mean = (eps[0] + eps[1] + eps[2]) / 3.0;
   for (int A = 0; A < 3; ++A) {
     tau[A] = 0.0;
     for (int B = 0; B < 3; ++B) J[A][B] = 0.0;
   }
+  if (psi) *psi = 0.0;
   for (int p = 0; p < OgdenSeries::num_terms; ++p) {
     const double b = ogden.beta[p], g = ogden.gamma[p];
     double E[3];
     for (int A = 0; A < 3; ++A) E[A] = std::exp(b * (eps[A] - mean));
     const double Em = (E[0] + E[1] + E[2]) / 3.0;
+    if (psi) *psi += scale * g / b * (3.0 * Em - 3.0);
     for (int A = 0; A < 3; ++A) {
       tau[A] += scale * g * (E[A] - Em);
       for (int B = 0; B < 3; ++B)
@@ -310,97 +330,72 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[
 }
 
 /// Exponential-map update ε = ε^tr − Δt/(2η) τ^dev(ε) with k = Δt/(2η) (A.4), in principal
-/// logarithmic strains of b_e (local Newton in double, then one Newton step in Fad so that the
-/// result carries exact derivatives with respect to c), and the new C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹.
+/// logarithmic strains of b_e: local Newton in double, then its last step in T, so that with
+/// T = Fad ε carries exact derivatives with respect to c (dε/dc = A⁻¹ dε^tr/dc).
 template <class T>
-KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_flow(const T c[3], const State& old,
-                                                             double k, T V[3], T& v33,
-                                                             double eps_out[3],
-                                                             double tau_out[3]) const {
-  using std::exp;
+KOKKOS_INLINE_FUNCTION ViscousFlow<T> ThermoViscoelastic::viscous_flow(const T c[3],
+                                                                       const State& old,
+                                                                       double k) const {
   using std::log;
   using std::sqrt;
   auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
+  ViscousFlow<T> fl;
   const double* Vn = old.V;
   // Trial eigenvalues of C C_v,n⁻¹ (in plane) and V₃₃.
   const T M11 = c[0] * Vn[0] + c[2] * Vn[2], M22 = c[2] * Vn[2] + c[1] * Vn[1];
   const T M12 = c[0] * Vn[2] + c[2] * Vn[1], M21 = c[2] * Vn[0] + c[1] * Vn[2];
-  const T m = 0.5 * (M11 + M22);
-  T D = 0.25 * (M11 - M22) * (M11 - M22) + M12 * M21;  // no m² − det cancellation
-  const bool separated = val(D) > 1e-10 * val(m) * val(m);
-  T x1, x2;
-  if (separated) {
+  fl.m = 0.5 * (M11 + M22);
+  const T D = 0.25 * (M11 - M22) * (M11 - M22) + M12 * M21;  // no m² − det cancellation
+  fl.separated = val(D) > 1e-10 * val(fl.m) * val(fl.m);
+  if (fl.separated) {
     const T r = sqrt(D);
-    x1 = m + r;
-    x2 = m - r;
+    fl.x1 = fl.m + r;
+    fl.x2 = fl.m - r;
   } else {
-    x1 = m;  // coincident in-plane eigenvalues: the symmetric point
-    x2 = m;
+    fl.x1 = fl.m;  // coincident in-plane eigenvalues: the symmetric point
+    fl.x2 = fl.m;
   }
-  T etr[3] = {0.5 * log(x1), 0.5 * log(x2), T(0.5 * std::log(old.v33))};
+  const T etr[3] = {0.5 * log(fl.x1), 0.5 * log(fl.x2), T(0.5 * std::log(old.v33))};
   // Local Newton in double, from the small-strain backward-Euler solution
   // ε^dev = ε^dev,tr / (1 + 2k) (τ^dev ≈ 2 ε^dev for the normalized series).
   const double mean_tr = (val(etr[0]) + val(etr[1]) + val(etr[2])) / 3.0;
-  double e[3];
+  double* e = fl.e;
   for (int a = 0; a < 3; ++a) e[a] = mean_tr + (val(etr[a]) - mean_tr) / (1.0 + 2.0 * k);
   // Newton in double until ‖r‖ < 1e-9; the last step is the one taken in T below, which from
   // there lands within C‖r‖² ≈ 1e-17 of the root (quadratic rate), so no evaluation is spent
-  // on confirming convergence (about one of three per point).
-  double tau[3], J[3][3], A[3][3], Ainv[3][3];
+  // on confirming convergence (about one of three per point). τ̂, Ψ̂ and A⁻¹ stay those at e.
+  double A[3][3];
   bool close = false;
   for (int it = 0; it < 50 && !close; ++it) {
-    deviatoric_tau(e, 1.0, tau, J);
+    deviatoric_tau(e, 1.0, fl.tau, fl.J, &fl.psi);
     double res[3], nrm = 0.0;
     for (int a = 0; a < 3; ++a) {
-      res[a] = e[a] - val(etr[a]) + k * tau[a];
+      res[a] = e[a] - val(etr[a]) + k * fl.tau[a];
       nrm += res[a] * res[a];
     }
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
-    invert3(A, Ainv);
+      for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * fl.J[a][b];
+    invert3(A, fl.Ainv);
     close = std::sqrt(nrm) < 1e-9;
     if (!close)
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) e[a] -= Ainv[a][b] * res[b];
+        for (int b = 0; b < 3; ++b) e[a] -= fl.Ainv[a][b] * res[b];
   }
-  if (!close) {  // iteration limit: τ, A⁻¹ at the final iterate
-    deviatoric_tau(e, 1.0, tau, J);
+  if (!close) {  // iteration limit: τ̂, Ψ̂, A⁻¹ at the final iterate
+    deviatoric_tau(e, 1.0, fl.tau, fl.J, &fl.psi);
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * J[a][b];
-    invert3(A, Ainv);
+      for (int b = 0; b < 3; ++b) A[a][b] = (a == b) + k * fl.J[a][b];
+    invert3(A, fl.Ainv);
   }
-  // The last Newton step in T (τ, A⁻¹ at e): ε to round-off and, with T = Fad, the derivatives
+  // The last Newton step in T (τ̂, A⁻¹ at e): ε to round-off and, with T = Fad, the derivatives
   // dε/dc = A⁻¹ dε^tr/dc (A at e, within 1e-9 of the root: the tangent to that order).
-  T ef[3];
-  {
-    T res[3];
-    for (int a = 0; a < 3; ++a) res[a] = e[a] - etr[a] + k * tau[a];
-    for (int a = 0; a < 3; ++a) {
-      ef[a] = e[a];
-      for (int b = 0; b < 3; ++b) ef[a] -= Ainv[a][b] * res[b];
-    }
-  }
-  // ε and τ̂ at the root (τ̂ linearized from e: exact to O(|Δε|²) ≈ 1e-18).
-  for (int a = 0; a < 3; ++a) eps_out[a] = val(ef[a]);
+  T res[3];
+  for (int a = 0; a < 3; ++a) res[a] = e[a] - etr[a] + k * fl.tau[a];
   for (int a = 0; a < 3; ++a) {
-    tau_out[a] = tau[a];
-    for (int b = 0; b < 3; ++b) tau_out[a] += J[a][b] * (eps_out[b] - e[b]);
+    fl.eps[a] = e[a];
+    for (int b = 0; b < 3; ++b) fl.eps[a] -= fl.Ainv[a][b] * res[b];
   }
-  const T y1 = exp(2.0 * ef[0]), y2 = exp(2.0 * ef[1]);
-  T alpha_, beta_;
-  if (separated) {
-    beta_ = (y1 - y2) / (x1 - x2);
-    alpha_ = (x1 * y2 - x2 * y1) / (x1 - x2);
-  } else {
-    // Limit of the divided difference: ∂y₁/∂x₁ − ∂y₂/∂x₁, dy_A/dx_B = (y_A/x_B) [A⁻¹]_AB.
-    const double b = (val(y1) * Ainv[0][0] - val(y2) * Ainv[1][0]) / val(x1);
-    beta_ = b;
-    alpha_ = 0.5 * (y1 + y2) - b * m;
-  }
-  const T detC = c[0] * c[1] - c[2] * c[2];
-  const T Ci[3] = {c[1] / detC, c[0] / detC, -c[2] / detC};
-  for (int i = 0; i < 3; ++i) V[i] = alpha_ * Ci[i] + beta_ * Vn[i];
-  v33 = exp(2.0 * ef[2]);
+  return fl;
 }
 
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], const double c_old[3],
@@ -469,17 +464,24 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], cons
 
 /// The viscous branch: flow with the damage factor of the last step (explicit in G_v), its
 /// stress, tangent (T = Fad), energy, dissipation and heating; fth, dfth = f(θ), f′(θ).
+///
+/// The stress needs no energy gradient in c: τ_v = Σ_A τ_A n_A ⊗ n_A, τ_A = ∂ψ_v/∂ε_A, is
+/// coaxial with b_e^tr = F C_v,n⁻¹ Fᵀ (the exponential map keeps its eigenvectors), so in plane
+/// τ_v = g₀ I + g₁ b_e^tr with g₁ = (τ₁ − τ₂)/(x₁ − x₂), g₀ = (x₁ τ₂ − x₂ τ₁)/(x₁ − x₂) (their
+/// limits at x₁ = x₂), and S_v = F⁻¹ τ_v F⁻ᵀ = g₀ C⁻¹ + g₁ C_v,n⁻¹ (= 2 ∂ψ_v/∂C at the updated
+/// C_v⁻¹, which the tests check against energy()).
 template <class T>
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[3],
                                                                const double cdot[3], double theta,
                                                                double fth, double dfth, double dt,
                                                                const State& old, State& next,
                                                                Response& r) const {
+  using std::exp;
   using std::sqrt;
   constexpr bool with_derivatives = !std::is_same<T, double>::value;
   auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
   const double vth = theta - theta0;
-  const double fs[3] = {2.0, 2.0, 1.0};  // S_i = fs_i ∂ψ/∂c_i (C₁₂ = C₂₁ one variable)
+  const double fs[3] = {2.0, 2.0, 1.0};  // 𝔻_ij = ∂S_i/∂c_j fs_j (δc = (2δE₁₁, 2δE₂₂, 2δE₁₂))
   const double eta_th = eta(theta);
   const double Gv_n = damage ? damage_v.factor(old.xi_v) : 1.0;
   const double scale = fth * Gv_n * mu_v;  // τ^dev = scale · Σ γ (E − ⅓ΣE)
@@ -490,13 +492,18 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
     else
       c[i] = cin[i];
   }
-  T V[3], v33;
-  double eps[3], tau_unit[3];
-  viscous_flow(c, old, dt / (2.0 * eta_th) * scale, V, v33, eps, tau_unit);
-  for (int i = 0; i < 3; ++i) next.V[i] = val(V[i]);
-  next.v33 = val(v33);
-  const BranchEnergy<T> bv = branch_energy(ogden, c, V, v33);
-  const T psibar = fth * mu_v * bv.psi_dev;
+  const ViscousFlow<T> fl = viscous_flow(c, old, dt / (2.0 * eta_th) * scale);
+  // τ̂ and Ψ̂ at the root, linearized from e (exact to O(|ε − e|²) ≈ 1e-18).
+  T tau_hat[3], psi_hat = fl.psi;
+  for (int a = 0; a < 3; ++a) {
+    tau_hat[a] = fl.tau[a];
+    for (int b = 0; b < 3; ++b) tau_hat[a] += fl.J[a][b] * (fl.eps[b] - fl.e[b]);
+    psi_hat += fl.tau[a] * (fl.eps[a] - fl.e[a]);
+  }
+  const double detC = cin[0] * cin[1] - cin[2] * cin[2];
+  const double Ci[3] = {cin[1] / detC, cin[0] / detC, -cin[2] / detC};
+  commit_viscous_state(fl, Ci, old, next);
+  const T psibar = fth * mu_v * psi_hat;  // undamaged deviatoric energy (5.8)
   T Gv = 1.0;
   if (damage) {
     T xi = val(psibar) > 0.0 ? T(sqrt(2.0 * psibar)) : T(0.0);
@@ -505,29 +512,73 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
     Gv = damage_v.factor(xi);
     r.damage += val(psibar) * (Gv_n - val(Gv)) / dt;
   }
-  const double zeta_v = (cin[0] * cin[1] - cin[2] * cin[2]) *
-                        (next.V[0] * next.V[1] - next.V[2] * next.V[2]) * next.v33;
-  r.psi += fth * kappa_v * val(bv.psi_vol) + val(Gv) * val(psibar) -
-           1.5 * kappa_v * alpha * vth * std::log(zeta_v);
-  double dS_dtheta_v[3];
+  // Principal Kirchhoff stresses: G_v f μ_ov τ̂_A, and ∂/∂ε_A of f κ_ov Ψ^vol(ζ) − (3/2) κ_ov α ϑ
+  // ln ζ, ln ζ = 2 Σ ε (the same for every A).
+  const T lz = 2.0 * (fl.eps[0] + fl.eps[1] + fl.eps[2]);
+  const T zeta = exp(lz);
+  const T mod_dev = Gv * (fth * mu_v);
+  const T tau_vol = 0.5 * fth * kappa_v * (zeta - 1.0) - 3.0 * kappa_v * alpha * vth;
+  T g0, g1;
+  if (fl.separated) {
+    const T dx = fl.x1 - fl.x2;
+    g1 = mod_dev * (tau_hat[0] - tau_hat[1]) / dx;
+    g0 = tau_vol + mod_dev * (fl.x1 * tau_hat[1] - fl.x2 * tau_hat[0]) / dx;
+  } else {
+    // g₁ → ∂(τ₁ − τ₂)/∂x₁ = Σ_B (∂τ̂₁/∂ε_B − ∂τ̂₂/∂ε_B) [A⁻¹]_B1 / (2 x₁) times the modulus.
+    double d12 = 0.0;
+    for (int b = 0; b < 3; ++b) d12 += (fl.J[0][b] - fl.J[1][b]) * fl.Ainv[b][0];
+    g1 = val(mod_dev) * d12 / (2.0 * val(fl.x1));
+    g0 = tau_vol + 0.5 * mod_dev * (tau_hat[0] + tau_hat[1]) - g1 * fl.m;
+  }
+  const T detCt = c[0] * c[1] - c[2] * c[2];
+  const T Cit[3] = {c[1] / detCt, c[0] / detCt, -c[2] / detCt};
   for (int i = 0; i < 3; ++i) {
-    const T S = fs[i] * (fth * kappa_v * bv.g_vol[i] + Gv * fth * mu_v * bv.g_dev[i] -
-                         1.5 * kappa_v * alpha * vth * bv.g_ln[i]);
+    const T S = g0 * Cit[i] + g1 * old.V[i];
     r.S[i] += val(S);
     if constexpr (with_derivatives)
       for (int j = 0; j < 3; ++j) r.D[i][j] += S.dx(j) * fs[j];
-    dS_dtheta_v[i] =
-        fs[i] * (dfth * (kappa_v * val(bv.g_vol[i]) + val(Gv) * mu_v * val(bv.g_dev[i])) -
-                 1.5 * kappa_v * alpha * val(bv.g_ln[i]));
   }
+  r.psi += fth * kappa_v * 0.25 * (val(zeta) - val(lz) - 1.0) + val(Gv) * val(psibar) -
+           1.5 * kappa_v * alpha * vth * val(lz);
+  // ∂S_v/∂θ at fixed C_v⁻¹ and G_v: the deviatoric part scales with f′/f, the volumetric and
+  // thermal one is ½ f′ κ_ov (ζ − 1) − 3 κ_ov α (g₁ has no volumetric part).
+  const double q = dfth / fth;
+  const double h1 = q * val(g1);
+  const double h0 = 0.5 * dfth * kappa_v * (val(zeta) - 1.0) - 3.0 * kappa_v * alpha +
+                    q * (val(g0) - val(tau_vol));
+  double dS_dtheta_v[3];
+  for (int i = 0; i < 3; ++i) dS_dtheta_v[i] = h0 * Ci[i] + h1 * old.V[i];
   // 𝒱 from the converged principal deviatoric stresses τ = scale · τ̂ (the flow used Gv_n).
   double tau[3];
-  for (int a = 0; a < 3; ++a) tau[a] = scale * tau_unit[a];
+  for (int a = 0; a < 3; ++a) tau[a] = scale * val(tau_hat[a]);
   r.viscous = (tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / (2.0 * eta_th);
   // H_v = −θ (∂S_v/∂θ|_{C_v} : Ė − ∂τ_v/∂θ : τ_v^dev/(2η)); ∂τ^dev/∂θ = (f′/f) τ^dev.
   const double power_v =
       0.5 * (dS_dtheta_v[0] * cdot[0] + dS_dtheta_v[1] * cdot[1] + 2.0 * dS_dtheta_v[2] * cdot[2]);
-  r.heating_v = -theta * (power_v - dfth / fth * r.viscous);
+  r.heating_v = -theta * (power_v - q * r.viscous);
+}
+
+/// The new C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹, i.e. b_e = α I + β b_e^tr with the eigenvalues
+/// y_A = e^{2ε_A} on x_A (divided differences; at x₁ = x₂ the limit β = ∂y₁/∂x₁ − ∂y₂/∂x₁,
+/// ∂y_A/∂x_B = (y_A/x_B) [A⁻¹]_AB), and V₃₃ = e^{2ε₃}.
+template <class T>
+KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::commit_viscous_state(const ViscousFlow<T>& fl,
+                                                                     const double Ci[3],
+                                                                     const State& old,
+                                                                     State& next) const {
+  auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
+  const double x1 = val(fl.x1), x2 = val(fl.x2);
+  const double y1 = std::exp(2.0 * val(fl.eps[0])), y2 = std::exp(2.0 * val(fl.eps[1]));
+  double a, b;
+  if (fl.separated) {
+    b = (y1 - y2) / (x1 - x2);
+    a = (x1 * y2 - x2 * y1) / (x1 - x2);
+  } else {
+    b = (y1 * fl.Ainv[0][0] - y2 * fl.Ainv[1][0]) / x1;
+    a = 0.5 * (y1 + y2) - b * val(fl.m);
+  }
+  for (int i = 0; i < 3; ++i) next.V[i] = a * Ci[i] + b * old.V[i];
+  next.v33 = std::exp(2.0 * val(fl.eps[2]));
 }
 
 }  // namespace slipscale::material
