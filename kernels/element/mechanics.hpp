@@ -42,29 +42,19 @@ KOKKOS_INLINE_FUNCTION void deformation_gradient(const MechanicsPoint<NB>& q, co
       for (int J = 0; J < 2; ++J) F[i][J] += u[A][i] * q.dNdX[A][J];
 }
 
-/// \brief An element's tangent while its points are summed: the material part Bᵀ𝔻B in K
-/// (row-major 2NB × 2NB) and the geometric part ∇N_A · S∇N_B in G (NB × NB, the same for both
-/// displacement components), added into K by finish(). Symmetric: only upper triangles are
-/// formed, and finish() mirrors K; an algorithmic tangent that is not symmetric (damage of a
-/// viscous branch) needs Symmetric = false.
+/// \brief An element's tangent while its points are summed (row-major 2NB × 2NB).
+/// Symmetric: only upper triangles are formed, and finish() mirrors them; an algorithmic tangent
+/// that is not symmetric (damage of a viscous branch) needs Symmetric = false.
 template <int NB, bool Symmetric = true>
 struct ElementMatrix {
   static constexpr int nd = 2 * NB;
   double K[nd * nd];
-  double G[NB * NB];
 
   KOKKOS_INLINE_FUNCTION void zero() {
     for (int k = 0; k < nd * nd; ++k) K[k] = 0.0;
-    for (int k = 0; k < NB * NB; ++k) G[k] = 0.0;
   }
-  /// \brief K ← K + G ⊗ I₂ (entries (2A+i, 2B+i)), then the lower triangle from the upper.
+  /// \brief The lower triangle from the upper (nothing to do for Symmetric = false).
   KOKKOS_INLINE_FUNCTION void finish() {
-    for (int A = 0; A < NB; ++A)
-      for (int Bn = Symmetric ? A : 0; Bn < NB; ++Bn) {
-        const double g = G[A * NB + Bn];
-        K[(2 * A) * nd + 2 * Bn] += g;
-        K[(2 * A + 1) * nd + 2 * Bn + 1] += g;
-      }
     if (Symmetric)
       for (int a = 0; a < nd; ++a)
         for (int b = 0; b < a; ++b) K[a * nd + b] = K[b * nd + a];
@@ -89,35 +79,42 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const d
       Re[2 * A + i] +=
           w * (Pk[i][0] * q.dNdX[A][0] + Pk[i][1] * q.dNdX[A][1] - q.N[A] * q.body_force[i]);
   if (Ke == nullptr) return;
-  // Strain-displacement rows B (Voigt 11, 22, 2·12) and w𝔻B per element dof, stored by Voigt
-  // component so that the row updates below run over contiguous memory.
-  double B[3][nd], DB[3][nd];
-  for (int A = 0; A < NB; ++A)
-    for (int i = 0; i < 2; ++i) {
-      const int a = 2 * A + i;
-      B[0][a] = F[i][0] * q.dNdX[A][0];
-      B[1][a] = F[i][1] * q.dNdX[A][1];
-      B[2][a] = F[i][0] * q.dNdX[A][1] + F[i][1] * q.dNdX[A][0];
-    }
-  for (int I = 0; I < 3; ++I)
-    for (int a = 0; a < nd; ++a)
-      DB[I][a] = w * (Dm[I][0] * B[0][a] + Dm[I][1] * B[1][a] + Dm[I][2] * B[2][a]);
-  double SG[2][NB];  // w S ∇N_B
-  for (int J = 0; J < 2; ++J)
-    for (int Bn = 0; Bn < NB; ++Bn)
-      SG[J][Bn] = w * (S[J][0] * q.dNdX[Bn][0] + S[J][1] * q.dNdX[Bn][1]);
+  // K_(Ai)(Bk) = ∫ N_A,J 𝔸_iJkL N_B,L with the mixed tangent 𝔸_iJkL = F_iI ℂ_IJKL F_kK +
+  // δ_ik S_JL (material and geometric parts at once; ℂ_IJKL = 𝔻 in Voigt form, with both minor
+  // symmetries): per column b = (B, k) the four sums T_iJ = w 𝔸_iJkL N_B,L, then two
+  // multiply-adds per entry, over contiguous columns.
+  constexpr int voigt[2][2] = {{0, 2}, {2, 1}};
+  double FC[2][2][2][2];  // F_iI ℂ_IJKL
+  for (int i = 0; i < 2; ++i)
+    for (int J = 0; J < 2; ++J)
+      for (int K = 0; K < 2; ++K)
+        for (int L = 0; L < 2; ++L)
+          FC[i][J][K][L] = F[i][0] * Dm[voigt[0][J]][voigt[K][L]] +
+                           F[i][1] * Dm[voigt[1][J]][voigt[K][L]];
+  double A4[2][2][2][2];  // 𝔸_iJkL
+  for (int i = 0; i < 2; ++i)
+    for (int J = 0; J < 2; ++J)
+      for (int k = 0; k < 2; ++k)
+        for (int L = 0; L < 2; ++L)
+          A4[i][J][k][L] =
+              FC[i][J][0][L] * F[k][0] + FC[i][J][1][L] * F[k][1] + (i == k ? S[J][L] : 0.0);
+  double T[2][2][nd];  // T[i][J][2B + k]
+  for (int Bn = 0; Bn < NB; ++Bn)
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < 2; ++i)
+        for (int J = 0; J < 2; ++J)
+          T[i][J][2 * Bn + k] =
+              w * (A4[i][J][k][0] * q.dNdX[Bn][0] + A4[i][J][k][1] * q.dNdX[Bn][1]);
   for (int A = 0; A < NB; ++A) {
-    // Upper triangles from column A (G) and 2A (K; its (2A+1, 2A) entry lies below the
-    // diagonal and finish() overwrites it), or whole rows.
-    const int first = Symmetric ? A : 0;
-    const double gx = q.dNdX[A][0], gy = q.dNdX[A][1];
-    double* grow = Ke->G + A * NB;
-    for (int Bn = first; Bn < NB; ++Bn) grow[Bn] += gx * SG[0][Bn] + gy * SG[1][Bn];
+    // Upper triangles from column 2A (its (2A+1, 2A) entry lies below the diagonal and
+    // finish() overwrites it), or whole rows.
+    const int first = Symmetric ? 2 * A : 0;
+    const double n0 = q.dNdX[A][0], n1 = q.dNdX[A][1];
     for (int i = 0; i < 2; ++i) {
-      const int a = 2 * A + i;
-      const double b0 = B[0][a], b1 = B[1][a], b2 = B[2][a];
-      double* row = Ke->K + a * nd;
-      for (int b = 2 * first; b < nd; ++b) row[b] += b0 * DB[0][b] + b1 * DB[1][b] + b2 * DB[2][b];
+      double* row = Ke->K + (2 * A + i) * nd;
+      const double* t0 = T[i][0];
+      const double* t1 = T[i][1];
+      for (int b = first; b < nd; ++b) row[b] += n0 * t0[b] + n1 * t1[b];
     }
   }
 }
