@@ -123,4 +123,13 @@ void Discretization::element_nodes(int e, int* out) const {
   for (int k = 0; k < n1 * n1; ++k) out[k] = global_of_natural_[out[k] + node_offset_[b]];
 }
 
+std::vector<int> Discretization::stacked_dof_order() const {
+  std::vector<int> order;
+  order.reserve(num_dofs());
+  for (int b = num_bodies() - 1; b >= 0; --b)  // the master (body 1) below the slave (body 0)
+    for (int cp = node_offset_[b]; cp < node_offset_[b + 1]; ++cp)
+      for (int i = 0; i < 2; ++i) order.push_back(2 * global_of_natural_[cp] + i);
+  return order;
+}
+
 }  // namespace slipscale::assembly

@@ -35,6 +35,12 @@ class Discretization {
   int natural(int node) const { return natural_of_global_[node]; }
   /// \brief Body and control point of a global node.
   void node_location(int node, int& b, int& cp) const;
+  /// \brief The global dofs row by row through the stack (new → old): the master's control rows
+  /// from its outer face up to its contact face, then the slave's from its contact face up to
+  /// its outer face, i.e. the bodies' natural orders, master first. Each row couples only with
+  /// the P rows either side and the contact faces end up adjacent, so the band is about
+  /// (P + 1) rows wide (the banded LU's candidate, solvers::LinearSolver::set_band_ordering).
+  std::vector<int> stacked_dof_order() const;
   /// \brief Global nodes of the control row of face f of body b, in control-point order i.
   std::vector<long long> face_nodes(int b, geometry::Face f) const;
 

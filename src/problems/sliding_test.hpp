@@ -70,6 +70,7 @@ struct SlidingModel {
       contact.add(u, sys, R, with_matrix);
     });
     linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
+    linear.set_band_ordering(disc.stacked_dof_order());
   }
 
   /// The thermal phase (DESIGN.md §1.6 step 2, §1.9): only when ϑ̄_c is requested.

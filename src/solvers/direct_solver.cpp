@@ -69,6 +69,47 @@ std::vector<int> rcm_order(const Pattern& p) {
   return std::vector<int>(order.begin(), order.end());
 }
 
+/// Reverse Cuthill–McKee started from a whole level: the deepest level of a breadth-first
+/// search from `root`, numbered first (by increasing degree), then level by level, each vertex's
+/// unnumbered neighbours by increasing degree; reversed (new index → old). On a strip that is
+/// periodic in x (the sample), a single start vertex gives levels that wrap around the period;
+/// the far level is a whole row, and from it the levels are rows, the band a row's width.
+std::vector<int> level_rcm_order(const Pattern& p, int root) {
+  std::vector<int> degree(p.n, 0);
+  std::vector<std::vector<int>> adj(p.n);
+  for (int i = 0; i < p.n; ++i)
+    for (size_t k = p.row_start[i]; k < p.row_start[i + 1]; ++k)
+      if (p.col[k] != i) adj[i].push_back(p.col[k]), adj[p.col[k]].push_back(i);
+  for (int i = 0; i < p.n; ++i) {
+    std::sort(adj[i].begin(), adj[i].end());
+    adj[i].erase(std::unique(adj[i].begin(), adj[i].end()), adj[i].end());
+    degree[i] = static_cast<int>(adj[i].size());
+  }
+  auto by_degree = [&](int a, int b) { return degree[a] != degree[b] ? degree[a] < degree[b] : a < b; };
+  // Breadth-first levels from the root.
+  std::vector<int> level(p.n, -1), queue{root};
+  level[root] = 0;
+  for (size_t h = 0; h < queue.size(); ++h)
+    for (int j : adj[queue[h]])
+      if (level[j] < 0) level[j] = level[queue[h]] + 1, queue.push_back(j);
+  if (static_cast<int>(queue.size()) != p.n) return {};  // not connected: keep the others
+  const int deepest = level[queue.back()];
+  std::vector<int> order;
+  std::vector<char> numbered(p.n, 0);
+  for (int v : queue)
+    if (level[v] == deepest) order.push_back(v), numbered[v] = 1;
+  std::sort(order.begin(), order.end(), by_degree);
+  for (size_t h = 0; h < order.size(); ++h) {
+    std::vector<int> next;
+    for (int j : adj[order[h]])
+      if (!numbered[j]) next.push_back(j), numbered[j] = 1;
+    std::sort(next.begin(), next.end(), by_degree);
+    order.insert(order.end(), next.begin(), next.end());
+  }
+  std::reverse(order.begin(), order.end());
+  return order;
+}
+
 /// Banded LU with partial pivoting (LAPACK dgbtrf), in the ordering (natural or RCM) whose band
 /// costs fewer operations, n·kl·(kl + ku).
 class BandedSolver : public DirectSolver {
@@ -107,10 +148,20 @@ class BandedSolver : public DirectSolver {
     for (int c = 0; c < nrhs; ++c)
       for (int i = 0; i < n_; ++i) x(order_[i], c) = work_[c * n_ + i];
   }
+  void set_ordering_candidate(std::vector<int> order) override { candidate_ = std::move(order); }
   int lower_bandwidth() const override { return kl_; }
   int upper_bandwidth() const override { return ku_; }
 
  private:
+  static bool is_permutation(const std::vector<int>& order, int n) {
+    if (static_cast<int>(order.size()) != n) return false;
+    std::vector<char> seen(n, 0);
+    for (int v : order) {
+      if (v < 0 || v >= n || seen[v]) return false;
+      seen[v] = 1;
+    }
+    return true;
+  }
   /// Half widths of the band of the pattern in an ordering (new → old).
   static std::pair<int, int> widths(const Pattern& p, const std::vector<int>& position) {
     int kl = 0, ku = 0;
@@ -128,20 +179,28 @@ class BandedSolver : public DirectSolver {
     n_ = p.n;
     std::vector<int> natural(n_);
     for (int i = 0; i < n_; ++i) natural[i] = i;
-    const std::vector<int> rcm = rcm_order(p);
-    std::vector<int> rcm_position(n_);
-    for (int k = 0; k < n_; ++k) rcm_position[rcm[k]] = k;
-    const auto [kl0, ku0] = widths(p, natural);
-    const auto [kl1, ku1] = widths(p, rcm_position);
-    const bool use_rcm = double(kl1) * (kl1 + ku1) < double(kl0) * (kl0 + ku0);
-    order_ = use_rcm ? rcm : natural;
-    const std::vector<int>& position = use_rcm ? rcm_position : natural;
-    kl_ = use_rcm ? kl1 : kl0;
-    ku_ = use_rcm ? ku1 : ku0;
+    // The cheapest band, n·kl·(kl + ku), of the natural ordering, RCM, RCM from the level
+    // farthest from RCM's start vertex, and the problem's candidate.
+    std::vector<std::vector<int>> orders{natural, rcm_order(p)};
+    if (n_ > 1) orders.push_back(level_rcm_order(p, orders[1].back()));
+    if (is_permutation(candidate_, n_)) orders.push_back(candidate_);
+    double best_cost = -1.0;
+    std::vector<int> position(n_);
+    for (const auto& order : orders) {
+      if (static_cast<int>(order.size()) != n_) continue;
+      for (int k = 0; k < n_; ++k) position[order[k]] = k;
+      const auto [kl, ku] = widths(p, position);
+      const double cost = double(kl) * (kl + ku);
+      if (best_cost >= 0.0 && cost >= best_cost) continue;
+      best_cost = cost;
+      order_ = order;
+      position_ = position;
+      kl_ = kl;
+      ku_ = ku;
+    }
     ld_ = 2 * kl_ + ku_ + 1;  // dgbtrf's storage: kl extra rows for the fill of pivoting
     band_.assign(static_cast<size_t>(ld_) * n_, 0.0);
     pivots_.assign(n_, 0);
-    position_ = position;
     place(p);
   }
 
@@ -168,6 +227,7 @@ class BandedSolver : public DirectSolver {
   std::vector<double> band_;            // column-major band storage, ld_ × n_
   std::vector<int> pivots_;
   std::vector<double> work_;
+  std::vector<int> candidate_;  // set_ordering_candidate
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "assembly/tpetra_types.hpp"
 
@@ -23,6 +24,10 @@ class DirectSolver {
   virtual void factor(const Teuchos::RCP<CrsMatrix>& M) = 0;
   /// \brief X = M⁻¹ B with the factors (B, X on M's row map).
   virtual void solve(const MultiVector& B, MultiVector& X) = 0;
+  /// \brief A further ordering (new index → old) for the banded LU to weigh against the
+  /// natural one and RCM before its first factorization (ignored by KLU2 and if not a
+  /// permutation of the matrix's rows): the problem's own, where it knows a narrower band.
+  virtual void set_ordering_candidate(std::vector<int> order) { (void)order; }
   /// \brief For reports: the band's half widths (LAPACK), 0 otherwise.
   virtual int lower_bandwidth() const { return 0; }
   virtual int upper_bandwidth() const { return 0; }

@@ -88,6 +88,7 @@ struct LinearSolver::Impl {
   RCP<MueLu::TpetraOperator<Scalar, LO, GO, Node>> prec;
   RCP<MultiVector> nullspace, coords;
   int block = 1;
+  std::vector<int> band_ordering;  // set_band_ordering
   // "reuse factorization" (KLU2, one rank): GMRES preconditioned by the factors of an earlier
   // matrix, at most `reuse` iterations, before the matrix is factored again.
   int reuse = 0;
@@ -174,6 +175,10 @@ void LinearSolver::set_near_nullspace(RCP<MultiVector> ns, RCP<MultiVector> coor
   impl_->block = block;
 }
 
+void LinearSolver::set_band_ordering(std::vector<int> order) {
+  impl_->band_ordering = std::move(order);
+}
+
 void LinearSolver::set_matrix(RCP<CrsMatrix> A) {
   util::ScopedTimer timer(util::Phase::linear_setup);
   if (impl_->is_direct())
@@ -200,7 +205,10 @@ void LinearSolver::Impl::set_direct(RCP<CrsMatrix> Anew) {
     return;
   }
   auto refactor_now = [&] { factor(M); };
-  auto fresh = [&] { direct = DirectSolver::create(type); };
+  auto fresh = [&] {
+    direct = DirectSolver::create(type);
+    direct->set_ordering_candidate(band_ordering);
+  };
   if (!restored_values.empty()) {
     // A restarted run: the factors it had at its checkpoint, then as the run went on.
     const bool saved_refactor = refactor;

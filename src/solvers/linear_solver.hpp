@@ -35,6 +35,9 @@ class LinearSolver {
   /// \brief Rigid-body modes (columns) and nodal coordinates for MueLu; `block` dofs per node.
   void set_near_nullspace(Teuchos::RCP<MultiVector> nullspace, Teuchos::RCP<MultiVector> coords,
                           int block);
+  /// \brief An ordering of the global rows (new → old) that the banded LU weighs against its
+  /// own (DirectSolver::set_ordering_candidate); set before the first set_matrix.
+  void set_band_ordering(std::vector<int> order);
   /// \brief Factor or build the preconditioner for A (same pattern every call).
   void set_matrix(Teuchos::RCP<CrsMatrix> A);
   /// \brief Solve A x = b; x is the initial guess on entry (Belos). `tolerance` > 0: the

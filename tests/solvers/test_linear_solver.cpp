@@ -215,6 +215,66 @@ TEST(LinearSolver, BandedLapackSolvesAScrambledNonSymmetricStencil) {
   }
 }
 
+// A grid of nx × ny unknowns, periodic in i, each coupled to every (i + di, j + dj) with |di|,
+// |dj| ≤ 4 (the reach of a quartic B-spline's support; not symmetric), numbered column by column
+// (j + ny i). Row by row (i + nx j) the band is 4 nx + nx − 1 wide, while Cuthill–McKee's levels
+// are four rows thick.
+Teuchos::RCP<CrsMatrix> periodic_box(Teuchos::RCP<const Map> map, int nx, int ny) {
+  auto A = Teuchos::rcp(new CrsMatrix(map, 81));
+  for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
+    const GO g = map->getGlobalElement(l);
+    const int j = static_cast<int>(g % ny), i = static_cast<int>(g / ny);
+    std::vector<GO> cols;
+    std::vector<double> vals;
+    for (int dj = -4; dj <= 4; ++dj)
+      for (int di = -4; di <= 4; ++di) {
+        if (j + dj < 0 || j + dj >= ny) continue;
+        cols.push_back((j + dj) + ny * ((i + di + nx) % nx));
+        vals.push_back(di == 0 && dj == 0 ? 100.0 : -0.5 - 0.1 * di);
+      }
+    A->insertGlobalValues(g, cols.size(), vals.data(), cols.data());
+  }
+  A->fillComplete();
+  return A;
+}
+
+TEST(LinearSolver, BandedLapackWeighsTheProblemsOrdering) {
+  // The periodic grid numbered column by column, with its rows as the candidate: the band
+  // chosen costs no more than the rows' (kl ≤ 5 nx − 1, the pattern is symmetric) and is
+  // narrower than without the candidate (RCM's levels); a candidate that is not a permutation
+  // is ignored. Every solve exact.
+  auto comm = Tpetra::getDefaultComm();
+  if (comm->getSize() > 1) GTEST_SKIP() << "the band of one rank's matrix";
+  const int nx = 15, ny = 26;  // the default sample's control net, both bodies
+  const int n = nx * ny;
+  auto map = Teuchos::rcp(new Map(n, 0, comm));
+  auto A = periodic_box(map, nx, ny);
+  std::vector<int> rows(n);  // new i + nx j → old j + ny i
+  for (int k = 0; k < n; ++k) rows[k] = k / nx + ny * (k % nx);
+  Vector xe(map), b(map);
+  xe.randomize();
+  A->apply(xe, b);
+  int widths[3];
+  for (int c = 0; c < 3; ++c) {  // the rows, none, an invalid one (a repeated row)
+    auto direct = solvers::DirectSolver::create("LAPACK");
+    std::vector<int> candidate = rows;
+    if (c == 2) candidate[0] = candidate[1];
+    if (c != 1) direct->set_ordering_candidate(candidate);
+    direct->factor(A);
+    widths[c] = direct->lower_bandwidth();
+    std::printf("candidate %s: band half widths %d, %d\n",
+                c == 0 ? "rows" : c == 1 ? "none" : "invalid", direct->lower_bandwidth(),
+                direct->upper_bandwidth());
+    MultiVector x(map, 1);
+    direct->solve(b, x);
+    x.update(-1.0, xe, 1.0);
+    EXPECT_LT(x.getVector(0)->normInf(), 1e-12);
+  }
+  EXPECT_LE(widths[0], 5 * nx - 1);
+  EXPECT_LT(widths[0], widths[1]);
+  EXPECT_EQ(widths[2], widths[1]);
+}
+
 TEST(LinearSolver, BandedLapackReportsASingularMatrix) {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(50, 0, comm));
