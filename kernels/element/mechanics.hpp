@@ -89,8 +89,8 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const d
     for (int J = 0; J < 2; ++J)
       for (int K = 0; K < 2; ++K)
         for (int L = 0; L < 2; ++L)
-          FC[i][J][K][L] = F[i][0] * Dm[voigt[0][J]][voigt[K][L]] +
-                           F[i][1] * Dm[voigt[1][J]][voigt[K][L]];
+          FC[i][J][K][L] =
+              F[i][0] * Dm[voigt[0][J]][voigt[K][L]] + F[i][1] * Dm[voigt[1][J]][voigt[K][L]];
   double A4[2][2][2][2];  // 𝔸_iJkL
   for (int i = 0; i < 2; ++i)
     for (int J = 0; J < 2; ++J)

@@ -148,6 +148,26 @@ struct ViscousFlow {
   double e[3], tau[3], J[3][3], psi, Ainv[3][3];
 };
 
+/// \brief g₀, g₁ of the in-plane stress τ = g₀ I + g₁ b_e^tr whose principal values on the
+/// trial eigenvalues x₁, x₂ are τ_A = mod τ̂_A + τ_vol: g₁ = (τ₁ − τ₂)/(x₁ − x₂), g₀ = (x₁ τ₂ −
+/// x₂ τ₁)/(x₁ − x₂); at x₁ = x₂ the limit g₁ = ∂(τ₁ − τ₂)/∂x₁ = mod Σ_B (∂τ̂₁/∂ε_B −
+/// ∂τ̂₂/∂ε_B) [A⁻¹]_B1 / (2 x₁) (in double: its derivatives dropped there, as for β).
+template <class T>
+KOKKOS_INLINE_FUNCTION void coaxial_coefficients(const ViscousFlow<T>& fl, const T& mod,
+                                                 const T tau_hat[3], const T& tau_vol, T& g0,
+                                                 T& g1) {
+  if (fl.separated) {
+    const T dx = fl.x1 - fl.x2;
+    g1 = mod * (tau_hat[0] - tau_hat[1]) / dx;
+    g0 = tau_vol + mod * (fl.x1 * tau_hat[1] - fl.x2 * tau_hat[0]) / dx;
+    return;
+  }
+  double d12 = 0.0;
+  for (int b = 0; b < 3; ++b) d12 += (fl.J[0][b] - fl.J[1][b]) * fl.Ainv[b][0];
+  g1 = Sacado::ScalarValue<T>::eval(mod) * d12 / (2.0 * Sacado::ScalarValue<T>::eval(fl.x1));
+  g0 = tau_vol + 0.5 * mod * (tau_hat[0] + tau_hat[1]) - g1 * fl.m;
+}
+
 /// \brief Material parameters of one body (DESIGN.md §1.4, Table 1).
 struct ThermoViscoelastic {
   double mu_e = 5.0, kappa_e = 60.0;  ///< elastic branch μ_oe, κ_oe (MPa)
@@ -519,17 +539,7 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
   const T mod_dev = Gv * (fth * mu_v);
   const T tau_vol = 0.5 * fth * kappa_v * (zeta - 1.0) - 3.0 * kappa_v * alpha * vth;
   T g0, g1;
-  if (fl.separated) {
-    const T dx = fl.x1 - fl.x2;
-    g1 = mod_dev * (tau_hat[0] - tau_hat[1]) / dx;
-    g0 = tau_vol + mod_dev * (fl.x1 * tau_hat[1] - fl.x2 * tau_hat[0]) / dx;
-  } else {
-    // g₁ → ∂(τ₁ − τ₂)/∂x₁ = Σ_B (∂τ̂₁/∂ε_B − ∂τ̂₂/∂ε_B) [A⁻¹]_B1 / (2 x₁) times the modulus.
-    double d12 = 0.0;
-    for (int b = 0; b < 3; ++b) d12 += (fl.J[0][b] - fl.J[1][b]) * fl.Ainv[b][0];
-    g1 = val(mod_dev) * d12 / (2.0 * val(fl.x1));
-    g0 = tau_vol + 0.5 * mod_dev * (tau_hat[0] + tau_hat[1]) - g1 * fl.m;
-  }
+  coaxial_coefficients(fl, mod_dev, tau_hat, tau_vol, g0, g1);
   const T detCt = c[0] * c[1] - c[2] * c[2];
   const T Cit[3] = {c[1] / detCt, c[0] / detCt, -c[2] / detCt};
   for (int i = 0; i < 3; ++i) {

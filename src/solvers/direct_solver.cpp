@@ -85,7 +85,9 @@ std::vector<int> level_rcm_order(const Pattern& p, int root) {
     adj[i].erase(std::unique(adj[i].begin(), adj[i].end()), adj[i].end());
     degree[i] = static_cast<int>(adj[i].size());
   }
-  auto by_degree = [&](int a, int b) { return degree[a] != degree[b] ? degree[a] < degree[b] : a < b; };
+  auto by_degree = [&](int a, int b) {
+    return degree[a] != degree[b] ? degree[a] < degree[b] : a < b;
+  };
   // Breadth-first levels from the root.
   std::vector<int> level(p.n, -1), queue{root};
   level[root] = 0;

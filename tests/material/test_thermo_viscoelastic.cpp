@@ -83,6 +83,40 @@ TEST(ThermoViscoelastic, StressIsEnergyDerivativeAtFixedInternalVariables) {
     }
 }
 
+TEST(ThermoViscoelastic, HeatingIsTheTemperatureDerivativeOfTheStressPower) {
+  // H_e + H_v = −θ (∂S/∂θ|_state : Ė − (f′/f) 𝒱) (5.14), with ∂S/∂θ at the updated internal
+  // variables from mixed central differences of energy() in c and θ (error ~1e-8 relative).
+  for (bool dmg : {false, true})
+    for (double theta : {273.15, 318.15}) {
+      const auto m = make(dmg);
+      State s;
+      std::array<double, 3> cold{1.0, 1.0, 0.0};
+      const double dt = 0.01;
+      for (const auto& c : random_path(12, 9, 0.08)) {
+        State n;
+        Response r;
+        m.update(c.data(), cold.data(), theta, dt, s, n, r);
+        const double h = 1e-4, k = 1e-2, fs[3] = {2.0, 2.0, 1.0};
+        double power = 0.0;  // ∂S/∂θ : Ė = ½ Σ_j (∂S/∂θ)_j ċ_j (the shear twice)
+        for (int j = 0; j < 3; ++j) {
+          double cp[3] = {c[0], c[1], c[2]}, cm[3] = {c[0], c[1], c[2]};
+          cp[j] += h;
+          cm[j] -= h;
+          const double d2 = (m.energy(cp, theta + k, n) - m.energy(cm, theta + k, n) -
+                             m.energy(cp, theta - k, n) + m.energy(cm, theta - k, n)) /
+                            (4.0 * h * k);
+          power += 0.5 * (j == 2 ? 2.0 : 1.0) * fs[j] * d2 * (c[j] - cold[j]) / dt;
+        }
+        const double q = m.df(theta) / m.f(theta);
+        const double expected = -theta * (power - q * r.viscous);
+        EXPECT_NEAR(r.heating_e + r.heating_v, expected, 1e-6 * std::max(1.0, std::abs(expected)))
+            << "damage " << dmg << " θ " << theta;
+        cold = c;
+        s = n;
+      }
+    }
+}
+
 TEST(ThermoViscoelastic, AlgorithmicTangentIsDerivativeOfUpdatedStress) {
   for (bool dmg : {false, true})
     for (double theta : {273.15, 293.15, 318.15}) {

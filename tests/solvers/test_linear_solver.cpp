@@ -263,8 +263,10 @@ TEST(LinearSolver, BandedLapackWeighsTheProblemsOrdering) {
     direct->factor(A);
     widths[c] = direct->lower_bandwidth();
     std::printf("candidate %s: band half widths %d, %d\n",
-                c == 0 ? "rows" : c == 1 ? "none" : "invalid", direct->lower_bandwidth(),
-                direct->upper_bandwidth());
+                c == 0   ? "rows"
+                : c == 1 ? "none"
+                         : "invalid",
+                direct->lower_bandwidth(), direct->upper_bandwidth());
     MultiVector x(map, 1);
     direct->solve(b, x);
     x.update(-1.0, xe, 1.0);
