@@ -39,6 +39,9 @@ struct MortarContact::PointCache {
   std::vector<double> fu;
   std::vector<PointData> points;
   int num_segments = 0;
+  // The step start's master-knot crossings (fixed within the step: begin_step resets the cache).
+  bool have_old_cuts = false;
+  std::vector<double> old_cuts;
 };
 
 namespace {
@@ -109,7 +112,12 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
   std::vector<double> old_cuts;
   if (slip) {
     old.reset(new std::pair<SurfaceCurve, SurfaceCurve>(curves(fu_old_)));
-    old_cuts = master_knot_crossings(old->first, old->second);
+    if (cache_ && cache_->have_old_cuts) {
+      old_cuts = cache_->old_cuts;
+    } else {
+      old_cuts = master_knot_crossings(old->first, old->second);
+      if (cache_) cache_->old_cuts = old_cuts, cache_->have_old_cuts = true;
+    }
   }
   const auto segs = mortar_segments(slave, master, old_cuts);
   const int PS = sp.degree(), PM = mp.degree();

@@ -60,15 +60,20 @@ SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double a = xi - ds, b = xi + ds;
   double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = d2(x1), f2 = d2(x2);
-  while (b - a > 1e-10 * std::max(1.0, std::abs(xi))) {
-    if (f1 < f2)
-      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = d2(x1);
-    else
-      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = d2(x2);
-  }
-  xi = 0.5 * (a + b);
-  Projection p = newton(px, py, xi);
+  auto bracket = [&](double width) {
+    while (b - a > width) {
+      if (f1 < f2)
+        b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = d2(x1);
+      else
+        a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = d2(x2);
+    }
+    return 0.5 * (a + b);
+  };
+  // Within 1e-4 of a sample spacing Newton converges quadratically to the bracketed minimum
+  // (a few steps, against some 30 more golden sections to round-off).
+  Projection p = newton(px, py, bracket(1e-4 * ds));
   if (!p.converged) {  // a degenerate minimum: the bracketed one is as good as it gets
+    xi = bracket(1e-10 * std::max(1.0, std::abs(xi)));
     p = newton(px, py, xi);
     p.xi = xi;
     const Point c = eval(xi);
