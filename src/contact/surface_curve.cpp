@@ -17,6 +17,14 @@ SurfaceCurve::SurfaceCurve(const geometry::Patch& patch, geometry::Face face,
   cx_ = ux;
   cy_.resize(n);
   for (int i = 0; i < n; ++i) cy_[i] = patch.cp_y(patch.face_cp(face, i)) + uy[i];
+  const int ns = 8 * num_spans();
+  sample_x_.resize(ns);
+  sample_y_.resize(ns);
+  for (int s = 0; s < ns; ++s) {
+    const Point c = eval(s * length() / ns);
+    sample_x_[s] = c.x;
+    sample_y_[s] = c.y;
+  }
 }
 
 SurfaceCurve::Point SurfaceCurve::eval(double xi) const {
@@ -42,20 +50,24 @@ int SurfaceCurve::basis(double xi, int* index, double* N) const {
 
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
   const double L = length();
-  // Sample one period around px (x(ξ) is ξ plus a bounded periodic displacement), refine the
-  // best sample by golden-section search on the squared distance (robust where Newton is not:
-  // far points near a center of curvature), then polish by Newton.
-  const int ns = 8 * num_spans();
+  // Sample one period around px (x(ξ) is ξ plus a bounded periodic displacement) on the
+  // curve's fixed sampling, refine the best sample by golden-section search on the squared
+  // distance (robust where Newton is not: far points near a center of curvature), then polish
+  // by Newton.
+  const int ns = static_cast<int>(sample_x_.size());
   const double ds = L / ns;
   auto d2 = [&](double t) {
     const Point c = eval(t);
     return (c.x - px) * (c.x - px) + (c.y - py) * (c.y - py);
   };
   double best = 1e300, xi = px;
-  for (int s = 0; s <= ns; ++s) {
-    const double t = px - 0.5 * L + s * ds;
-    const double d = d2(t);
-    if (d < best) best = d, xi = t;
+  const long s0 = static_cast<long>(std::ceil((px - 0.5 * L) / ds));
+  for (long s = s0; s <= s0 + ns; ++s) {
+    const long image = s >= 0 ? s / ns : -((-s + ns - 1) / ns);  // floor(s / ns)
+    const long k = s - image * ns;
+    const double dx = sample_x_[k] + image * L - px, dy = sample_y_[k] - py;
+    const double d = dx * dx + dy * dy;
+    if (d < best) best = d, xi = s * ds;
   }
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double a = xi - ds, b = xi + ds;
