@@ -2,8 +2,9 @@
 /// \file direct_solver.hpp
 /// \brief Direct solvers of a whole matrix held by one rank (a serial communicator; several
 /// ranks gather to rank 0 first, linear_solver.cpp): KLU2 through Amesos2, or a banded LU
-/// (LAPACK dgbtrf/dgbtrs through Teuchos::LAPACK) of the matrix reordered by reverse
-/// Cuthill–McKee (Boost Graph) to a narrow band.
+/// (LAPACK dgbtrf/dgbtrs through Teuchos::LAPACK) of the matrix reordered to the narrowest band
+/// of the natural ordering, reverse Cuthill–McKee (Boost Graph; and from a whole far level) and
+/// the problem's own candidate (set_ordering_candidate).
 
 #include <memory>
 #include <string>
