@@ -237,21 +237,54 @@ KOKKOS_INLINE_FUNCTION bool point_contact(const PointInput<PS, PM, T>& in, T gap
   return true;
 }
 
+/// \brief A point's scalars for the derivatives: G = g W, Sl = s W and W = dΓ = w ‖p′‖, with g
+/// = g_N and s = (ξ − ξₙ) ‖c′‖ in T of the 2 + 2(PM + 1) variables z = (p, c⁽⁰⁾(ξ), …, c⁽ᴾᴹ⁾(ξ))
+/// and W, which depends on p′ alone, with its derivatives in closed form. `first`/`second` give
+/// the derivatives of f W (f = g or s) in the reduced variables y = (p, p′, c⁽ᵏ⁾) of
+/// point_contact_reduced by the product rule: the nested pass differentiates in 12 variables
+/// instead of 14 (quartic master), about (13/15)² of the work.
+template <class T>
+struct ReducedPoint {
+  T g, s;
+  double W, dW[2], d2W[2][2];
+
+  /// z index of y index r (−1 for p′).
+  KOKKOS_INLINE_FUNCTION static int z(int r) { return r < 2 ? r : (r < 4 ? -1 : r - 2); }
+  KOKKOS_INLINE_FUNCTION static double value(const T& f) { return Sacado::ScalarValue<T>::eval(f); }
+  KOKKOS_INLINE_FUNCTION static double dz(const T& f, int a) {
+    return Sacado::ScalarValue<std::decay_t<decltype(f.dx(a))>>::eval(f.dx(a));
+  }
+  /// ∂(f W)/∂y_r.
+  KOKKOS_INLINE_FUNCTION double first(const T& f, int r) const {
+    const int a = z(r);
+    return a >= 0 ? W * dz(f, a) : value(f) * dW[r - 2];
+  }
+  /// ∂²(f W)/∂y_r∂y_q (T nested: f.dx(a).dx(b) are the second derivatives).
+  KOKKOS_INLINE_FUNCTION double second(const T& f, int r, int q) const {
+    const int a = z(r), b = z(q);
+    if (a >= 0 && b >= 0) return W * f.dx(a).dx(b);
+    if (a >= 0) return dz(f, a) * dW[q - 2];
+    if (b >= 0) return dz(f, b) * dW[r - 2];
+    return value(f) * d2W[r - 2][q - 2];
+  }
+};
+
 /// \brief The point's integrand in its reduced variables, for the derivatives. Every quantity of
 /// a point depends on the 20 control-point coordinates (quartic/quartic) only through
 /// y = (p, p′, c⁽⁰⁾(ξ), …, c⁽ᴾᴹ⁾(ξ)) ∈ ℝ^{4 + 2(PM+1)}: the slave point and tangent are linear in
 /// the slave coordinates (N_a, N_a′) and the master's Taylor coefficients at the double ξ are
-/// linear in the master's (N_b⁽ᵏ⁾(ξ)), with the same ξ as point_contact. So T differentiates in
-/// those 14 variables (`seed(r, value)` makes variable r), and the caller maps derivatives back
-/// with the chain rule through the constant matrix ∂y/∂x, whose entries this writes:
-/// `ys[a]` = (N_a, N_a′) for slave coordinate (a, i) onto y_i, y_{2+i}, and `ym[b][k]` =
-/// N_b⁽ᵏ⁾(ξ) for master coordinate (b, i) onto y_{4+2k+i}. Returns the point scalars
-/// G = g_N dΓ, Sl = (ξ − ξₙ) ‖c′‖ dΓ (with_slip) and W = dΓ, so that gap[a] = N_a G etc.
+/// linear in the master's (N_b⁽ᵏ⁾(ξ)), with the same ξ as point_contact. T differentiates g and
+/// s in z = (p, c⁽ᵏ⁾) (`seed(j, value)` makes variable j of z; ReducedPoint adds W = w‖p′‖ by
+/// the product rule), and the caller maps derivatives back with the chain rule through the
+/// constant matrix ∂y/∂x, whose entries this writes: `ys[a]` = (N_a, N_a′) for slave
+/// coordinate (a, i) onto y_i, y_{2+i}, and `ym[b][k]` = N_b⁽ᵏ⁾(ξ) for master coordinate (b, i)
+/// onto y_{4+2k+i}. G = g W, Sl = s W (with_slip) and W are the point scalars, so that
+/// gap[a] = N_a G etc.
 template <int PS, int PM, class T, class Seed>
 KOKKOS_INLINE_FUNCTION bool point_contact_reduced(const PointInput<PS, PM, double>& in,
                                                   const Seed& seed, double Ns[PS + 1],
                                                   double ys[PS + 1][2], double ym[PM + 1][PM + 1],
-                                                  T& G, T& Sl, T& W) {
+                                                  ReducedPoint<T>& out) {
   using std::sqrt;
   detail::PointFrame<PS> fr;
   basis::BSpline<PS>::eval(in.knots_s, in.eta, fr.Ns, fr.dNs);
@@ -267,20 +300,27 @@ KOKKOS_INLINE_FUNCTION bool point_contact_reduced(const PointInput<PS, PM, doubl
   basis::bspline_all_derivatives<PM>(in.knots_m, fr.xi, D);
   for (int b = 0; b <= PM; ++b)
     for (int k = 0; k <= PM; ++k) ym[b][k] = D[k][b];
-  const T p[2] = {seed(0, pv[0]), seed(1, pv[1])}, dp[2] = {seed(2, dpv[0]), seed(3, dpv[1])};
+  const T p[2] = {seed(0, pv[0]), seed(1, pv[1])};
   T ck[PM + 1][2];
   for (int k = 0; k <= PM; ++k)
     for (int i = 0; i < 2; ++i) {
       double v = 0.0;
       for (int b = 0; b <= PM; ++b) v += D[k][b] * in.xm[b][i];
-      ck[k][i] = seed(4 + 2 * k + i, v);
+      ck[k][i] = seed(2 + 2 * k + i, v);
     }
   T c[2], dc[2], xit;
   detail::closest_point_derivatives<PM, T>(ck, fr.xi, p, fr.steps, xit, c, dc);
   const T tn = sqrt(dc[0] * dc[0] + dc[1] * dc[1]);
-  W = in.weight * sqrt(dp[0] * dp[0] + dp[1] * dp[1]);
-  G = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / tn * W;
-  Sl = in.with_slip ? T((xit - in.xi_old) * tn * W) : T(0.0);
+  out.g = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / tn;
+  out.s = in.with_slip ? T((xit - in.xi_old) * tn) : T(0.0);
+  // W = w ‖p′‖: ∂W/∂p′_i = w u_i, ∂²W/∂p′_i∂p′_j = w (δ_ij − u_i u_j)/‖p′‖, u = p′/‖p′‖.
+  const double len = sqrt(dpv[0] * dpv[0] + dpv[1] * dpv[1]);
+  const double u[2] = {dpv[0] / len, dpv[1] / len};
+  out.W = in.weight * len;
+  for (int i = 0; i < 2; ++i) {
+    out.dW[i] = in.weight * u[i];
+    for (int j = 0; j < 2; ++j) out.d2W[i][j] = in.weight * ((i == j) - u[i] * u[j]) / len;
+  }
   return true;
 }
 

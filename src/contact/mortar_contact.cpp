@@ -319,9 +319,10 @@ struct ReducedMap {
 
 /// The mortar integrand of point d at order `Order` (0: values; 1: gradients; 2: gradients and
 /// the Hessian term) into out; false if its projection onto the master failed. The derivatives
-/// are taken by Sacado (SFad, nested for the Hessian) in the 4 + 2(PM + 1) reduced variables of
-/// point_contact_reduced (14 against the 20 local coordinates of a quartic pair; the nested
-/// pass costs about the square of that count) and mapped back by the chain rule.
+/// are taken by Sacado (SFad, nested for the Hessian) in the 2 + 2(PM + 1) variables z of
+/// point_contact_reduced (12 against the 20 local coordinates of a quartic pair; the nested
+/// pass costs about the square of that count), the point's dΓ = w‖p′‖ joined by the product rule
+/// (ReducedPoint), and mapped back from the reduced variables y by the chain rule.
 template <int PS, int PM, int Order>
 bool integrate_point(const PointData& d, bool with_slip, const double* cg, const double* cs,
                      PointSums<PS, PM, Order>& out) {
@@ -342,28 +343,22 @@ bool integrate_point(const PointData& d, bool with_slip, const double* cg, const
     for (int a = 0; a <= PS; ++a) out.g[a] = 0.0, out.s[a] = 0.0, out.w[a] = 0.0;
     return point_contact<PS, PM, double>(in, out.g, out.s, out.w);
   } else {
-    constexpr int nr = 4 + 2 * (PM + 1);
-    using Inner = Sacado::Fad::SFad<double, nr>;
-    using Outer = Sacado::Fad::SFad<Inner, nr>;
+    constexpr int nr = 4 + 2 * (PM + 1), nz = nr - 2;  // y = (p, p′, c⁽ᵏ⁾), z without p′
+    using Inner = Sacado::Fad::SFad<double, nz>;
+    using Outer = Sacado::Fad::SFad<Inner, nz>;
     using T = std::conditional_t<Order == 1, Inner, Outer>;
-    auto seed = [](int r, double x) -> T {
+    auto seed = [](int j, double x) -> T {
       if constexpr (Order == 1)
-        return Inner(nr, r, x);
+        return Inner(nz, j, x);
       else
-        return Outer(nr, r, Inner(nr, r, x));
+        return Outer(nz, j, Inner(nz, j, x));
     };
     double ys[PS + 1][2], ym[PM + 1][PM + 1];
-    T G, Sl, W;
-    if (!point_contact_reduced<PS, PM, T>(in, seed, out.Ns, ys, ym, G, Sl, W)) return false;
+    ReducedPoint<T> pt;
+    if (!point_contact_reduced<PS, PM, T>(in, seed, out.Ns, ys, ym, pt)) return false;
     const ReducedMap<PS, PM> map(ys, ym);
-    auto first = [](const T& x, int r) {
-      if constexpr (Order == 1)
-        return x.dx(r);
-      else
-        return x.dx(r).val();
-    };
-    map.gradient([&](int r) { return first(G, r); }, out.dG);
-    if (with_slip) map.gradient([&](int r) { return first(Sl, r); }, out.dS);
+    map.gradient([&](int r) { return pt.first(pt.g, r); }, out.dG);
+    if (with_slip) map.gradient([&](int r) { return pt.first(pt.s, r); }, out.dS);
     if constexpr (Order == 2) {
       double cgw = 0.0, csw = 0.0;
       for (int a = 0; a <= PS; ++a) {
@@ -372,8 +367,8 @@ bool integrate_point(const PointData& d, bool with_slip, const double* cg, const
       }
       out.hessian = !(cgw == 0.0 && csw == 0.0);
       if (out.hessian) {
-        const T phi = csw != 0.0 ? T(cgw * G + csw * Sl) : T(cgw * G);
-        map.template hessian<nr>([&](int r, int s) { return phi.dx(r).dx(s); }, out.H);
+        const T psi = csw != 0.0 ? T(cgw * pt.g + csw * pt.s) : T(cgw * pt.g);  // φ = ψ W
+        map.template hessian<nr>([&](int r, int q) { return pt.second(psi, r, q); }, out.H);
       }
     }
     return true;

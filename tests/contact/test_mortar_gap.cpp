@@ -2,6 +2,8 @@
 // control points of both spans equal finite differences (the consistent linearization).
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cmath>
 #include <random>
 
@@ -194,15 +196,17 @@ TEST(MortarSlip, FirstAndSecondDerivativesEqualFiniteDifferences) {
 }
 
 // The mortar kernel differentiates a point in its reduced variables y = (p, p′, c⁽ᵏ⁾(ξ))
-// (point_contact_reduced); by the chain rule through ∂y/∂x its gradients and Hessians of
-// N_a G and N_a Sl are those of point_contact's gap[a] and slip[a] in the 2(PS+1) + 2(PM+1)
-// control-point coordinates (nested SFad there): equal to round-off (1e-12 relative).
+// (point_contact_reduced: g_N and the slip in z = (p, c⁽ᵏ⁾) by nested SFad, dΓ = w‖p′‖ in
+// closed form, joined by the product rule, ReducedPoint); by the chain rule through ∂y/∂x its
+// gradients and Hessians of N_a G, N_a Sl and N_a W are those of point_contact's gap[a],
+// slip[a] and weight[a] in the 2(PS+1) + 2(PM+1) control-point coordinates (nested SFad
+// there): equal to round-off (1e-12 relative).
 TEST(MortarGap, ReducedVariablesGiveTheSameDerivativesAsTheCoordinates) {
-  constexpr int n = nd, nr = 4 + 2 * (PM + 1);
+  constexpr int n = nd, nr = 4 + 2 * (PM + 1), nz = nr - 2;
   using Inner = Sacado::Fad::SFad<double, n>;
   using Outer = Sacado::Fad::SFad<Inner, n>;
-  using RInner = Sacado::Fad::SFad<double, nr>;
-  using ROuter = Sacado::Fad::SFad<RInner, nr>;
+  using RInner = Sacado::Fad::SFad<double, nz>;
+  using ROuter = Sacado::Fad::SFad<RInner, nz>;
   const Span s(PS, 1.0, 0.0), m(PM, 1.3, -0.2);
   const auto d = configuration(s, m, 0.03, 13);
   for (double eta : {0.21, 0.5, 0.83}) {
@@ -228,11 +232,10 @@ TEST(MortarGap, ReducedVariablesGiveTheSameDerivativesAsTheCoordinates) {
     full.xi_old = plain.xi_old = 0.3;
     Outer gap[PS + 1] = {}, slip[PS + 1] = {}, w[PS + 1] = {};
     ASSERT_TRUE((contact::point_contact<PS, PM, Outer>(full, gap, slip, w)));
-    auto seed = [](int r, double x) { return ROuter(nr, r, RInner(nr, r, x)); };
+    auto seed = [](int r, double x) { return ROuter(nz, r, RInner(nz, r, x)); };
     double Ns[PS + 1], ys[PS + 1][2], ym[PM + 1][PM + 1];
-    ROuter G, Sl, W;
-    ASSERT_TRUE(
-        (contact::point_contact_reduced<PS, PM, ROuter>(plain, seed, Ns, ys, ym, G, Sl, W)));
+    contact::ReducedPoint<ROuter> pt;
+    ASSERT_TRUE((contact::point_contact_reduced<PS, PM, ROuter>(plain, seed, Ns, ys, ym, pt)));
     // ∂y/∂x, dense.
     double A[nr][n] = {};
     for (int a = 0; a <= PS; ++a)
@@ -240,11 +243,24 @@ TEST(MortarGap, ReducedVariablesGiveTheSameDerivativesAsTheCoordinates) {
     for (int b = 0; b <= PM; ++b)
       for (int i = 0; i < 2; ++i)
         for (int q = 0; q <= PM; ++q) A[4 + 2 * q + i][2 * (PS + 1) + 2 * b + i] = ym[b][q];
+    // The three point scalars in y: value, ∂/∂y_r, ∂²/∂y_r∂y_q (W: p′ only).
+    struct Scalar {
+      std::function<double()> v;
+      std::function<double(int)> d1;
+      std::function<double(int, int)> d2;
+    };
+    const ROuter one = 1.0;  // W itself as 1 · W
+    const Scalar G{[&] { return pt.W * pt.value(pt.g); }, [&](int r) { return pt.first(pt.g, r); },
+                   [&](int r, int q) { return pt.second(pt.g, r, q); }};
+    const Scalar Sl{[&] { return pt.W * pt.value(pt.s); }, [&](int r) { return pt.first(pt.s, r); },
+                    [&](int r, int q) { return pt.second(pt.s, r, q); }};
+    const Scalar W{[&] { return pt.W; }, [&](int r) { return pt.first(one, r); },
+                   [&](int r, int q) { return pt.second(one, r, q); }};
     for (int a = 0; a <= PS; ++a) {
-      for (const auto& [x, y] : {std::pair<const Outer&, const ROuter&>{gap[a], G},
-                                 std::pair<const Outer&, const ROuter&>{slip[a], Sl},
-                                 std::pair<const Outer&, const ROuter&>{w[a], W}}) {
-        EXPECT_NEAR(x.val().val(), Ns[a] * y.val().val(), 1e-14);
+      for (const auto& [x, y] : {std::pair<const Outer&, const Scalar&>{gap[a], G},
+                                 std::pair<const Outer&, const Scalar&>{slip[a], Sl},
+                                 std::pair<const Outer&, const Scalar&>{w[a], W}}) {
+        EXPECT_NEAR(x.val().val(), Ns[a] * y.v(), 1e-14);
         double scale1 = 0.0, scale2 = 0.0;
         for (int v = 0; v < n; ++v) {
           scale1 = std::max(scale1, std::abs(x.dx(v).val()));
@@ -252,12 +268,12 @@ TEST(MortarGap, ReducedVariablesGiveTheSameDerivativesAsTheCoordinates) {
         }
         for (int v = 0; v < n; ++v) {
           double g = 0.0;
-          for (int r = 0; r < nr; ++r) g += A[r][v] * y.dx(r).val();
+          for (int r = 0; r < nr; ++r) g += A[r][v] * y.d1(r);
           EXPECT_NEAR(x.dx(v).val(), Ns[a] * g, 1e-12 * scale1) << eta << " " << a << " " << v;
           for (int u = 0; u < n; ++u) {
             double h = 0.0;
             for (int r = 0; r < nr; ++r)
-              for (int q = 0; q < nr; ++q) h += A[r][v] * y.dx(r).dx(q) * A[q][u];
+              for (int q = 0; q < nr; ++q) h += A[r][v] * y.d2(r, q) * A[q][u];
             EXPECT_NEAR(x.dx(v).dx(u), Ns[a] * h, 1e-12 * scale2) << eta << " " << a;
           }
         }
