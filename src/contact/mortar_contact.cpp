@@ -112,12 +112,7 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
   std::vector<double> old_cuts;
   if (slip) {
     old.reset(new std::pair<SurfaceCurve, SurfaceCurve>(curves(fu_old_)));
-    if (cache_ && cache_->have_old_cuts) {
-      old_cuts = cache_->old_cuts;
-    } else {
-      old_cuts = master_knot_crossings(old->first, old->second);
-      if (cache_) cache_->old_cuts = old_cuts, cache_->have_old_cuts = true;
-    }
+    old_cuts = step_start_cuts(old->first, old->second);
   }
   const auto segs = mortar_segments(slave, master, old_cuts);
   const int PS = sp.degree(), PM = mp.degree();
@@ -190,6 +185,14 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
   }
   num_segments = static_cast<int>(segs.size());
   return data;
+}
+
+std::vector<double> MortarContact::step_start_cuts(const SurfaceCurve& slave_old,
+                                                   const SurfaceCurve& master_old) const {
+  if (cache_ && cache_->have_old_cuts) return cache_->old_cuts;
+  std::vector<double> cuts = master_knot_crossings(slave_old, master_old);
+  if (cache_) cache_->old_cuts = cuts, cache_->have_old_cuts = true;
+  return cuts;
 }
 
 const std::vector<PointData>& MortarContact::points(const std::vector<double>& fu, bool slip,

@@ -12,6 +12,7 @@
 
 #include "assembly/fe_system.hpp"
 #include "contact/contact_options.hpp"
+#include "contact/surface_curve.hpp"
 
 namespace slipscale::contact {
 
@@ -161,6 +162,10 @@ class MortarContact {
   /// face_block's first pass: the point law at the weighted gaps and slips of ev (order 0) into
   /// the contact states and ev's residual weights cg, cs; returns the slip signs.
   std::vector<double> apply_point_law(Evaluation& ev);
+  /// The master-knot crossings of the step start's configuration (fixed within a step:
+  /// computed once, kept in cache_ until begin_step).
+  std::vector<double> step_start_cuts(const SurfaceCurve& slave_old,
+                                      const SurfaceCurve& master_old) const;
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;
   /// prepare_points, reusing the last result for the same face displacements (the two passes of

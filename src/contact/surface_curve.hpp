@@ -54,8 +54,8 @@ class SurfaceCurve {
   Projection newton(double px, double py, double xi) const;
   geometry::KnotVector kv_;
   std::vector<double> cx_, cy_;  // u_x,i and Y_i + u_y,i
-  /// The sampling of project(px, py): the curve at ξ_s = s L/ns, s = 0 … ns − 1, ns = 8 spans'
-  /// worth per span (other images by the period), computed once per curve.
+  /// The sampling of project(px, py): the curve at ξ_s = s L/ns, s = 0 … ns − 1, 8 points per
+  /// span (the other images by the period), computed once per curve.
   std::vector<double> sample_x_, sample_y_;
 };
 

@@ -73,7 +73,8 @@ std::vector<int> rcm_order(const Pattern& p) {
 /// search from `root`, numbered first (by increasing degree), then level by level, each vertex's
 /// unnumbered neighbours by increasing degree; reversed (new index → old). On a strip that is
 /// periodic in x (the sample), a single start vertex gives levels that wrap around the period;
-/// the far level is a whole row, and from it the levels are rows, the band a row's width.
+/// from the far level, a whole row, they run along the strip instead (the default sample: half
+/// band 188 → 175). They stay P rows thick, so the problem's row ordering is narrower still.
 std::vector<int> level_rcm_order(const Pattern& p, int root) {
   std::vector<int> degree(p.n, 0);
   std::vector<std::vector<int>> adj(p.n);
@@ -112,8 +113,8 @@ std::vector<int> level_rcm_order(const Pattern& p, int root) {
   return order;
 }
 
-/// Banded LU with partial pivoting (LAPACK dgbtrf), in the ordering (natural or RCM) whose band
-/// costs fewer operations, n·kl·(kl + ku).
+/// Banded LU with partial pivoting (LAPACK dgbtrf), in the ordering whose band costs the fewest
+/// operations, n·kl·(kl + ku): natural, RCM, RCM from a far level, or the problem's candidate.
 class BandedSolver : public DirectSolver {
  public:
   void factor(const RCP<CrsMatrix>& M) override {
