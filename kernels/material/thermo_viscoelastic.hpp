@@ -148,24 +148,34 @@ struct ViscousFlow {
   double e[3], tau[3], J[3][3], psi, Ainv[3][3];
 };
 
-/// \brief g₀, g₁ of the in-plane stress τ = g₀ I + g₁ b_e^tr whose principal values on the
-/// trial eigenvalues x₁, x₂ are τ_A = mod τ̂_A + τ_vol: g₁ = (τ₁ − τ₂)/(x₁ − x₂), g₀ = (x₁ τ₂ −
-/// x₂ τ₁)/(x₁ − x₂); at x₁ = x₂ the limit g₁ = ∂(τ₁ − τ₂)/∂x₁ = mod Σ_B (∂τ̂₁/∂ε_B −
-/// ∂τ̂₂/∂ε_B) [A⁻¹]_B1 / (2 x₁) (in double: its derivatives dropped there, as for β).
-template <class T>
-KOKKOS_INLINE_FUNCTION void coaxial_coefficients(const ViscousFlow<T>& fl, const T& mod,
-                                                 const T tau_hat[3], const T& tau_vol, T& g0,
-                                                 T& g1) {
+/// \brief a, b of the isotropic function a I + b b_e^tr whose in-plane eigenvalues on the trial
+/// eigenvalues x₁, x₂ (fl) are f₁, f₂: b = (f₁ − f₂)/(x₁ − x₂), a = (x₁ f₂ − x₂ f₁)/(x₁ − x₂);
+/// at x₁ = x₂ the limit b = ∂(f₁ − f₂)/∂x₁ = Σ_B (∂f₁/∂ε_B − ∂f₂/∂ε_B) [A⁻¹]_B1 / (2 x₁) from
+/// df_dε (in double: its derivatives dropped there) and a = ½(f₁ + f₂) − b m. Both the updated
+/// b_e (f = e^{2ε}) and the viscous stress (f = τ) are such functions.
+template <class T, class F>
+KOKKOS_INLINE_FUNCTION void coaxial_coefficients(const ViscousFlow<T>& fl, const F& f1, const F& f2,
+                                                 const double df_deps[2][3], F& a, F& b) {
+  auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
   if (fl.separated) {
-    const T dx = fl.x1 - fl.x2;
-    g1 = mod * (tau_hat[0] - tau_hat[1]) / dx;
-    g0 = tau_vol + mod * (fl.x1 * tau_hat[1] - fl.x2 * tau_hat[0]) / dx;
+    if constexpr (std::is_same<F, double>::value) {
+      const double x1 = val(fl.x1), x2 = val(fl.x2);
+      b = (f1 - f2) / (x1 - x2);
+      a = (x1 * f2 - x2 * f1) / (x1 - x2);
+    } else {
+      b = (f1 - f2) / (fl.x1 - fl.x2);
+      a = (fl.x1 * f2 - fl.x2 * f1) / (fl.x1 - fl.x2);
+    }
     return;
   }
   double d12 = 0.0;
-  for (int b = 0; b < 3; ++b) d12 += (fl.J[0][b] - fl.J[1][b]) * fl.Ainv[b][0];
-  g1 = Sacado::ScalarValue<T>::eval(mod) * d12 / (2.0 * Sacado::ScalarValue<T>::eval(fl.x1));
-  g0 = tau_vol + 0.5 * mod * (tau_hat[0] + tau_hat[1]) - g1 * fl.m;
+  for (int B = 0; B < 3; ++B) d12 += (df_deps[0][B] - df_deps[1][B]) * fl.Ainv[B][0];
+  const double limit = d12 / (2.0 * val(fl.x1));
+  b = limit;
+  if constexpr (std::is_same<F, double>::value)
+    a = 0.5 * (f1 + f2) - limit * val(fl.m);
+  else
+    a = 0.5 * (f1 + f2) - limit * fl.m;
 }
 
 /// \brief Material parameters of one body (DESIGN.md §1.4, Table 1).
@@ -520,8 +530,9 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
     for (int b = 0; b < 3; ++b) tau_hat[a] += fl.J[a][b] * (fl.eps[b] - fl.e[b]);
     psi_hat += fl.tau[a] * (fl.eps[a] - fl.e[a]);
   }
-  const double detC = cin[0] * cin[1] - cin[2] * cin[2];
-  const double Ci[3] = {cin[1] / detC, cin[0] / detC, -cin[2] / detC};
+  const T detC = c[0] * c[1] - c[2] * c[2];
+  const T Cit[3] = {c[1] / detC, c[0] / detC, -c[2] / detC};  // C⁻¹ (in plane)
+  const double Ci[3] = {val(Cit[0]), val(Cit[1]), val(Cit[2])};
   commit_viscous_state(fl, Ci, old, next);
   const T psibar = fth * mu_v * psi_hat;  // undamaged deviatoric energy (5.8)
   T Gv = 1.0;
@@ -538,10 +549,14 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
   const T zeta = exp(lz);
   const T mod_dev = Gv * (fth * mu_v);
   const T tau_vol = 0.5 * fth * kappa_v * (zeta - 1.0) - 3.0 * kappa_v * alpha * vth;
+  // τ_A = G_v f μ_ov τ̂_A + τ_vol: the coefficients of the deviatoric part, τ_vol added to g₀.
+  const T tau_dev[2] = {mod_dev * tau_hat[0], mod_dev * tau_hat[1]};
+  double dtau_deps[2][3];
+  for (int A = 0; A < 2; ++A)
+    for (int B = 0; B < 3; ++B) dtau_deps[A][B] = val(mod_dev) * fl.J[A][B];
   T g0, g1;
-  coaxial_coefficients(fl, mod_dev, tau_hat, tau_vol, g0, g1);
-  const T detCt = c[0] * c[1] - c[2] * c[2];
-  const T Cit[3] = {c[1] / detCt, c[0] / detCt, -c[2] / detCt};
+  coaxial_coefficients(fl, tau_dev[0], tau_dev[1], dtau_deps, g0, g1);
+  g0 += tau_vol;
   for (int i = 0; i < 3; ++i) {
     const T S = g0 * Cit[i] + g1 * old.V[i];
     r.S[i] += val(S);
@@ -569,24 +584,17 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
 }
 
 /// The new C_v⁻¹ = α C⁻¹ + β C_v,n⁻¹, i.e. b_e = α I + β b_e^tr with the eigenvalues
-/// y_A = e^{2ε_A} on x_A (divided differences; at x₁ = x₂ the limit β = ∂y₁/∂x₁ − ∂y₂/∂x₁,
-/// ∂y_A/∂x_B = (y_A/x_B) [A⁻¹]_AB), and V₃₃ = e^{2ε₃}.
+/// y_A = e^{2ε_A} on x_A (coaxial_coefficients), and V₃₃ = e^{2ε₃}.
 template <class T>
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::commit_viscous_state(const ViscousFlow<T>& fl,
                                                                      const double Ci[3],
                                                                      const State& old,
                                                                      State& next) const {
   auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
-  const double x1 = val(fl.x1), x2 = val(fl.x2);
   const double y1 = std::exp(2.0 * val(fl.eps[0])), y2 = std::exp(2.0 * val(fl.eps[1]));
+  const double dy_deps[2][3] = {{2.0 * y1, 0.0, 0.0}, {0.0, 2.0 * y2, 0.0}};
   double a, b;
-  if (fl.separated) {
-    b = (y1 - y2) / (x1 - x2);
-    a = (x1 * y2 - x2 * y1) / (x1 - x2);
-  } else {
-    b = (y1 * fl.Ainv[0][0] - y2 * fl.Ainv[1][0]) / x1;
-    a = 0.5 * (y1 + y2) - b * val(fl.m);
-  }
+  coaxial_coefficients(fl, y1, y2, dy_deps, a, b);
   for (int i = 0; i < 3; ++i) next.V[i] = a * Ci[i] + b * old.V[i];
   next.v33 = std::exp(2.0 * val(fl.eps[2]));
 }

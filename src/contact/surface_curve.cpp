@@ -17,6 +17,9 @@ SurfaceCurve::SurfaceCurve(const geometry::Patch& patch, geometry::Face face,
   cx_ = ux;
   cy_.resize(n);
   for (int i = 0; i < n; ++i) cy_[i] = patch.cp_y(patch.face_cp(face, i)) + uy[i];
+}
+
+void SurfaceCurve::sample() const {
   const int ns = 8 * num_spans();
   sample_x_.resize(ns);
   sample_y_.resize(ns);
@@ -54,6 +57,7 @@ SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
   // curve's fixed sampling, refine the best sample by golden-section search on the squared
   // distance (robust where Newton is not: far points near a center of curvature), then polish
   // by Newton.
+  if (sample_x_.empty()) sample();
   const int ns = static_cast<int>(sample_x_.size());
   const double ds = L / ns;
   auto d2 = [&](double t) {

@@ -55,8 +55,10 @@ class SurfaceCurve {
   geometry::KnotVector kv_;
   std::vector<double> cx_, cy_;  // u_x,i and Y_i + u_y,i
   /// The sampling of project(px, py): the curve at ξ_s = s L/ns, s = 0 … ns − 1, 8 points per
-  /// span (the other images by the period), computed once per curve.
-  std::vector<double> sample_x_, sample_y_;
+  /// span (the other images by the period), computed by the first such call (curves that are
+  /// only projected onto from a guess never need it; host code, one thread per curve).
+  void sample() const;
+  mutable std::vector<double> sample_x_, sample_y_;
 };
 
 }  // namespace slipscale::contact
