@@ -80,29 +80,34 @@ KOKKOS_INLINE_FUNCTION TracePower<double> trace_power_derivatives(double m, doub
                                                                   const TraceLogs& L) {
   TracePower<double> t{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (L.series) {
+    // T = 2 m^s P(x), x = D/m², P = Σ_k C(s,2k) x^k (Horner, with P′ and P″), so that
+    //   T_D = 2 m^{s−2} P′,  T_DD = 2 m^{s−4} P″,  T_m = 2 m^{s−1} (s P − 2x P′),
+    //   T_mD = 2 m^{s−3} ((s−2) P′ − 2x P″),
+    //   T_mm = 2 m^{s−2} ((s−1)(s P − 2x P′) − 2x ((s−2) P′ − 2x P″)).
+    // C(s,2k) = C(s,2k−2) (s−2k+2)(s−2k+1) / ((2k−1) 2k), by a table of the reciprocals.
     constexpr int K = 9;
-    double coef = 1.0;  // C(s, 2k)
-    const double im = 1.0 / m;
-    double mk = std::exp(s * L.lm);  // m^{s−2k}
-    double Dk = 1.0;                 // D^k
-    double Dk1 = 0.0;                // D^{k−1}
-    double Dk2 = 0.0;                // D^{k−2}
-    for (int k = 0; k <= K; ++k) {
-      if (k > 0) coef *= (s - 2 * k + 2) * (s - 2 * k + 1) / ((2.0 * k - 1.0) * 2.0 * k);
-      const double e = s - 2 * k;
-      t.T0 += 2 * coef * mk * Dk;
-      t.Tm += 2 * coef * e * mk * im * Dk;
-      t.Tmm += 2 * coef * e * (e - 1) * mk * im * im * Dk;
-      if (k >= 1) {
-        t.TD += 2 * coef * k * mk * Dk1;
-        t.TmD += 2 * coef * k * e * mk * im * Dk1;
-      }
-      if (k >= 2) t.TDD += 2 * coef * k * (k - 1) * mk * Dk2;
-      Dk2 = Dk1;
-      Dk1 = Dk;
-      Dk *= D;
-      mk *= im * im;
+    constexpr double inv[K + 1] = {0.0,        1.0 / 2.0,   1.0 / 12.0,  1.0 / 30.0,  1.0 / 56.0,
+                                   1.0 / 90.0, 1.0 / 132.0, 1.0 / 182.0, 1.0 / 240.0, 1.0 / 306.0};
+    double coef[K + 1];
+    coef[0] = 1.0;
+    for (int k = 1; k <= K; ++k)
+      coef[k] = coef[k - 1] * ((s - 2 * k + 2) * (s - 2 * k + 1)) * inv[k];
+    const double im = 1.0 / m, x = D * im * im;
+    double P = coef[K], P1 = K * coef[K], P2 = K * (K - 1) * coef[K];
+    for (int k = K - 1; k >= 0; --k) {
+      P = P * x + coef[k];
+      if (k >= 1) P1 = P1 * x + k * coef[k];
+      if (k >= 2) P2 = P2 * x + k * (k - 1) * coef[k];
     }
+    const double ms = std::exp(s * L.lm);  // m^s
+    const double a = s * P - 2.0 * x * P1, b = (s - 2.0) * P1 - 2.0 * x * P2;
+    const double m1 = 2.0 * ms * im, m2 = m1 * im;  // 2 m^{s−1}, 2 m^{s−2}
+    t.T0 = 2.0 * ms * P;
+    t.Tm = m1 * a;
+    t.TD = m2 * P1;
+    t.Tmm = m2 * ((s - 1.0) * a - 2.0 * x * b);
+    t.TmD = m2 * im * b;
+    t.TDD = m2 * im * im * P2;
     return t;
   }
   const double r = L.r, x1 = m + r, x2 = m - r;

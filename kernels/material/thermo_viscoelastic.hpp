@@ -339,22 +339,23 @@ struct ThermoViscoelastic {
 KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[3], double scale,
                                                                double tau[3], double J[3][3],
                                                                double* psi) const {
-  const double mean = (eps[0] + eps[1] + eps[2]) / 3.0;
+  constexpr double third = 1.0 / 3.0;
+  const double mean = (eps[0] + eps[1] + eps[2]) * third;
   for (int A = 0; A < 3; ++A) {
     tau[A] = 0.0;
     for (int B = 0; B < 3; ++B) J[A][B] = 0.0;
   }
   if (psi) *psi = 0.0;
   for (int p = 0; p < OgdenSeries::num_terms; ++p) {
-    const double b = ogden.beta[p], g = ogden.gamma[p];
+    const double b = ogden.beta[p], sg = scale * ogden.gamma[p], sgb = sg * b;
     double E[3];
     for (int A = 0; A < 3; ++A) E[A] = std::exp(b * (eps[A] - mean));
-    const double Em = (E[0] + E[1] + E[2]) / 3.0;
-    if (psi) *psi += scale * g / b * (3.0 * Em - 3.0);
+    const double Em = (E[0] + E[1] + E[2]) * third;
+    if (psi) *psi += sg / b * (3.0 * Em - 3.0);
     for (int A = 0; A < 3; ++A) {
-      tau[A] += scale * g * (E[A] - Em);
+      tau[A] += sg * (E[A] - Em);
       for (int B = 0; B < 3; ++B)
-        J[A][B] += scale * g * b * (E[A] * ((A == B) - 1.0 / 3.0) - (E[B] - Em) / 3.0);
+        J[A][B] += sgb * (E[A] * ((A == B) - third) - (E[B] - Em) * third);
     }
   }
 }
