@@ -38,8 +38,8 @@ struct ElasticOgden {
   /// \brief Energy, stress and tangent at c = (C₁₁, C₂₂, C₁₂), in closed form by the chain
   /// rule through the invariants (ζ, m, D): ψ = κΨ^vol(ζ) + μ Σ_p γ_p/β_p (ζ^{−β_p/6}(T_p + 1) −
   /// 3), T_p = tr(C^{β_p/2}) of the in-plane block. The tests check it against nested Sacado AD of
-  /// energy() and against finite differences.
-  KOKKOS_INLINE_FUNCTION void response(const double c[3], Response& r) const {
+  /// energy() and against finite differences. Without `tangent`, r.D is left unset.
+  KOKKOS_INLINE_FUNCTION void response(const double c[3], Response& r, bool tangent = true) const {
     const double zeta = c[0] * c[1] - c[2] * c[2];
     const double m = 0.5 * (c[0] + c[1]);
     const double h = 0.5 * (c[0] - c[1]);
@@ -64,6 +64,7 @@ struct ElasticOgden {
       g[0] += w * za1 * T1;
       g[1] += w * za * t.Tm;
       g[2] += w * za * t.TD;
+      if (!tangent) continue;
       H[0][0] += w * za2 * T1;
       H[0][1] += w * za1 * t.Tm;
       H[0][2] += w * za1 * t.TD;
@@ -77,8 +78,14 @@ struct ElasticOgden {
     // Gradients of the invariants with respect to c; their Hessians are constant.
     const double dinv[3][3] = {{c[1], c[0], -2.0 * c[2]}, {0.5, 0.5, 0.0}, {h, -h, 2.0 * c[2]}};
     double dpsi[3], d2psi[3][3];
+    const double fs[3] = {2.0, 2.0, 1.0};  // ∂ψ/∂C₁₂ (C₁₂ = C₂₁ one variable) is twice the tensor's
+    r.psi = f;
     for (int i = 0; i < 3; ++i) {
       dpsi[i] = g[0] * dinv[0][i] + g[1] * dinv[1][i] + g[2] * dinv[2][i];
+      r.S[i] = fs[i] * dpsi[i];
+    }
+    if (!tangent) return;
+    for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         double v = 0.0;
         for (int a = 0; a < 3; ++a)
@@ -92,13 +99,8 @@ struct ElasticOgden {
     d2psi[2][2] += -2.0 * g[0] + 2.0 * g[2];
     d2psi[0][0] += 0.5 * g[2];
     d2psi[1][1] += 0.5 * g[2];
-    r.psi = f;
-    // ∂ψ/∂C₁₂ with C₁₂ = C₂₁ one variable is twice the symmetric-tensor derivative.
-    const double fs[3] = {2.0, 2.0, 1.0};
-    for (int i = 0; i < 3; ++i) {
-      r.S[i] = fs[i] * dpsi[i];
+    for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) r.D[i][j] = fs[i] * fs[j] * d2psi[i][j];
-    }
   }
 };
 

@@ -448,11 +448,11 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::update(const double cin[3], cons
   if (!damage) {
     const ElasticOgden el{fth * mu_e, fth * kappa_e, ogden, kappa_e * alpha * vth};
     ElasticOgden::Response er;
-    el.response(cin, er);
+    el.response(cin, er, tangent);
     r.psi = er.psi;
     for (int i = 0; i < 3; ++i) {
       r.S[i] = er.S[i];
-      for (int j = 0; j < 3; ++j) r.D[i][j] = er.D[i][j];
+      for (int j = 0; j < 3; ++j) r.D[i][j] = tangent ? er.D[i][j] : 0.0;
     }
     // ∂S_e/∂θ = f′ S_mech − 3κα C⁻¹, S_mech = (S_e − S_th)/f, S_th = −3κα ϑ C⁻¹.
     const double detC = cin[0] * cin[1] - cin[2] * cin[2];
