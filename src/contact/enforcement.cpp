@@ -52,7 +52,7 @@ solvers::NewtonResult solve_at_fixed_multipliers(assembly::MechanicsProblem& pro
     solvers::NewtonOptions o = st.newton;
     if (st.last_level && !st.previous_stabilized)
       o.continuation_iterations = st.fallbacks.continuation_iterations;
-    nr = solvers::newton_solve(prob, linear, u, o, st.reference_scale);
+    nr = solvers::newton_solve(prob, linear, u, o, st.reference_scale, st.newton_memory);
     record(nr, out);
     if (nr.converged || !st.last_level || !(st.fallbacks.stabilization > 0.0)) return nr;
     failure = nr.message;

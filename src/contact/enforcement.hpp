@@ -18,9 +18,10 @@ namespace slipscale::contact {
 struct EnforcementSettings {
   solvers::NewtonOptions newton;
   solvers::FallbackOptions fallbacks;
-  bool last_level = false;           ///< smallest step: the fallbacks may be tried
-  bool previous_stabilized = false;  ///< the last accepted step was stabilized
-  double reference_scale = 0.0;      ///< Newton's relative tolerance refers to it
+  bool last_level = false;                         ///< smallest step: the fallbacks may be tried
+  bool previous_stabilized = false;                ///< the last accepted step was stabilized
+  double reference_scale = 0.0;                    ///< Newton's relative tolerance refers to it
+  solvers::NewtonMemory* newton_memory = nullptr;  ///< carried from step to step (newton.hpp)
 };
 
 /// \brief What the enforcement did; `failure` is empty when the step converged.

@@ -130,8 +130,9 @@ std::string SlidingTest::attempt_from(const stepping::SubStep& sub, double t_tar
   over_pressed = predict(p, balance);
   model_.prob.apply_dirichlet(state_.u);
   const Vector u_pred(state_.u, Teuchos::Copy);
-  contact::EnforcementSettings settings{scene_.newton, scene_.fallbacks, sub.last_level,
-                                        state_.previous_stabilized, full_load_};
+  contact::EnforcementSettings settings{scene_.newton,  scene_.fallbacks,
+                                        sub.last_level, state_.previous_stabilized,
+                                        full_load_,     &state_.newton_memory};
   const contact::EnforcementResult e = contact::enforce_contact(
       model_.contact, model_.prob, model_.linear, state_.u, u_pred, settings);
   timer.reset();

@@ -111,6 +111,7 @@ struct LoopState {
   int steps = 0;
   bool first = true;
   bool previous_stabilized = false;
+  solvers::NewtonMemory newton_memory;  // the last solve's Newton rate, for the next
   explicit LoopState(Teuchos::RCP<const Map> map) : u(map), u_committed(map), f(map), R(map) {}
 };
 

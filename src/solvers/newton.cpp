@@ -30,7 +30,8 @@ void add_to_diagonal(CrsMatrix& K, const Vector& shift) {
 }
 
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
-                               const NewtonOptions& opt, double reference_scale);
+                               const NewtonOptions& opt, double reference_scale,
+                               NewtonMemory* memory);
 
 /// The geometric mean of |K_ii| over all ranks (zero diagonals skipped): one stiffness scale.
 double diagonal_scale(const CrsMatrix& K) {
@@ -96,6 +97,17 @@ bool predicts_convergence(double previous, double norm, double tolerance) {
   return norm * (norm / previous) <= margin * tolerance;
 }
 
+/// The first iteration's prediction from the last solve's rate (NewtonMemory): a full step is
+/// predicted to land at C ‖R₀‖² = `predicted`, taken as converged only if that is within the
+/// tolerance itself (no prediction without a rate: predicted = 0). No margin, unlike the rule
+/// above: C comes from another solve, and with the margin 10³ the default scene missed so often
+/// (chord steps) that it took 1646 evaluations instead of 1582 and no time was saved; with none
+/// it takes the same 905 iterations and 1582 evaluations, 66 of them without the tangent that
+/// had one, and the same iterates (its SUMMARY bitwise that without the memory).
+bool predicts_convergence(double predicted, double tolerance) {
+  return predicted > 0.0 && predicted <= tolerance;
+}
+
 /// ‖R‖ ≤ absolute tolerance or ≤ relative tolerance × scale (the documented test of both solvers).
 auto convergence_test(const NewtonOptions& opt, double scale) {
   return [abs = opt.absolute_tolerance, rel = opt.relative_tolerance * scale](double n) {
@@ -106,11 +118,11 @@ auto convergence_test(const NewtonOptions& opt, double scale) {
 }  // namespace
 
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
-                          const NewtonOptions& opt, double reference_scale) {
+                          const NewtonOptions& opt, double reference_scale, NewtonMemory* memory) {
   if (opt.continuation_iterations <= 0)
-    return newton_iterations(problem, linear, u, opt, reference_scale);
+    return newton_iterations(problem, linear, u, opt, reference_scale, memory);
   Vector u0(u, Teuchos::Copy);
-  NewtonResult res = newton_iterations(problem, linear, u, opt, reference_scale);
+  NewtonResult res = newton_iterations(problem, linear, u, opt, reference_scale, memory);
   if (res.converged) return res;
   u.assign(u0);
   NewtonResult pt = pseudo_transient_solve(problem, linear, u, opt, reference_scale);
@@ -219,7 +231,7 @@ StabilizedResult stabilized_solve(NonlinearProblem& problem, LinearSolver& linea
   StabilizedProblem stabilized(problem, u_ref, out.stiffness);
   NewtonOptions o = opt;
   o.continuation_iterations = 0;
-  out.newton = newton_iterations(stabilized, linear, u, o, reference_scale);
+  out.newton = newton_iterations(stabilized, linear, u, o, reference_scale, nullptr);
   return out;
 }
 
@@ -333,7 +345,8 @@ std::string failure(const char* what, int n, double norm, double target = -1.0) 
 }
 
 NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
-                               const NewtonOptions& opt, double reference_scale) {
+                               const NewtonOptions& opt, double reference_scale,
+                               NewtonMemory* memory) {
   NewtonResult res;
   const EdgeTangentOff edge_off{problem, res.edge_tangent};
   Vector R(u.getMap()), du(u.getMap()), trial(u.getMap()), Rt(u.getMap());
@@ -354,7 +367,9 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     }
     const double eta = opt.forcing > 0.0 ? std::min(1e-6, opt.forcing * norm / scale) : 0.0;
     if (!newton_direction(linear, K, R, eta, du, res)) return res;
-    const bool expect_converged = predicts_convergence(previous, norm, tolerance);
+    const bool expect_converged =
+        predicts_convergence(previous, norm, tolerance) ||
+        (it == 0 && memory && predicts_convergence(memory->rate * norm * norm, tolerance));
     const LineSearch ls_step =
         line_search(problem, u, du, norm, expect_converged, opt, converged, trial, Rt, K);
     if (!ls_step.accepted) {
@@ -368,6 +383,7 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     }
     const double alpha = ls_step.alpha, trial_norm = ls_step.norm;
     const bool have_jacobian = ls_step.have_jacobian;
+    if (it == 0 && alpha == 1.0 && memory) memory->rate = trial_norm / (norm * norm);
     u.assign(trial);
     ++res.iterations;
     if (expect_converged && !converged(trial_norm)) ++res.missed_predictions;

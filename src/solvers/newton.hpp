@@ -42,14 +42,26 @@ struct NewtonResult {
   bool edge_tangent = false;
 };
 
+/// \brief What one solve leaves for the next of a sequence (the steps of a time line): the
+/// rate C = ‖R₁‖/‖R₀‖² of the last solve whose first iteration was a full step. The next
+/// solve's first trial point is evaluated without the tangent where C ‖R₀‖² is within the
+/// tolerance (predicts_convergence): once the periodic predictor makes the steps converge in
+/// one iteration, that tangent would be discarded. A right prediction leaves every iterate as
+/// it was; a wrong one costs a residual evaluation and a chord step (newton.cpp).
+struct NewtonMemory {
+  double rate = 0.0;  ///< C; 0: none yet
+};
+
 /// \brief Solve R(u) = 0 from the initial guess u. Convergence: ‖R‖ ≤ absolute tolerance or
 /// ‖R‖ ≤ relative tolerance × max(‖R(u₀)‖, reference_scale). A failed linear solve, a residual
 /// that cannot be evaluated along the whole backtracking path, or the iteration limit end it
 /// with the reason in `message`; u then holds the last accepted iterate. With
 /// options.edge_tangent a failed line search is retried once with the problem's edge tangent
 /// (NonlinearProblem::set_edge_tangent) when it has one, before it ends the solve.
+/// `memory`, if given, is read for the first iteration's prediction and updated (NewtonMemory).
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
-                          const NewtonOptions& options, double reference_scale = 0.0);
+                          const NewtonOptions& options, double reference_scale = 0.0,
+                          NewtonMemory* memory = nullptr);
 
 /// \brief Solve R(u) = 0 by pseudo-transient continuation (Kelley & Keyes 1998, SIAM J. Numer.
 /// Anal. 35): iterate (D/δ_k + ∂R/∂u) Δu = −R(u_k) with D the absolute diagonal of the first

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "solvers/newton.hpp"
 
@@ -213,6 +214,46 @@ TEST(Newton, MissedPredictionTakesAChordStep) {
   const auto& n = r.residual_norms;
   ASSERT_GE(n.size(), 2u);
   EXPECT_LT(n.back(), 1e-3 * n[n.size() - 2]);
+}
+
+// A time line of solves (λ = 0.5 + 10⁻³ n, each from the linear extrapolation of the last two
+// roots, ‖R₀‖ ≈ 10⁻⁶) with a NewtonMemory: from the third solve on, the rate C = ‖R₁‖/‖R₀‖²
+// of the last solve predicts that the first full step converges, so its trial point is
+// evaluated without the tangent. The iterates are those without the memory (the same roots
+// bitwise, the same iterations), with one tangent fewer per solve and no wrong prediction.
+TEST(Newton, MemoryOfTheLastSolveSavesTheFirstTrialsTangent) {
+  auto comm = Tpetra::getDefaultComm();
+  auto map = Teuchos::rcp(new Map(40, 0, comm));
+  constexpr int n = 12;
+  std::vector<double> roots[2];
+  int tangents[2], iterations[2];
+  for (int with_memory = 0; with_memory < 2; ++with_memory) {
+    solvers::LinearSolver linear(klu());
+    solvers::NewtonOptions opt;  // relative 1e-10 of the reference scale 1
+    solvers::NewtonMemory memory;
+    Vector u(map), u1(map), u2(map);
+    u.putScalar(1.2);
+    tangents[with_memory] = iterations[with_memory] = 0;
+    for (int step = 0; step < n; ++step) {
+      CubicFolds folds(map, 0.5 + 1e-3 * step);
+      Counting problem(folds);
+      if (step >= 2) u.update(2.0, u1, -1.0, u2, 0.0);  // linear extrapolation
+      const auto r =
+          solvers::newton_solve(problem, linear, u, opt, 1.0, with_memory ? &memory : nullptr);
+      ASSERT_TRUE(r.converged) << "step " << step << ": " << r.message;
+      EXPECT_EQ(r.missed_predictions, 0) << "step " << step;
+      tangents[with_memory] += problem.with_tangent;
+      iterations[with_memory] += r.iterations;
+      u2.assign(u1);
+      u1.assign(u);
+    }
+    auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t i = 0; i < x.extent(0); ++i) roots[with_memory].push_back(x(i, 0));
+  }
+  EXPECT_EQ(roots[1], roots[0]);
+  EXPECT_EQ(iterations[1], iterations[0]);
+  // Solves 3 … n converge in one iteration: two tangents each without the memory, one with it.
+  EXPECT_EQ(tangents[0] - tangents[1], n - 2);
 }
 
 TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
