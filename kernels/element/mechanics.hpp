@@ -61,16 +61,11 @@ struct ElementMatrix {
   }
 };
 
-/// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i and,
-/// when Ke is not null, to the tangent K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (call Ke->finish()
-/// after the last point), given the material's second Piola–Kirchhoff stress S and tangent 𝔻
-/// (Voigt 11, 22, 12) at F.
-template <int NB, bool Symmetric = true>
-KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const double F[2][2],
-                                            const double Sv[3], const double (*Dm)[3], double* Re,
-                                            ElementMatrix<NB, Symmetric>* Ke) {
-  constexpr int nd = 2 * NB;
-  const double S[2][2] = {{Sv[0], Sv[2]}, {Sv[2], Sv[1]}};
+/// \brief Add the point's contribution to the element residual R_Ai = ∫ P_iJ N_A,J − N_A b_i,
+/// given the material's second Piola–Kirchhoff stress S (Voigt 11, 22, 12) at F.
+template <int NB>
+KOKKOS_INLINE_FUNCTION void mechanics_residual(const MechanicsPoint<NB>& q, const double F[2][2],
+                                               const double Sv[3], double* Re) {
   double Pk[2][2];
   material::first_piola(F, Sv, Pk);
   const double w = q.weight;
@@ -78,11 +73,23 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const d
     for (int i = 0; i < 2; ++i)
       Re[2 * A + i] +=
           w * (Pk[i][0] * q.dNdX[A][0] + Pk[i][1] * q.dNdX[A][1] - q.N[A] * q.body_force[i]);
-  if (Ke == nullptr) return;
-  // K_(Ai)(Bk) = ∫ N_A,J 𝔸_iJkL N_B,L with the mixed tangent 𝔸_iJkL = F_iI ℂ_IJKL F_kK +
-  // δ_ik S_JL (material and geometric parts at once; ℂ_IJKL = 𝔻 in Voigt form, with both minor
-  // symmetries): per column b = (B, k) the four sums T_iJ = w 𝔸_iJkL N_B,L, then two
-  // multiply-adds per entry, over contiguous columns.
+}
+
+/// \brief A point's share of the tangent K_(Ai)(Bk) = ∫ N_A,J 𝔸_iJkL N_B,L, with the mixed
+/// tangent 𝔸_iJkL = F_iI ℂ_IJKL F_kK + δ_ik S_JL (material and geometric parts at once; ℂ_IJKL =
+/// 𝔻 in Voigt form, with both minor symmetries), as the columns T[i][J][2B + k] = w 𝔸_iJkL N_B,L
+/// and the row factors N_A,J: every entry is then two multiply-adds (add_tangent).
+template <int NB>
+struct TangentColumns {
+  double T[2][2][2 * NB];
+  double dN[NB][2];
+};
+
+template <int NB>
+KOKKOS_INLINE_FUNCTION void tangent_columns(const MechanicsPoint<NB>& q, const double F[2][2],
+                                            const double Sv[3], const double (*Dm)[3],
+                                            TangentColumns<NB>& tc) {
+  const double S[2][2] = {{Sv[0], Sv[2]}, {Sv[2], Sv[1]}};
   constexpr int voigt[2][2] = {{0, 2}, {2, 1}};
   double FC[2][2][2][2];  // F_iI ℂ_IJKL
   for (int i = 0; i < 2; ++i)
@@ -98,25 +105,60 @@ KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const d
         for (int L = 0; L < 2; ++L)
           A4[i][J][k][L] =
               FC[i][J][0][L] * F[k][0] + FC[i][J][1][L] * F[k][1] + (i == k ? S[J][L] : 0.0);
-  double T[2][2][nd];  // T[i][J][2B + k]
-  for (int Bn = 0; Bn < NB; ++Bn)
+  const double w = q.weight;
+  for (int Bn = 0; Bn < NB; ++Bn) {
+    tc.dN[Bn][0] = q.dNdX[Bn][0];
+    tc.dN[Bn][1] = q.dNdX[Bn][1];
     for (int k = 0; k < 2; ++k)
       for (int i = 0; i < 2; ++i)
         for (int J = 0; J < 2; ++J)
-          T[i][J][2 * Bn + k] =
+          tc.T[i][J][2 * Bn + k] =
               w * (A4[i][J][k][0] * q.dNdX[Bn][0] + A4[i][J][k][1] * q.dNdX[Bn][1]);
+  }
+}
+
+/// \brief K += the tangent shares of NP points (1 or 2), each entry row[b] += N_A,J T_iJ[b]
+/// point after point, in one pass over the rows: with two points half the loads and stores of
+/// K, and the sums those of one point after the other, bit for bit. Upper triangles from column
+/// 2A for Symmetric (its (2A+1, 2A) entry lies below the diagonal and finish() overwrites it),
+/// or whole rows. (Pairs of rows sharing the loads of T as well measured no faster.)
+template <int NB, bool Symmetric, int NP>
+KOKKOS_INLINE_FUNCTION void add_tangent(const TangentColumns<NB>* const* tc,
+                                        ElementMatrix<NB, Symmetric>& Ke) {
+  static_assert(NP == 1 || NP == 2, "one or two points per pass");
+  constexpr int nd = 2 * NB;
+  const TangentColumns<NB>& a = *tc[0];
+  const TangentColumns<NB>& c = *tc[NP - 1];
   for (int A = 0; A < NB; ++A) {
-    // Upper triangles from column 2A (its (2A+1, 2A) entry lies below the diagonal and
-    // finish() overwrites it), or whole rows.
     const int first = Symmetric ? 2 * A : 0;
-    const double n0 = q.dNdX[A][0], n1 = q.dNdX[A][1];
+    const double a0 = a.dN[A][0], a1 = a.dN[A][1], c0 = c.dN[A][0], c1 = c.dN[A][1];
     for (int i = 0; i < 2; ++i) {
-      double* row = Ke->K + (2 * A + i) * nd;
-      const double* t0 = T[i][0];
-      const double* t1 = T[i][1];
-      for (int b = first; b < nd; ++b) row[b] += n0 * t0[b] + n1 * t1[b];
+      double* row = Ke.K + (2 * A + i) * nd;
+      const double *ta0 = a.T[i][0], *ta1 = a.T[i][1], *tc0 = c.T[i][0], *tc1 = c.T[i][1];
+      if constexpr (NP == 1) {
+        for (int b = first; b < nd; ++b) row[b] += a0 * ta0[b] + a1 * ta1[b];
+      } else {
+        for (int b = first; b < nd; ++b)
+          row[b] = (row[b] + (a0 * ta0[b] + a1 * ta1[b])) + (c0 * tc0[b] + c1 * tc1[b]);
+      }
     }
   }
+}
+
+/// \brief Add the point's contribution to the element residual (mechanics_residual) and, when
+/// Ke is not null, to the tangent K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (tangent_columns,
+/// add_tangent; call Ke->finish() after the last point), given the material's second
+/// Piola–Kirchhoff stress S and tangent 𝔻 (Voigt 11, 22, 12) at F.
+template <int NB, bool Symmetric = true>
+KOKKOS_INLINE_FUNCTION void mechanics_point(const MechanicsPoint<NB>& q, const double F[2][2],
+                                            const double Sv[3], const double (*Dm)[3], double* Re,
+                                            ElementMatrix<NB, Symmetric>* Ke) {
+  mechanics_residual<NB>(q, F, Sv, Re);
+  if (Ke == nullptr) return;
+  TangentColumns<NB> tc;
+  tangent_columns<NB>(q, F, Sv, Dm, tc);
+  const TangentColumns<NB>* one[1] = {&tc};
+  add_tangent<NB, Symmetric, 1>(one, *Ke);
 }
 
 }  // namespace slipscale::element

@@ -151,6 +151,10 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           if (with_matrix) Ke.zero();
           double acc[5] = {};
           element::MechanicsPoint<NB> pt;
+          // The tangent shares of points are added two at a time (element::add_tangent).
+          element::TangentColumns<NB> tc[2];
+          const element::TangentColumns<NB>* pair[2] = {&tc[0], &tc[1]};
+          int pending = 0;
           for (int iq = 0; iq < nq; ++iq) {
             element::load_point<NB>(N, dNdX, weight, l, iq, pt);
             pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
@@ -167,8 +171,11 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
                        with_matrix);
             dissipation(l, iq) = mr.viscous + mr.damage;
             if (has_state) law.pack_state(next, &trial(l, iq, 0));
-            element::mechanics_point<NB, Symmetric>(pt, F, mr.S, mr.D, Re,
-                                                    with_matrix ? &Ke : nullptr);
+            element::mechanics_residual<NB>(pt, F, mr.S, Re);
+            if (with_matrix) {
+              element::tangent_columns<NB>(pt, F, mr.S, mr.D, tc[pending]);
+              if (++pending == 2) element::add_tangent<NB, Symmetric, 2>(pair, Ke), pending = 0;
+            }
             acc[0] += pt.weight * mr.viscous;
             acc[1] += pt.weight * mr.damage;
             acc[2] += pt.weight * mr.heating_e;
@@ -178,6 +185,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           for (int k = 0; k < 5; ++k) sums(l, k) = acc[k];
           for (int a = 0; a < nd; ++a) r(rl(l, a), 0) += Re[a];
           if (!with_matrix) return;
+          if (pending) element::add_tangent<NB, Symmetric, 1>(pair, Ke);
           Ke.finish();
           for (int e = 0; e < nd * nd; ++e) K.values(off(l, e)) += Ke.K[e];
         });
