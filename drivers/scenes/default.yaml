@@ -45,8 +45,8 @@ thermal:
   exponent: 1.0         # a
   heat_flux: 1.0        # h_c into the slave (W/mm^2)
 solver:
-  # linear: {type: ...} by default by size: the banded LU (LAPACK) up to 4000 dofs (this
-  # sample: 780), else KLU2; or Belos GMRES + MueLu smoothed aggregation (default-amg.yaml)
+  # linear: {type: ...} by default the faster of the banded LU (LAPACK; this sample, 780 dofs)
+  # and KLU2 by the measured table (README, Linear solvers); or Belos GMRES + MueLu (default-amg.yaml)
   # periodic_predictor: from the third slip period on, each step predicted from the state one
   # period back (one Newton iteration a step once the response repeats; README "Performance")
   newton: {max_iterations: 25, relative_tolerance: 1.0e-8, periodic_predictor: true}

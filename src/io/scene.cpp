@@ -143,6 +143,14 @@ assembly::BodyMaterial body_material(const Scene& s, int b) {
   return bm;
 }
 
+}  // namespace
+
+bool banded_lu_by_table(long long nx, double rows, long long dofs) {
+  return dofs <= banded_measured_dofs && double(nx) < 82.0 * std::pow(rows / 13.0, 1.625);
+}
+
+namespace {
+
 /// The mechanical system's dofs: per body 2 per control point, nx (periodic) × (ny + p).
 long long mechanical_dofs(const Scene& s) {
   long long n = 0;
@@ -151,12 +159,16 @@ long long mechanical_dofs(const Scene& s) {
   return n;
 }
 
-/// Without solver.linear.type, the fastest solver measured for the size (README, "Linear
-/// solvers": perf/linear_crossover.py): the banded LU up to direct_dofs_limit dofs, factoring
-/// every tangent (cheaper than GMRES on reused factors at these sizes), else KLU2 reusing its
-/// factors (second at every measured size; Belos + MueLu was last at every one).
+/// Without solver.linear.type, the fastest solver measured for the sample (README, "Linear
+/// solvers": perf/linear_crossover.py, banded_lu_by_table): the banded LU factoring every
+/// tangent (cheaper than GMRES on reused factors at these sizes), else KLU2 reusing its factors
+/// (second at every measured size; Belos + MueLu was last at every one).
 void default_linear_solver(Scene& s) {
-  s.linear_solver.set("type", mechanical_dofs(s) <= direct_dofs_limit ? "LAPACK" : "KLU2");
+  const auto& sl = s.sample.slave;
+  const auto& ma = s.sample.master;
+  const double rows = 0.5 * (sl.ny + sl.degree + ma.ny + ma.degree);
+  const bool banded = banded_lu_by_table(std::max(sl.nx, ma.nx), rows, mechanical_dofs(s));
+  s.linear_solver.set("type", banded ? "LAPACK" : "KLU2");
 }
 
 /// The thermal system (one dof per control point: half the mechanical count) by the same rule

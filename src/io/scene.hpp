@@ -21,11 +21,22 @@
 
 namespace slipscale::io {
 
-/// \brief Without solver.linear.type, systems of up to this many dofs are solved by the banded
-/// LU, larger ones by KLU2 (perf/linear_crossover.py: the banded LU was fastest up to the
-/// largest size measured, 2640 dofs; along the sample length its lead shrinks, 2.8× at 780 dofs
-/// and 1.9× at 1560, which extrapolates to even at about 4000).
+/// \brief Without thermal.linear.type, thermal systems of up to this many dofs are solved by the
+/// banded LU, larger ones by KLU2 (the mechanical rule's measured range, see
+/// banded_lu_by_table).
 constexpr long long direct_dofs_limit = 4000;
+/// \brief The largest mechanical system (dofs) that perf/linear_crossover.py measured: the
+/// automatic choice of the banded LU stays within it (its band storage grows as n · band).
+constexpr long long banded_measured_dofs = 5280;
+
+/// \brief Whether the table of perf/linear_crossover.py (README, "Linear solvers") has the
+/// banded LU faster than KLU2 for a two-body stack of `nx` elements along the sample (the wider
+/// body) and `rows` control rows per body (the mean of the two): its time ratio to KLU2 fits
+/// 0.93 (nx/75)^0.8 (13/rows)^1.3 over the five measured cases (within 3 %: the face width sets
+/// the band, P rows of 2 nx dofs and the contact's all-to-all face block, while KLU2's fill grows
+/// with the depth), below 1 where nx < 82 (rows/13)^1.625; and the system is within the measured
+/// sizes (banded_measured_dofs).
+bool banded_lu_by_table(long long nx, double rows, long long dofs);
 
 /// \brief Any problem with a scene file; the message names the key, value and what is allowed.
 class SceneError : public std::runtime_error {

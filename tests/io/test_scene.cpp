@@ -49,8 +49,9 @@ TEST(Scene, DefaultsAndDerivedValues) {
   EXPECT_DOUBLE_EQ(s.materials[0].theta, 293.15);
   EXPECT_DOUBLE_EQ(m0.theta_g, 223.15);
   EXPECT_FALSE(m0.damage);
-  // Without a type, by size (README, Linear solvers): 780 dofs, the banded LU factoring every
-  // tangent; 15 × 10 L₀ at the same resolution, 7800 dofs, KLU2 reusing its factors.
+  // Without a type, by the table (README, Linear solvers; io::banded_lu_by_table): 780 dofs,
+  // the banded LU factoring every tangent; 150 × 9 elements (10 L₀ at the same resolution,
+  // 7800 dofs, beyond the measured sizes), KLU2 reusing its factors.
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "LAPACK");
   EXPECT_EQ(s.linear_solver.get<int>("reuse factorization"), 0);
   const auto big = parse_scene(
@@ -58,6 +59,16 @@ TEST(Scene, DefaultsAndDerivedValues) {
       "x.yaml");
   EXPECT_EQ(big.linear_solver.get<std::string>("type"), "KLU2");
   EXPECT_EQ(big.linear_solver.get<int>("reuse factorization"), 40);
+  // The table's refined 2 L₀ sample (60 × 18 elements per body, 5280 dofs): the banded LU (177
+  // against KLU2's 443 ms an iteration), though above the old 4000-dof limit; 6 L₀ at the
+  // default resolution (4680 dofs): the fit's ratio 1.08, KLU2.
+  const auto refined = parse_scene(
+      "sample: {length: 20.0, slave: {elements: [60, 18]}, master: {elements: [60, 18]}}",
+      "x.yaml");
+  EXPECT_EQ(refined.linear_solver.get<std::string>("type"), "LAPACK");
+  const auto wide = parse_scene(
+      "sample: {length: 60.0, slave: {elements: [90, 9]}, master: {elements: [90, 9]}}", "x.yaml");
+  EXPECT_EQ(wide.linear_solver.get<std::string>("type"), "KLU2");
   // DESIGN.md §1.5: k₀ = 0.2, augmented Lagrangian, ε_N = 1000 MPa/µm; §1.3: the time line.
   EXPECT_DOUBLE_EQ(s.contact.friction, 0.2);
   EXPECT_EQ(s.contact.enforcement, slipscale::contact::Enforcement::augmented_lagrangian);
