@@ -145,6 +145,29 @@ KOKKOS_INLINE_FUNCTION void add_tangent(const TangentColumns<NB>* const* tc,
   }
 }
 
+/// \brief An element's points' tangent shares, added to Ke two at a time (add_tangent): add()
+/// per point, flush() after the last.
+template <int NB, bool Symmetric>
+struct TangentPairs {
+  TangentColumns<NB> tc[2];
+  int pending = 0;
+  KOKKOS_INLINE_FUNCTION void add(const MechanicsPoint<NB>& q, const double F[2][2],
+                                  const double Sv[3], const double (*Dm)[3],
+                                  ElementMatrix<NB, Symmetric>& Ke) {
+    tangent_columns<NB>(q, F, Sv, Dm, tc[pending]);
+    if (++pending < 2) return;
+    const TangentColumns<NB>* both[2] = {&tc[0], &tc[1]};
+    add_tangent<NB, Symmetric, 2>(both, Ke);
+    pending = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void flush(ElementMatrix<NB, Symmetric>& Ke) {
+    if (pending == 0) return;
+    const TangentColumns<NB>* one[1] = {&tc[0]};
+    add_tangent<NB, Symmetric, 1>(one, Ke);
+    pending = 0;
+  }
+};
+
 /// \brief Add the point's contribution to the element residual (mechanics_residual) and, when
 /// Ke is not null, to the tangent K = ∫ B_Aᵀ 𝔻 B_B + δ_ik ∇N_A·S∇N_B (tangent_columns,
 /// add_tangent; call Ke->finish() after the last point), given the material's second

@@ -151,10 +151,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           if (with_matrix) Ke.zero();
           double acc[5] = {};
           element::MechanicsPoint<NB> pt;
-          // The tangent shares of points are added two at a time (element::add_tangent).
-          element::TangentColumns<NB> tc[2];
-          const element::TangentColumns<NB>* pair[2] = {&tc[0], &tc[1]};
-          int pending = 0;
+          element::TangentPairs<NB, Symmetric> tangent;  // two points at a time
           for (int iq = 0; iq < nq; ++iq) {
             element::load_point<NB>(N, dNdX, weight, l, iq, pt);
             pt.body_force[0] = has_force ? bf(l, iq, 0) : 0.0;
@@ -172,20 +169,15 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
             dissipation(l, iq) = mr.viscous + mr.damage;
             if (has_state) law.pack_state(next, &trial(l, iq, 0));
             element::mechanics_residual<NB>(pt, F, mr.S, Re);
-            if (with_matrix) {
-              element::tangent_columns<NB>(pt, F, mr.S, mr.D, tc[pending]);
-              if (++pending == 2) element::add_tangent<NB, Symmetric, 2>(pair, Ke), pending = 0;
-            }
-            acc[0] += pt.weight * mr.viscous;
-            acc[1] += pt.weight * mr.damage;
-            acc[2] += pt.weight * mr.heating_e;
-            acc[3] += pt.weight * mr.heating_v;
-            acc[4] += pt.weight * mr.psi;
+            if (with_matrix) tangent.add(pt, F, mr.S, mr.D, Ke);
+            const double point_sums[5] = {mr.viscous, mr.damage, mr.heating_e, mr.heating_v,
+                                          mr.psi};
+            for (int k = 0; k < 5; ++k) acc[k] += pt.weight * point_sums[k];
           }
           for (int k = 0; k < 5; ++k) sums(l, k) = acc[k];
           for (int a = 0; a < nd; ++a) r(rl(l, a), 0) += Re[a];
           if (!with_matrix) return;
-          if (pending) element::add_tangent<NB, Symmetric, 1>(pair, Ke);
+          tangent.flush(Ke);
           Ke.finish();
           for (int e = 0; e < nd * nd; ++e) K.values(off(l, e)) += Ke.K[e];
         });
