@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -146,7 +147,8 @@ assembly::BodyMaterial body_material(const Scene& s, int b) {
 }  // namespace
 
 bool banded_lu_by_table(long long nx, double rows, long long dofs) {
-  return dofs <= banded_measured_dofs && double(nx) < 82.0 * std::pow(rows / 13.0, 1.625);
+  const double ratio = 0.93 * std::pow(double(nx) / 75.0, 0.8) * std::pow(13.0 / rows, 1.3);
+  return dofs <= banded_measured_dofs && ratio < 1.0;
 }
 
 namespace {

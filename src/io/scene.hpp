@@ -22,8 +22,8 @@
 namespace slipscale::io {
 
 /// \brief Without thermal.linear.type, thermal systems of up to this many dofs are solved by the
-/// banded LU, larger ones by KLU2 (the mechanical rule's measured range, see
-/// banded_lu_by_table).
+/// banded LU, larger ones by KLU2 (not measured for the thermal system: the mechanical table's
+/// tie along the sample length, 5 L₀, is at about 4000 dofs; banded_lu_by_table).
 constexpr long long direct_dofs_limit = 4000;
 /// \brief The largest mechanical system (dofs) that perf/linear_crossover.py measured: the
 /// automatic choice of the banded LU stays within it (its band storage grows as n · band).
@@ -34,8 +34,8 @@ constexpr long long banded_measured_dofs = 5280;
 /// body) and `rows` control rows per body (the mean of the two): its time ratio to KLU2 fits
 /// 0.93 (nx/75)^0.8 (13/rows)^1.3 over the five measured cases (within 3 %: the face width sets
 /// the band, P rows of 2 nx dofs and the contact's all-to-all face block, while KLU2's fill grows
-/// with the depth), below 1 where nx < 82 (rows/13)^1.625; and the system is within the measured
-/// sizes (banded_measured_dofs).
+/// with the depth); the banded LU where that ratio is below 1 (nx < 82 (rows/13)^1.6) and the
+/// system is within the measured sizes (banded_measured_dofs).
 bool banded_lu_by_table(long long nx, double rows, long long dofs);
 
 /// \brief Any problem with a scene file; the message names the key, value and what is allowed.

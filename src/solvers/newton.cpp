@@ -97,15 +97,16 @@ bool predicts_convergence(double previous, double norm, double tolerance) {
   return norm * (norm / previous) <= margin * tolerance;
 }
 
-/// The first iteration's prediction from the last solve's rate (NewtonMemory): a full step is
-/// predicted to land at C ‖R₀‖² = `predicted`, taken as converged only if that is within the
-/// tolerance itself (no prediction without a rate: predicted = 0). No margin, unlike the rule
+/// The first iteration's prediction from the last solve's rate (NewtonMemory): a full step from
+/// ‖R₀‖ = norm is predicted to land at C ‖R₀‖², taken as converged only if that is within the
+/// tolerance itself (no prediction without a memory or a rate). No margin, unlike the rule
 /// above: C comes from another solve, and with the margin 10³ the default scene missed so often
 /// (chord steps) that it took 1646 evaluations instead of 1582 and no time was saved; with none
 /// it takes the same 905 iterations and 1582 evaluations, 66 of them without the tangent that
 /// had one, and the same iterates (its SUMMARY bitwise that without the memory).
-bool predicts_convergence(double predicted, double tolerance) {
-  return predicted > 0.0 && predicted <= tolerance;
+bool memory_predicts_convergence(const NewtonMemory* memory, double norm, double tolerance) {
+  if (memory == nullptr || !(memory->rate > 0.0)) return false;
+  return memory->rate * norm * norm <= tolerance;
 }
 
 /// ‖R‖ ≤ absolute tolerance or ≤ relative tolerance × scale (the documented test of both solvers).
@@ -367,9 +368,8 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     }
     const double eta = opt.forcing > 0.0 ? std::min(1e-6, opt.forcing * norm / scale) : 0.0;
     if (!newton_direction(linear, K, R, eta, du, res)) return res;
-    const bool expect_converged =
-        predicts_convergence(previous, norm, tolerance) ||
-        (it == 0 && memory && predicts_convergence(memory->rate * norm * norm, tolerance));
+    const bool expect_converged = predicts_convergence(previous, norm, tolerance) ||
+                                  (it == 0 && memory_predicts_convergence(memory, norm, tolerance));
     const LineSearch ls_step =
         line_search(problem, u, du, norm, expect_converged, opt, converged, trial, Rt, K);
     if (!ls_step.accepted) {
