@@ -38,6 +38,7 @@ contact:
   penalty: 1000.0       # eps_N = eps_T (MPa/µm)
   friction: 0.2         # k0
   tolerance: 1.0e-4     # µm: penetration / stick slip accepted by the augmented Lagrangian
+  ramp_multiplier_trend: true  # each ramp step from the multipliers extrapolated from the last two
 outputs: {friction: true, partitioning: true, temperature_jump: true}
 thermal:
   k_theta0: 1.0         # W/(m K), both bodies

@@ -23,6 +23,9 @@ struct ContactOptions {
   double penalty_growth = 10.0;
   double max_penalty_factor = 1000.0;  ///< AL: largest total growth within one step
   int gauss_points = 0;                ///< per mortar segment (≤ 8); 0: min(PS + PM + 2, 8)
+  /// AL: each ramp step starts from the normal multipliers extrapolated linearly in time from
+  /// the last two steps' (problems/sliding.cpp, predict_multipliers), not from the last step's.
+  bool ramp_multiplier_trend = false;
 };
 
 }  // namespace slipscale::contact

@@ -134,7 +134,7 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
       double t, w;
       basis::gauss_legendre(nq, q, t, w);
       const auto x = slave.eval(seg.eta0 + t * (seg.eta1 - seg.eta0));
-      const auto pr = master.project(x.x, x.y, guess);
+      const auto pr = master.project_closest(x.x, x.y, guess);
       TEUCHOS_TEST_FOR_EXCEPTION(!pr.converged, std::runtime_error,
                                  "MortarContact: projection onto the master did not converge");
       return pr.xi;
@@ -570,6 +570,15 @@ double MortarContact::rigid_approach(const Vector& u, double force) {
     (shifted_force(fu, mid) < force ? lo : hi) = mid;
   }
   return hi;
+}
+
+void MortarContact::extrapolate_normal_multipliers(const std::vector<double>& before, double r) {
+  TEUCHOS_TEST_FOR_EXCEPTION(before.size() != lambda_.size(), std::logic_error,
+                             "MortarContact: " << before.size()
+                                               << " multipliers to extrapolate from, "
+                                               << lambda_.size() << " points");
+  for (size_t A = 0; A < lambda_.size(); ++A)
+    lambda_[A] = std::max(0.0, lambda_[A] + r * (lambda_[A] - before[A]));
 }
 
 MortarContact::Multipliers MortarContact::multipliers() const {

@@ -72,6 +72,10 @@ class MortarContact {
   };
   Multipliers multipliers() const;
   void set_multipliers(const Multipliers& m);
+  /// \brief Augmented Lagrangian: λ_N ← max(0, λ_N + r (λ_N − before)), the normal multipliers
+  /// extrapolated linearly in time from their values `before` one step of length Δt_prev back
+  /// (r = Δt/Δt_prev); the ramp's predictor of the multipliers (problems/sliding.cpp).
+  void extrapolate_normal_multipliers(const std::vector<double>& before, double r);
 
   // Per slave control point, last evaluation.
   const std::vector<double>& pressure() const { return pressure_; }

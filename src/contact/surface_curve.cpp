@@ -53,26 +53,17 @@ int SurfaceCurve::basis(double xi, int* index, double* N) const {
 
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
   const double L = length();
-  // Sample one period around px (x(ξ) is ξ plus a bounded periodic displacement) on the
-  // curve's fixed sampling, refine the best sample by golden-section search on the squared
-  // distance (robust where Newton is not: far points near a center of curvature), then polish
-  // by Newton.
-  if (sample_x_.empty()) sample();
-  const int ns = static_cast<int>(sample_x_.size());
-  const double ds = L / ns;
+  // Every sample of the curve's fixed sampling of one period at its image nearest px (a window
+  // of one period in ξ around px missed the closest point where the face has moved along x by
+  // more than half a period: bilateral-swapped's master, 6 µm in a 10 µm sample), refine the best
+  // sample by golden-section search on the squared distance (robust where Newton is not: far points
+  // near a center of curvature), then polish by Newton.
+  const double ds = L / (8 * num_spans());
   auto d2 = [&](double t) {
     const Point c = eval(t);
     return (c.x - px) * (c.x - px) + (c.y - py) * (c.y - py);
   };
-  double best = 1e300, xi = px;
-  const long s0 = static_cast<long>(std::ceil((px - 0.5 * L) / ds));
-  for (long s = s0; s <= s0 + ns; ++s) {
-    const long image = s >= 0 ? s / ns : -((-s + ns - 1) / ns);  // floor(s / ns)
-    const long k = s - image * ns;
-    const double dx = sample_x_[k] + image * L - px, dy = sample_y_[k] - py;
-    const double d = dx * dx + dy * dy;
-    if (d < best) best = d, xi = s * ds;
-  }
+  double best = 0.0, xi = nearest_sample(px, py, best);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double a = xi - ds, b = xi + ds;
   double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = d2(x1), f2 = d2(x2);
@@ -101,9 +92,35 @@ SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
   return p;
 }
 
+double SurfaceCurve::nearest_sample(double px, double py, double& distance2) const {
+  if (sample_x_.empty()) sample();
+  const int ns = static_cast<int>(sample_x_.size());
+  const double L = length(), ds = L / ns;
+  double xi = px;
+  distance2 = 1e300;
+  for (int k = 0; k < ns; ++k) {
+    // Sample k at its image nearest px: x(ξ + jL) = x(ξ) + jL, and y does not depend on j.
+    const double image = std::floor((px - sample_x_[k]) / L + 0.5);
+    const double dx = sample_x_[k] + image * L - px, dy = sample_y_[k] - py;
+    const double d = dx * dx + dy * dy;
+    if (d < distance2) distance2 = d, xi = k * ds + image * L;
+  }
+  return xi;
+}
+
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py, double xi0) const {
   const Projection p = newton(px, py, xi0);
   return p.converged ? p : project(px, py);
+}
+
+SurfaceCurve::Projection SurfaceCurve::project_closest(double px, double py, double xi0) const {
+  const Projection p = newton(px, py, xi0);
+  if (!p.converged) return project(px, py);
+  double best = 0.0;
+  nearest_sample(px, py, best);
+  if (!(best < p.distance * p.distance)) return p;
+  const Projection g = project(px, py);
+  return g.converged && std::abs(g.distance) < std::abs(p.distance) ? g : p;
 }
 
 SurfaceCurve::Projection SurfaceCurve::cross_normal_line(double px, double py, double dx, double dy,

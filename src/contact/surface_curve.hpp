@@ -46,12 +46,23 @@ class SurfaceCurve {
   /// \brief The same by Newton from the parameter guess ξ₀ (no sampling); falls back to the
   /// sampled search when that does not converge.
   Projection project(double px, double py, double xi0) const;
+  /// \brief The closest point: Newton from ξ₀, unless a sample of the curve is closer than
+  /// where it converged (a local, not the global, closest point: a point over a valley of the
+  /// curve deeper than its radius of curvature has one on each flank, and which one Newton
+  /// finds from a guess can change between nearby points), then the sampled search. The
+  /// mortar gap integrates g_N over each slave function's support, far points included, so a
+  /// local closest point there made the weighted gap jump (bilateral-swapped's point 6: g̃/w⁰
+  /// from −1e-4 to 0.07 µm between two iterates 1e-2 of a Newton step apart).
+  Projection project_closest(double px, double py, double xi0) const;
   /// \brief Parameter ξ near ξ₀ where the curve crosses the line through p normal to the
   /// direction d: (x(ξ) − p)·d = 0 (Newton); converged false if it does not.
   Projection cross_normal_line(double px, double py, double dx, double dy, double xi0) const;
 
  private:
   Projection newton(double px, double py, double xi) const;
+  /// The parameter of the sample nearest p (each sample at its image nearest p) and its
+  /// squared distance.
+  double nearest_sample(double px, double py, double& distance2) const;
   geometry::KnotVector kv_;
   std::vector<double> cx_, cy_;  // u_x,i and Y_i + u_y,i
   /// The sampling of project(px, py): the curve at ξ_s = s L/ns, s = 0 … ns − 1, 8 points per

@@ -164,6 +164,12 @@ void contact_keys(Schema& s) {
          "augmented Lagrangian: largest growth of ε_N, ε_T within a step");
   s.integer("contact.gauss_points", c(&ContactOptions::gauss_points), between(0, 8),
             "Gauss points per mortar segment; 0: min(p_s + p_m + 2, 8)");
+  s.boolean("contact.ramp_multiplier_trend", c(&ContactOptions::ramp_multiplier_trend),
+            "augmented Lagrangian: each ramp step starts from the normal multipliers extrapolated "
+            "linearly in time from the last two steps (one augmentation a step where the "
+            "pressures grow with the load; the default scene sets it). Off by default: the ramp's "
+            "end state moves within contact.tolerance, and elastic pairs' snap-throughs then "
+            "land differently from period to period");
   s.section("outputs", "what the run must deliver (§1.9)");
   s.boolean("outputs.friction", field(&Scene::outputs, &OutputRequest::friction), "k̄_m, k̄_d");
   s.boolean("outputs.partitioning", field(&Scene::outputs, &OutputRequest::partitioning),

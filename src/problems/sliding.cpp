@@ -127,6 +127,7 @@ std::string SlidingTest::attempt_from(const stepping::SubStep& sub, double t_tar
   model_.load_step(p, state_.f);
   model_.contact.begin_step(state_.u_committed);
   const auto saved = model_.contact.multipliers();
+  predict_multipliers(p);
   over_pressed = predict(p, balance);
   model_.prob.apply_dirichlet(state_.u);
   const Vector u_pred(state_.u, Teuchos::Copy);
@@ -140,8 +141,28 @@ std::string SlidingTest::attempt_from(const stepping::SubStep& sub, double t_tar
     model_.contact.set_multipliers(saved);
     return e.failure;
   }
+  state_.multiplier_trend = {p.dragging ? std::vector<double>() : saved.normal, p.dt};
   accept(p, e, u_pred, sub.failures_before);
   return "";
+}
+
+/// With contact.ramp_multiplier_trend, the ramp's multipliers extrapolated linearly in time
+/// from the last accepted ramp step. The multipliers λ_N a step starts from are the last step's
+/// pressures, so its first solve carries the whole load increment by penetration, and where
+/// ε_N⁻¹ times that exceeds the tolerance a second augmentation follows: in every ramp step of
+/// the default scene. From the extrapolated multipliers (exact where the pressures grow in
+/// proportion to the load) the first solve mostly meets the tolerance: the default's ramp took
+/// 154 Newton iterations instead of 188 (12 of its 20 steps with one augmentation instead of
+/// two), its SUMMARY within 1e-11. Opt-in: the ramp's end state moves within the tolerance, and
+/// an elastic pair's snap-throughs then land differently from period to period
+/// (test_sliding_periodic's periods 1.6e-4 apart), the same as for the periodic predictor.
+/// While dragging the contact zone travels over the slave's points: λ_N is the last step's.
+void SlidingTest::predict_multipliers(const StepPoint& p) {
+  const auto& trend = state_.multiplier_trend;
+  if (!scene_.contact.ramp_multiplier_trend || p.dragging || trend.before.empty() ||
+      !(trend.dt > 0.0))
+    return;
+  model_.contact.extrapolate_normal_multipliers(trend.before, p.dt / trend.dt);
 }
 
 /// The predictor (stepping/predictor.hpp). The slave is held by contact alone, so where the

@@ -66,6 +66,9 @@ void SlidingTest::checkpoint(int next_step, double wall_seconds) {
   contact.put(m.normal), contact.put(m.tangential), contact.put(m.traction_old);
   contact.put(model_.contact.weight0());
   d.sections["contact"] = std::move(contact.values());
+  util::FlatWriter trend;
+  trend.put(state_.multiplier_trend.before), trend.put(state_.multiplier_trend.dt);
+  d.sections["multiplier_trend"] = std::move(trend.values());
   if (model_.thermal) d.sections["thermal"] = model_.thermal->save_state();
   if (control_.fields) d.sections["fields"] = control_.fields->save();
   d.sections["linear_solver"] = model_.linear.save_state();
@@ -97,6 +100,15 @@ void SlidingTest::restore(const io::CheckpointData& c) {
   model_.contact.set_weight0(contact.get_vector());
   contact.done();
   model_.contact.set_multipliers(m);
+  // A checkpoint without the trend (an earlier version) restores without it (one step without
+  // the extrapolation).
+  state_.multiplier_trend = {};
+  if (c.sections.count("multiplier_trend")) {
+    util::FlatReader trend(section(c, "multiplier_trend"), "multiplier_trend");
+    state_.multiplier_trend.before = trend.get_vector();
+    state_.multiplier_trend.dt = trend.get();
+    trend.done();
+  }
   if (model_.thermal) model_.thermal->restore_state(section(c, "thermal"));
   if (control_.fields) control_.fields->restore(section(c, "fields"));
   model_.linear.restore_state(section(c, "linear_solver"));

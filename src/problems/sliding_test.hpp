@@ -6,6 +6,7 @@
 #include <chrono>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "assembly/face_loads.hpp"
 #include "assembly/mechanics_problem.hpp"
@@ -112,6 +113,12 @@ struct LoopState {
   bool first = true;
   bool previous_stabilized = false;
   solvers::NewtonMemory newton_memory;  // the last solve's Newton rate, for the next
+  /// The ramp's trend of the normal multipliers: their values at the start of the last accepted
+  /// ramp step and that step's length (none in the first step and while dragging).
+  struct MultiplierTrend {
+    std::vector<double> before;
+    double dt = 0.0;
+  } multiplier_trend;
   explicit LoopState(Teuchos::RCP<const Map> map) : u(map), u_committed(map), f(map), R(map) {}
 };
 
@@ -144,6 +151,7 @@ class SlidingTest {
   std::string attempt_from(const stepping::SubStep& sub, double t_target, double dt_nominal,
                            bool balance, bool& over_pressed);
   bool predict(const StepPoint& p, bool balance);
+  void predict_multipliers(const StepPoint& p);
   void accept(const StepPoint& p, const contact::EnforcementResult& e, const Vector& u_pred,
               int cutbacks);
   void thermal_phase(const StepPoint& p, homogenization::SlidingStep& st);

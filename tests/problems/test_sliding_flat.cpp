@@ -44,4 +44,42 @@ solver: {newton: {relative_tolerance: 1.0e-10}}
   EXPECT_GE(checked, 5);
 }
 
+/// A flat interface under a ramped pressure is compressed uniformly: every slave control point
+/// carries p_A = t_N(t), which grows in proportion to the load. The multipliers extrapolated
+/// from the last two ramp steps (contact.ramp_multiplier_trend) are then the step's pressures,
+/// and from the second step on its first solve meets a tolerance (1e-9 µm) that the penetration
+/// of a load increment carried by the penalty, Δt_N/ε_N = 2e-4 µm, exceeds 2e5-fold; without
+/// the trend every ramp step needs a second augmentation.
+TEST(Sliding, RampMultiplierTrendIsExactForPressuresProportionalToTheLoad) {
+  auto scene = [](bool trend) {
+    return std::string(R"(
+roughness: {type: flat}
+sample:
+  slave:  {degree: 2, elements: [6, 2]}
+  master: {degree: 3, elements: [5, 2]}
+material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
+loading: {ramp_steps: 5, drag_time: 0.1, time_step: 0.1}
+averaging: {start: 0.0, duration: 0.1}
+solver: {newton: {relative_tolerance: 1.0e-12}}
+contact: {friction: 0.3, tolerance: 1.0e-9, ramp_multiplier_trend: )") +
+           (trend ? "true" : "false") + "}\n";
+  };
+  for (bool trend : {true, false}) {
+    const auto r = run_sliding_yaml(scene(trend));
+    int ramp = 0;
+    for (const auto& s : r.steps) {
+      if (s.point.dragging) continue;
+      ++ramp;
+      EXPECT_NEAR(s.measures.normal_force, s.point.pressure, 1e-9 * s.point.pressure);
+      EXPECT_LE(s.solver.violation, 1e-9);
+      if (ramp == 1) continue;  // from λ = 0: the penalty carries the whole load first
+      if (trend)
+        EXPECT_EQ(s.solver.augmentations, 1) << "ramp step " << ramp;
+      else
+        EXPECT_GE(s.solver.augmentations, 2) << "ramp step " << ramp;
+    }
+    EXPECT_EQ(ramp, 5);
+  }
+}
+
 }  // namespace
