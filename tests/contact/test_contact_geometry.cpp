@@ -2,7 +2,9 @@
 // images; mortar segmentation of the slave period against the master.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "basis/quadrature.hpp"
 #include "contact/mortar_segments.hpp"
@@ -39,6 +41,109 @@ TEST(SurfaceCurve, ProjectionOfPointsOnAndOffTheCurveAndItsImages) {
       }
     }
   }
+}
+
+/// The squared distance from p to the curve at ξ, and the local minima of it over
+/// [x₀ − L, x₀ + L] by a dense scan (the reference for the projections below).
+double distance2(const contact::SurfaceCurve& c, double px, double py, double xi) {
+  const auto q = c.eval(xi);
+  return (q.x - px) * (q.x - px) + (q.y - py) * (q.y - py);
+}
+
+std::vector<double> local_minima(const contact::SurfaceCurve& c, double px, double py, double x0) {
+  const int n = 20000;
+  const double L = c.length(), h = 2.0 * L / n;
+  std::vector<double> minima;
+  for (int k = 1; k < n; ++k) {
+    const double xi = x0 - L + k * h;
+    const double d = distance2(c, px, py, xi);
+    if (!(d < distance2(c, px, py, xi - h) && d < distance2(c, px, py, xi + h))) continue;
+    double a = xi - h, b = xi + h;  // refined by golden-section search
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    while (b - a > 1e-11) {
+      const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+      if (distance2(c, px, py, x1) < distance2(c, px, py, x2))
+        b = x2;
+      else
+        a = x1;
+    }
+    minima.push_back(0.5 * (a + b));
+  }
+  return minima;
+}
+
+/// The global minimum of the distance from p over the local minima of local_minima.
+double global_distance(const contact::SurfaceCurve& c, double px, double py, double x0) {
+  double best = 1e300;
+  for (double xi : local_minima(c, px, py, x0)) best = std::min(best, distance2(c, px, py, xi));
+  return std::sqrt(best);
+}
+
+// A face moved along x by more than half a period (bilateral-swapped's master had moved 6 µm in
+// a 10 µm sample): the sampled search must still find the global foot. It sampled one period
+// of ξ around p_x, which then held only part of the curve's images beside p, and from there
+// it polished a local minimum.
+TEST(SurfaceCurve, SampledProjectionOfAFaceMovedAlongXByMoreThanHalfAPeriod) {
+  geometry::SampleSpec spec;
+  spec.roughness.type = "bilateral";
+  spec.roughness.swapped = true;
+  spec.slave = {4, 15, 4};
+  const auto s = geometry::build_sample(spec);
+  const auto& m = s.bodies[0];  // the short wave (swapped)
+  const int n = m.num_cp_x();
+  const double L = m.length();
+  int tested = 0;
+  for (double shift : {0.0, 0.6, -0.7, 1.45}) {
+    const contact::SurfaceCurve c(m, geometry::Face::bottom, std::vector<double>(n, shift * L),
+                                  std::vector<double>(n, 0.0));
+    for (double x = 0.1; x < L; x += 0.4)
+      for (double dy : {-0.2, -0.8, -2.0}) {
+        const double px = x + shift * L, py = c.eval(x).y + dy;
+        const auto pr = c.project(px, py);
+        ASSERT_TRUE(pr.converged);
+        EXPECT_NEAR(std::abs(pr.distance), global_distance(c, px, py, x), 1e-9)
+            << "shift " << shift << " L, p (" << px << ", " << py << ")";
+        ++tested;
+      }
+  }
+  EXPECT_EQ(tested, 4 * 25 * 3);
+}
+
+// A point over a valley deeper than the curve's radius of curvature has a closest point on
+// each flank. Newton from a guess on the farther flank converges there; project_closest must
+// return the nearer one, the global minimum of the distance (the mortar gap integrates g_N at
+// such points, and a local foot made it jump between iterates).
+TEST(SurfaceCurve, ClosestProjectionFindsTheGlobalFootWhereNewtonFindsALocalOne) {
+  geometry::SampleSpec spec;
+  spec.roughness.type = "unilateral";
+  spec.slave = {4, 15, 4};
+  const auto s = geometry::build_sample(spec);
+  const auto& m = s.bodies[0];  // the rough face (slave bottom), seen from below its valleys
+  const int n = m.num_cp_x();
+  const contact::SurfaceCurve c(m, geometry::Face::bottom, std::vector<double>(n, 0.0),
+                                std::vector<double>(n, 0.0));
+  int tested = 0;
+  for (double px = 0.25; px < c.length(); px += 0.5)
+    for (double dy : {-1.5, -3.0, -4.5}) {
+      const double py = c.eval(px).y + dy;
+      const auto minima = local_minima(c, px, py, px);
+      if (minima.size() < 2) continue;
+      double best = 1e300, worst = -1.0, far = 0.0;
+      for (double xi : minima) {
+        const double d = distance2(c, px, py, xi);
+        best = std::min(best, d);
+        if (d > worst) worst = d, far = xi;
+      }
+      if (std::sqrt(worst) - std::sqrt(best) < 1e-3) continue;  // (nearly) symmetric
+      const auto local = c.project(px, py, far);
+      ASSERT_TRUE(local.converged);
+      EXPECT_NEAR(std::abs(local.distance), std::sqrt(worst), 1e-6);  // Newton stays there
+      const auto pr = c.project_closest(px, py, far);
+      ASSERT_TRUE(pr.converged);
+      EXPECT_NEAR(std::abs(pr.distance), std::sqrt(best), 1e-9) << "p (" << px << ", " << py << ")";
+      ++tested;
+    }
+  EXPECT_GE(tested, 3);
 }
 
 TEST(MortarSegments, PartitionTheSlavePeriodFacingOneMasterSpanEach) {
