@@ -25,10 +25,11 @@ def main():
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--out", default="/tmp/slipscale-bench-default")
     ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--scene", default=os.path.join(ROOT, "drivers", "scenes", "default.yaml"),
+                    help="the scene file (an older binary needs its own version of the default)")
     a = ap.parse_args()
     sets = list(a.set) + (["averaging.steady_tolerance=0"] if a.full else [])
-    cmd = [a.slipscale, "run", os.path.join(ROOT, "drivers", "scenes", "default.yaml"), "--out",
-           a.out, "--force"]
+    cmd = [a.slipscale, "run", a.scene, "--out", a.out, "--force"]
     for s in sets:
         cmd += ["--set", s]
     t0 = time.time()
