@@ -8,4 +8,7 @@ material:
   master: {mu_ov: 0.0}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  # retry_lifted: a failed step whose extrapolated state lifted the slave (carrying less than
+  # half the load) is retried from the rigidly balanced state before it is halved: 13 halvings
+  # instead of 350, and k_d = k_m to 1e-6 instead of 1.4e-3 (README, Scenes)
+  newton: {relative_tolerance: 1.0e-8, retry_lifted: true}

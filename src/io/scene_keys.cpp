@@ -259,6 +259,12 @@ void solver_keys(Schema& s) {
             "(where that would have predicted the last step best): one Newton iteration a step "
             "once the response repeats. Off by default: elastic pairs' snap-throughs then land "
             "differently from period to period");
+  s.boolean("solver.newton.retry_lifted", n(&NewtonOptions::retry_lifted),
+            "a failed attempt from a predicted state carrying less than half the load (the "
+            "extrapolation lifted the slave) is retried once from the rigidly balanced state "
+            "before the step is halved (one carrying more than twice the load always is); "
+            "unilateral-elastic sets it. Off by default: the elastic pair of "
+            "test_sliding_periodic then lands its snap-throughs on alternate branches");
   s.integer("solver.newton.max_cutbacks", f(&FallbackOptions::max_cutbacks), between(0, 30),
             "step halvings after a Newton failure before the run stops");
   s.integer("solver.newton.continuation_iterations", f(&FallbackOptions::continuation_iterations),

@@ -109,17 +109,17 @@ StepPoint SlidingTest::point_at(double t_to, double dt) const {
 }
 
 /// One attempt at the substep: loading, predictor, contact enforcement; "" when accepted. An
-/// attempt from a predicted state pressed in too deep is tried once more from the rigidly
-/// balanced one (see predict) before it counts as failed.
+/// attempt from a predicted state pressed in too deep (or, with retry_lifted, lifted) is tried
+/// once more from the rigidly balanced one (see predict) before it counts as failed.
 std::string SlidingTest::attempt(const stepping::SubStep& sub, double t_target, double dt_nominal) {
-  bool over_pressed = false;
-  const std::string failure = attempt_from(sub, t_target, dt_nominal, false, over_pressed);
-  if (failure.empty() || !over_pressed) return failure;
-  return attempt_from(sub, t_target, dt_nominal, true, over_pressed);
+  bool unbalanced = false;
+  const std::string failure = attempt_from(sub, t_target, dt_nominal, false, unbalanced);
+  if (failure.empty() || !unbalanced) return failure;
+  return attempt_from(sub, t_target, dt_nominal, true, unbalanced);
 }
 
 std::string SlidingTest::attempt_from(const stepping::SubStep& sub, double t_target,
-                                      double dt_nominal, bool balance, bool& over_pressed) {
+                                      double dt_nominal, bool balance, bool& unbalanced) {
   auto timer = std::make_unique<util::ScopedTimer>(util::Phase::mechanical_phase);
   const double dt = std::min(dt_nominal * sub.fraction, t_target - state_.t_done);
   const StepPoint p = point_at(state_.t_done + dt, dt);
@@ -128,7 +128,7 @@ std::string SlidingTest::attempt_from(const stepping::SubStep& sub, double t_tar
   model_.contact.begin_step(state_.u_committed);
   const auto saved = model_.contact.multipliers();
   predict_multipliers(p);
-  over_pressed = predict(p, balance);
+  unbalanced = predict(p, balance);
   model_.prob.apply_dirichlet(state_.u);
   const Vector u_pred(state_.u, Teuchos::Copy);
   contact::EnforcementSettings settings{scene_.newton,  scene_.fallbacks,
@@ -169,11 +169,12 @@ void SlidingTest::predict_multipliers(const StepPoint& p) {
 /// predicted state touches nowhere (the very first step, or an extrapolation that lifted the
 /// slave off a small spot by more than λ/ε_N: no active point, the tangent would be singular)
 /// the slave is then shifted rigidly until contact carries the load; the same with `balance`.
-/// Returns whether contact carries more than twice the load at the state left (pressed in too
-/// deep, e.g. by the ramp's linear extrapolation while the contact zone grows). Retrying also
-/// states that carry less than half of it was tried: it removes the regular halvings of
-/// `unilateral-elastic`, but the elastic pair's snap-throughs then land differently from one
-/// slip period to the next (test_sliding_periodic: periods 1.5e-3 apart instead of 1e-15).
+/// Returns whether an attempt from the state left is retried from the balanced one if it fails:
+/// where contact carries more than twice the load (pressed in too deep, e.g. by the ramp's
+/// linear extrapolation while the contact zone grows) and, with solver.newton.retry_lifted,
+/// less than half of it (the extrapolation lifted the slave: `unilateral-elastic`'s regular
+/// pattern, in which such a full step failed at its first line search and its halves passed;
+/// 350 halvings without, 13 with; off by default, see newton_options.hpp).
 bool SlidingTest::predict(const StepPoint& p, bool balance) {
   state_.predictor.predict(state_.u_committed, state_.t_done, p.dt, p.dragging, state_.u);
   const double load = p.pressure * model_.L;
@@ -182,7 +183,7 @@ bool SlidingTest::predict(const StepPoint& p, bool balance) {
     state_.u.update(-model_.contact.rigid_approach(state_.u, load), *model_.slave_y, 1.0);
     return false;
   }
-  return force > 2.0 * load;
+  return force > 2.0 * load || (scene_.newton.retry_lifted && force < 0.5 * load);
 }
 
 /// An accepted step: reactions, dissipation and heating, the contact committed, the thermal

@@ -149,7 +149,7 @@ class SlidingTest {
   StepPoint point_at(double t_to, double dt) const;
   std::string attempt(const stepping::SubStep& sub, double t_target, double dt_nominal);
   std::string attempt_from(const stepping::SubStep& sub, double t_target, double dt_nominal,
-                           bool balance, bool& over_pressed);
+                           bool balance, bool& unbalanced);
   bool predict(const StepPoint& p, bool balance);
   void predict_multipliers(const StepPoint& p);
   void accept(const StepPoint& p, const contact::EnforcementResult& e, const Vector& u_pred,

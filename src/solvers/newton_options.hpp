@@ -37,6 +37,13 @@ struct NewtonOptions {
   /// 1141 (one per step once the response repeats), but elastic pairs' snap-throughs land
   /// differently from one period to the next (test_sliding_periodic: 1e-3 apart).
   bool periodic_predictor = false;
+  /// A failed attempt whose predicted state carried less than half the load (the extrapolation
+  /// lifted the slave) is retried once from the rigidly balanced state before the step is
+  /// halved, as one that carried more than twice the load always is (problems/sliding.cpp).
+  /// Off by default: `unilateral-elastic` then halves 13 times instead of 350, but the
+  /// frictional elastic pair of test_sliding_periodic lands its snap-throughs alternately on
+  /// two branches (its minimum k_m 0.25429 and 0.25574 in alternate slip periods).
+  bool retry_lifted = false;
 };
 
 /// \brief What a time-stepping loop does when Newton fails in a step (DESIGN.md §7): halve the

@@ -90,6 +90,35 @@ solver: {newton: {relative_tolerance: 1.0e-8}}
   EXPECT_LE(most, 8) << "Newton iterations of the hardest dragging step (measured: 7)";
 }
 
+// The unilateral elastic pair of the paper's Fig. 6 (`unilateral-elastic`): every third step
+// its extrapolated state lifted the slave (contact carrying about a quarter of the load), the
+// first Newton step then pushed it down by some 6 µm along the nearly free vertical rigid mode,
+// the line search failed and the step was halved, in every slip period (70 halvings in 2 T₀,
+// (k̄_d − k̄_m)/k̄_m = −1.4e-3 over the second period). With solver.newton.retry_lifted such an
+// attempt is retried from the rigidly balanced state first: after the onset of gross slip
+// (halvings at t_drag = 0.295–0.355 T₀) every step passes at the nominal Δt, and an elastic
+// pair dissipates all by friction, so over a whole slip period k̄_d = k̄_m (measured 1.2e-6).
+// Without the key (checked) the first assertion fails at t_drag = 0.405 T₀ and every 0.03 T₀
+// after, and the identity over [1, 2] T₀ is −1.4e-3.
+TEST(Sliding, LiftedPredictionsRetriedBalancedSlideTheElasticPairAtTheNominalStep) {
+  const auto r = run_sliding_yaml(R"(
+roughness: {type: unilateral}
+material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
+loading: {drag_time: 1.5}
+averaging: {start: 0.5, duration: 1.0, steady_tolerance: 0.0}
+contact: {friction: 0.2}
+solver: {newton: {relative_tolerance: 1.0e-8, retry_lifted: true}}
+)");
+  int late = 0;
+  for (const auto& s : r.steps)
+    if (s.point.dragging && s.point.t_drag > 0.4) {
+      EXPECT_EQ(s.solver.cutbacks, 0) << "t_drag " << s.point.t_drag;
+      ++late;
+    }
+  EXPECT_EQ(late, 110);  // (0.4, 1.5] T₀ in steps of 0.01 T₀
+  EXPECT_LT(std::abs(r.identities.at("k_d_vs_k_m")), 1e-5);
+}
+
 // The bilateral pair (regression scene coarse-bilateral, viscoelastic, k₀ = 0.2): the augmented
 // Lagrangian leaves the edge points of its contact spots at the kink of ⟨λ − ε_N g̃/w⁰⟩, where
 // Newton with the open branch's tangent pushes them into the penalty and back; the line search
