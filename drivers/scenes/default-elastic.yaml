@@ -9,5 +9,5 @@ material:
   master: {mu_ov: 0.0}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, retry_lifted: true}  # as unilateral-elastic: 13 halvings, not 350
 outputs: {temperature_jump: true}
