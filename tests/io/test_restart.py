@@ -3,7 +3,8 @@
 The scene: the coarse unilateral pair (cubic, 8 x 5 elements per body) with the thermal phase
 and field frames, 10 ramp + 15 drag steps, a checkpoint every 4 nominal steps. Asserted:
 - the same with the periodic predictor, stopped in the second slip period (its states of the
-  first period come back from the checkpoint: newton.log bitwise equal);
+  first period come back from the checkpoint: newton.log bitwise equal), and with the ramp's
+  multiplier trend, stopped in the ramp (the trend comes back: newton.log bitwise equal);
 - stopped after nominal step K (SLIPSCALE_STOP_AFTER_STEP, the same path as a signal) the run
   exits 128 with status 'interrupted'; `run --restart` then finishes, and every summary average
   and identity (relative 1e-12), every series.csv value (1e-12 of its column's largest
@@ -204,6 +205,24 @@ check(not s_, f"periodic predictor: series.csv equals the uninterrupted run's {s
 if BITWISE:
     check(filecmp.cmp("full_periodic/newton.log", "stop_periodic/newton.log", shallow=False),
           "periodic predictor: newton.log equals the uninterrupted run's")
+
+# The ramp's multiplier trend (contact.ramp_multiplier_trend) travels with the checkpoint:
+# stopped after nominal step 5, in the ramp of 10 steps, where each step starts from the
+# multipliers extrapolated from the last two (the trend discarded on restore: another path).
+trend = ["--set", "contact.ramp_multiplier_trend=true", "--set", "fields.interval=0"]
+r = run("--out", "full_trend", *trend)
+check(r.returncode == 0 and status("full_trend") == "finished",
+      "uninterrupted run with the multiplier trend")
+r = run("--out", "stop_trend", *trend, env={"SLIPSCALE_STOP_AFTER_STEP": "5"})
+check(r.returncode == 128, f"multiplier trend: stopped after step 5: exit {r.returncode}")
+r = run("--restart", "stop_trend", *trend)
+check(r.returncode == 0 and status("stop_trend") == "finished",
+      f"multiplier trend: restart after step 5: exit {r.returncode}")
+bad = same_summary("full_trend", "stop_trend")
+check(not bad, f"multiplier trend: summary equals the uninterrupted run's {bad}")
+if BITWISE:
+    check(filecmp.cmp("full_trend/newton.log", "stop_trend/newton.log", shallow=False),
+          "multiplier trend: newton.log equals the uninterrupted run's")
 
 # A real SIGTERM at a random moment of the run.
 random.seed(16)
