@@ -52,18 +52,27 @@ int SurfaceCurve::basis(double xi, int* index, double* N) const {
 }
 
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
-  const double L = length();
-  // Every sample of the curve's fixed sampling of one period at its image nearest px (a window
-  // of one period in ξ around px missed the closest point where the face has moved along x by
-  // more than half a period: bilateral-swapped's master, 6 µm in a 10 µm sample), refine the best
-  // sample by golden-section search on the squared distance (robust where Newton is not: far points
-  // near a center of curvature), then polish by Newton.
-  const double ds = L / (8 * num_spans());
+  // The best sample of one period of ξ around px, refined (as before 2026-12-24: where x(ξ) − ξ
+  // stays within half a period of 0 that sample is the global one's). Where the face has moved
+  // along x by more than half a period the window holds only part of the curve facing p
+  // (bilateral-swapped's master, 6 µm in a 10 µm sample) and the refined point can be a local
+  // minimum: if any sample at its image nearest p is closer, the refinement from that sample.
+  double window = 0.0, nearest = 0.0;
+  const Projection p = refine(px, py, window_sample(px, py, window));
+  const double xi = nearest_sample(px, py, nearest);
+  if (!(nearest < p.distance * p.distance)) return p;
+  const Projection q = refine(px, py, xi);
+  return std::abs(q.distance) < std::abs(p.distance) ? q : p;
+}
+
+SurfaceCurve::Projection SurfaceCurve::refine(double px, double py, double xi) const {
+  // Golden-section search on the squared distance within a sample spacing of xi (robust where
+  // Newton is not: far points near a center of curvature), then Newton.
+  const double ds = length() / (8 * num_spans());
   auto d2 = [&](double t) {
     const Point c = eval(t);
     return (c.x - px) * (c.x - px) + (c.y - py) * (c.y - py);
   };
-  double best = 0.0, xi = nearest_sample(px, py, best);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double a = xi - ds, b = xi + ds;
   double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = d2(x1), f2 = d2(x2);
@@ -90,6 +99,23 @@ SurfaceCurve::Projection SurfaceCurve::project(double px, double py) const {
     p.converged = true;
   }
   return p;
+}
+
+double SurfaceCurve::window_sample(double px, double py, double& distance2) const {
+  if (sample_x_.empty()) sample();
+  const int ns = static_cast<int>(sample_x_.size());
+  const double L = length(), ds = L / ns;
+  double xi = px;
+  distance2 = 1e300;
+  const long s0 = static_cast<long>(std::ceil((px - 0.5 * L) / ds));
+  for (long s = s0; s <= s0 + ns; ++s) {
+    const long image = s >= 0 ? s / ns : -((-s + ns - 1) / ns);  // floor(s / ns)
+    const long k = s - image * ns;
+    const double dx = sample_x_[k] + image * L - px, dy = sample_y_[k] - py;
+    const double d = dx * dx + dy * dy;
+    if (d < distance2) distance2 = d, xi = s * ds;
+  }
+  return xi;
 }
 
 double SurfaceCurve::nearest_sample(double px, double py, double& distance2) const {

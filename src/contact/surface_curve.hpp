@@ -63,6 +63,10 @@ class SurfaceCurve {
   /// The parameter of the sample nearest p (each sample at its image nearest p) and its
   /// squared distance.
   double nearest_sample(double px, double py, double& distance2) const;
+  /// The same over the samples of one period of ξ around px.
+  double window_sample(double px, double py, double& distance2) const;
+  /// The closest point near ξ: golden-section search within a sample spacing, then Newton.
+  Projection refine(double px, double py, double xi) const;
   geometry::KnotVector kv_;
   std::vector<double> cx_, cy_;  // u_x,i and Y_i + u_y,i
   /// The sampling of project(px, py): the curve at ξ_s = s L/ns, s = 0 … ns − 1, 8 points per
