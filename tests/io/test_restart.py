@@ -184,45 +184,41 @@ for K in (6, 17):
           "summary.json records the restart")
     equal_to_full(d, f"stopped after step {K}")
 
+
+def stopped_equals_full(name, what, args, K):
+    """Run with args uninterrupted and stopped after nominal step K then restarted: the same
+    summary and series.csv, and newton.log bitwise where BITWISE."""
+    full, stop = "full_" + name, "stop_" + name
+    r = run("--out", full, *args)
+    check(r.returncode == 0 and status(full) == "finished", f"uninterrupted run with the {what}")
+    r = run("--out", stop, *args, env={"SLIPSCALE_STOP_AFTER_STEP": str(K)})
+    check(r.returncode == 128, f"{what}: stopped after step {K}: exit {r.returncode}")
+    r = run("--restart", stop, *args)
+    check(r.returncode == 0 and status(stop) == "finished",
+          f"{what}: restart after step {K}: exit {r.returncode}")
+    bad = same_summary(full, stop)
+    check(not bad, f"{what}: summary equals the uninterrupted run's {bad}")
+    s_ = same_series(full, stop)
+    check(not s_, f"{what}: series.csv equals the uninterrupted run's {s_}")
+    if BITWISE:
+        check(filecmp.cmp(full + "/newton.log", stop + "/newton.log", shallow=False),
+              f"{what}: newton.log equals the uninterrupted run's")
+
+
 # The periodic predictor's states of the last slip period (solver.newton.periodic_predictor)
 # travel with the checkpoint: 2.4 T0 of dragging (120 steps, a period is 50), stopped after
 # nominal step 120, in the third period, where steps are predicted from the second (this pair
 # from its third period on: 67 Newton iterations there instead of 168).
-periodic = ["--set", "solver.newton.periodic_predictor=true", "--set", "loading.drag_time=2.4",
-            "--set", "fields.interval=0"]
-r = run("--out", "full_periodic", *periodic)
-check(r.returncode == 0 and status("full_periodic") == "finished",
-      "uninterrupted run with the periodic predictor")
-r = run("--out", "stop_periodic", *periodic, env={"SLIPSCALE_STOP_AFTER_STEP": "120"})
-check(r.returncode == 128, f"periodic predictor: stopped after step 120: exit {r.returncode}")
-r = run("--restart", "stop_periodic", *periodic)
-check(r.returncode == 0 and status("stop_periodic") == "finished",
-      f"periodic predictor: restart after step 120: exit {r.returncode}")
-bad = same_summary("full_periodic", "stop_periodic")
-check(not bad, f"periodic predictor: summary equals the uninterrupted run's {bad}")
-s_ = same_series("full_periodic", "stop_periodic")
-check(not s_, f"periodic predictor: series.csv equals the uninterrupted run's {s_}")
-if BITWISE:
-    check(filecmp.cmp("full_periodic/newton.log", "stop_periodic/newton.log", shallow=False),
-          "periodic predictor: newton.log equals the uninterrupted run's")
+stopped_equals_full("periodic", "periodic predictor",
+                    ["--set", "solver.newton.periodic_predictor=true", "--set",
+                     "loading.drag_time=2.4", "--set", "fields.interval=0"], 120)
 
 # The ramp's multiplier trend (contact.ramp_multiplier_trend) travels with the checkpoint:
 # stopped after nominal step 5, in the ramp of 10 steps, where each step starts from the
 # multipliers extrapolated from the last two (the trend discarded on restore: another path).
-trend = ["--set", "contact.ramp_multiplier_trend=true", "--set", "fields.interval=0"]
-r = run("--out", "full_trend", *trend)
-check(r.returncode == 0 and status("full_trend") == "finished",
-      "uninterrupted run with the multiplier trend")
-r = run("--out", "stop_trend", *trend, env={"SLIPSCALE_STOP_AFTER_STEP": "5"})
-check(r.returncode == 128, f"multiplier trend: stopped after step 5: exit {r.returncode}")
-r = run("--restart", "stop_trend", *trend)
-check(r.returncode == 0 and status("stop_trend") == "finished",
-      f"multiplier trend: restart after step 5: exit {r.returncode}")
-bad = same_summary("full_trend", "stop_trend")
-check(not bad, f"multiplier trend: summary equals the uninterrupted run's {bad}")
-if BITWISE:
-    check(filecmp.cmp("full_trend/newton.log", "stop_trend/newton.log", shallow=False),
-          "multiplier trend: newton.log equals the uninterrupted run's")
+stopped_equals_full("trend", "multiplier trend",
+                    ["--set", "contact.ramp_multiplier_trend=true", "--set", "fields.interval=0"],
+                    5)
 
 # A real SIGTERM at a random moment of the run.
 random.seed(16)
