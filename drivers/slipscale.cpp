@@ -30,6 +30,7 @@
 #include "io/scene.hpp"
 #include "runner/run_scene.hpp"
 #include "study/sweep.hpp"
+#include "util/blas_threads.hpp"
 
 namespace io = slipscale::io;
 
@@ -54,8 +55,9 @@ int main(int argc, char* argv[]) {
     std::cout << "scene keys:\n" << io::scene_schema_help();
     return 0;
   }
-  // 2. MPI and Kokkos.
+  // 2. MPI and Kokkos; one BLAS thread (util/blas_threads.hpp).
   Tpetra::ScopeGuard guard(&argc, &argv);
+  slipscale::util::limit_blas_threads();
   auto comm = Tpetra::getDefaultComm();
   const bool root = comm->getRank() == 0;
   if (cl.command == "sweep") return slipscale::study::sweep_main(cl, comm);

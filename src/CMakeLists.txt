@@ -65,6 +65,7 @@ add_library(slipscale
   util/timers.cpp
   util/profile.cpp
   util/stop_signal.cpp
+  util/blas_threads.cpp
   runner/run_scene.cpp
   study/study.cpp
   study/study_table.cpp
@@ -72,5 +73,6 @@ add_library(slipscale
 )
 add_dependencies(slipscale slipscale_version)
 target_include_directories(slipscale PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps)
+target_link_libraries(slipscale PUBLIC slipscale_kernels slipscale::trilinos slipscale::deps
+                                        ${CMAKE_DL_LIBS})
 target_compile_options(slipscale PRIVATE -Wall -Wextra)

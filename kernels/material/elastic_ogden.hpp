@@ -46,10 +46,10 @@ struct ElasticOgden {
     const double D = h * h + c[2] * c[2];
     // f(ζ, m, D) and its derivatives; index 0 = ζ, 1 = m, 2 = D.
     // −3κα ϑ ln J = −(3/2) κα ϑ ln ζ joins the volumetric part.
-    const double lz = std::log(zeta);
+    const double lz = std::log(zeta), iz = 1.0 / zeta;
     double f = 0.25 * kappa * (zeta - lz - 1.0) - 1.5 * thermal * lz;
-    double g[3] = {0.25 * kappa * (1.0 - 1.0 / zeta) - 1.5 * thermal / zeta, 0.0, 0.0};
-    double H[3][3] = {{(0.25 * kappa + 1.5 * thermal) / (zeta * zeta), 0.0, 0.0},
+    double g[3] = {0.25 * kappa * (1.0 - iz) - 1.5 * thermal * iz, 0.0, 0.0};
+    double H[3][3] = {{(0.25 * kappa + 1.5 * thermal) * (iz * iz), 0.0, 0.0},
                       {0.0, 0.0, 0.0},
                       {0.0, 0.0, 0.0}};
     // Powers by one exp each from logarithms taken once for all terms.
@@ -58,7 +58,7 @@ struct ElasticOgden {
       const double w = mu * ogden.gamma[p] / ogden.beta[p];
       const double a = -ogden.beta[p] / 6.0;
       const TracePower<double> t = trace_power_derivatives(m, D, 0.5 * ogden.beta[p], logs);
-      const double za = std::exp(a * lz), za1 = a * za / zeta, za2 = (a - 1) * za1 / zeta;
+      const double za = std::exp(a * lz), za1 = a * za * iz, za2 = (a - 1) * za1 * iz;
       const double T1 = t.T0 + 1.0;
       f += w * (za * T1 - 3.0);
       g[0] += w * za1 * T1;

@@ -113,12 +113,13 @@ KOKKOS_INLINE_FUNCTION TracePower<double> trace_power_derivatives(double m, doub
   const double r = L.r, x1 = m + r, x2 = m - r;
   const double p1 = std::exp((s - 2) * L.l1), p2 = std::exp((s - 2) * L.l2);  // x^{s−2}
   const double q1 = p1 * x1, q2 = p2 * x2;                                    // x^{s−1}
+  const double h = 0.5 / r;  // 1/(2√D) = 1/(x₁ − x₂): one division for the four quotients
   t.T0 = q1 * x1 + q2 * x2;
   t.Tm = s * (q1 + q2);
-  t.TD = s * (q1 - q2) / (2 * r);
+  t.TD = s * (q1 - q2) * h;
   t.Tmm = s * (s - 1) * (p1 + p2);
-  t.TmD = s * (s - 1) * (p1 - p2) / (2 * r);
-  t.TDD = s * (s - 1) * (p1 + p2) / (4 * D) - s * (q1 - q2) / (4 * D * r);
+  t.TmD = s * (s - 1) * (p1 - p2) * h;
+  t.TDD = (s * (s - 1) * (p1 + p2) - s * (q1 - q2) * (2.0 * h)) * (h * h);  // 1/(4D), 1/(4D√D)
   return t;
 }
 

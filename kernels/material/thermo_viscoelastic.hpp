@@ -159,12 +159,13 @@ KOKKOS_INLINE_FUNCTION void coaxial_coefficients(const ViscousFlow<T>& fl, const
   auto val = [](const T& x) { return Sacado::ScalarValue<T>::eval(x); };
   if (fl.separated) {
     if constexpr (std::is_same<F, double>::value) {
-      const double x1 = val(fl.x1), x2 = val(fl.x2);
-      b = (f1 - f2) / (x1 - x2);
-      a = (x1 * f2 - x2 * f1) / (x1 - x2);
+      const double x1 = val(fl.x1), x2 = val(fl.x2), id = 1.0 / (x1 - x2);
+      b = (f1 - f2) * id;
+      a = (x1 * f2 - x2 * f1) * id;
     } else {
-      b = (f1 - f2) / (fl.x1 - fl.x2);
-      a = (fl.x1 * f2 - fl.x2 * f1) / (fl.x1 - fl.x2);
+      const F id = 1.0 / (fl.x1 - fl.x2);
+      b = (f1 - f2) * id;
+      a = (fl.x1 * f2 - fl.x2 * f1) * id;
     }
     return;
   }
@@ -195,11 +196,15 @@ struct ThermoViscoelastic {
   KOKKOS_INLINE_FUNCTION bool viscous() const { return mu_v > 0.0; }
 
   /// \brief f(θ) = θ/θ₀ + g(θ) − g(θ₀) − ϑ g′(θ₀) (5.3) and f′(θ).
+  /// Without g (b = 0, the default) f = θ/θ₀ exactly, and no power is taken (a point update's
+  /// two pow calls otherwise).
   KOKKOS_INLINE_FUNCTION double f(double theta) const {
     const double r = theta / theta0;
+    if (g_b == 0.0) return r;
     return r + g_b * (std::pow(r, g_a) - 1.0) - (theta - theta0) * g_b * g_a / theta0;
   }
   KOKKOS_INLINE_FUNCTION double df(double theta) const {
+    if (g_b == 0.0) return 1.0 / theta0;
     const double r = theta / theta0;
     return 1.0 / theta0 + g_b * g_a / theta0 * (std::pow(r, g_a - 1.0) - 1.0);
   }
@@ -208,8 +213,10 @@ struct ThermoViscoelastic {
     const double tg = theta - theta_g;
     return -wlf_c1 * tg / (wlf_c2 + tg);
   }
-  /// \brief η(θ) = η(θ₀) a(θ)/a(θ₀).
+  /// \brief η(θ) = η(θ₀) a(θ)/a(θ₀); η₀ itself at θ₀ (the mechanical phase of an uncoupled
+  /// test: there the shift is 0 and exp(0) = 1 exactly, so this only saves the exp).
   KOKKOS_INLINE_FUNCTION double eta(double theta) const {
+    if (theta == theta0) return eta0;
     return eta0 * std::exp(2.302585092994046 * (log10_shift(theta) - log10_shift(theta0)));
   }
 
@@ -277,15 +284,16 @@ struct ThermoViscoelastic {
   KOKKOS_INLINE_FUNCTION void deviatoric_tau(const double eps[3], double scale, double tau[3],
                                              double J[3][3], double* psi = nullptr) const;
 
-  /// \brief Inverse of a 3×3 matrix by cofactors.
+  /// \brief Inverse of a 3×3 matrix by cofactors (times 1/det: one division, not nine).
   KOKKOS_INLINE_FUNCTION static void invert3(const double A[3][3], double Ainv[3][3]) {
     const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
                        A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
                        A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+    const double inv = 1.0 / det;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
         const int a1 = (b + 1) % 3, a2 = (b + 2) % 3, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
-        Ainv[a][b] = (A[a1][b1] * A[a2][b2] - A[a1][b2] * A[a2][b1]) / det;
+        Ainv[a][b] = (A[a1][b1] * A[a2][b2] - A[a1][b2] * A[a2][b1]) * inv;
       }
   }
 
@@ -348,8 +356,12 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::deviatoric_tau(const double eps[
   if (psi) *psi = 0.0;
   for (int p = 0; p < OgdenSeries::num_terms; ++p) {
     const double b = ogden.beta[p], sg = scale * ogden.gamma[p], sgb = sg * b;
+    // ε̄₃ = −ε̄₁ − ε̄₂: E_p3 = 1/(E_p1 E_p2), two exps a term instead of three (the local
+    // Newton's costliest part; equal to round-off, as ε̄ sums to zero only to round-off).
     double E[3];
-    for (int A = 0; A < 3; ++A) E[A] = std::exp(b * (eps[A] - mean));
+    E[0] = std::exp(b * (eps[0] - mean));
+    E[1] = std::exp(b * (eps[1] - mean));
+    E[2] = 1.0 / (E[0] * E[1]);
     const double Em = (E[0] + E[1] + E[2]) * third;
     if (psi) *psi += sg / b * (3.0 * Em - 3.0);
     for (int A = 0; A < 3; ++A) {
@@ -531,8 +543,8 @@ KOKKOS_INLINE_FUNCTION void ThermoViscoelastic::viscous_branch(const double cin[
     for (int b = 0; b < 3; ++b) tau_hat[a] += fl.J[a][b] * (fl.eps[b] - fl.e[b]);
     psi_hat += fl.tau[a] * (fl.eps[a] - fl.e[a]);
   }
-  const T detC = c[0] * c[1] - c[2] * c[2];
-  const T Cit[3] = {c[1] / detC, c[0] / detC, -c[2] / detC};  // C⁻¹ (in plane)
+  const T idetC = 1.0 / (c[0] * c[1] - c[2] * c[2]);  // one division (in T: with derivatives)
+  const T Cit[3] = {c[1] * idetC, c[0] * idetC, -c[2] * idetC};  // C⁻¹ (in plane)
   const double Ci[3] = {val(Cit[0]), val(Cit[1]), val(Cit[2])};
   commit_viscous_state(fl, Ci, old, next);
   const T psibar = fth * mu_v * psi_hat;  // undamaged deviatoric energy (5.8)

@@ -13,13 +13,11 @@ SteadyStop::SteadyStop(double tolerance, double period, double drag_step,
       not_periodic_(std::move(not_periodic)) {}
 
 bool SteadyStop::due(int drag_steps_done) const {
-  return steps_per_period_ > 0 && drag_steps_done >= 2 * steps_per_period_ &&
-         drag_steps_done % steps_per_period_ == 0;
+  return steps_per_period_ > 0 && drag_steps_done >= 2 * steps_per_period_;
 }
 
 double SteadyStop::last_due(double t_drag) const {
-  const double n = std::floor(t_drag / period_ + 1e-9);
-  return n >= 2 ? n * period_ : 0.0;
+  return t_drag >= (2.0 - 1e-9) * period_ ? t_drag : 0.0;
 }
 
 PeriodChange SteadyStop::change(const std::vector<SlidingStep>& steps, const AveragingSetup& setup,

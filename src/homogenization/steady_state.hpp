@@ -5,6 +5,12 @@
 /// before by less than a relative tolerance (scene key averaging.steady_tolerance). Once the
 /// response repeats with the slip period, any whole number of periods gives the averages of the
 /// paper's fixed window [t₀, t₀ + T_avg] (§6), so the rest of the time line is skipped.
+///
+/// "The last whole period" is the one ending at the current step: the test runs after every
+/// nominal dragging step once two periods lie behind, not only where a period counted from the
+/// onset of dragging ends (any window of one period length averages a periodic response
+/// alike). The default scene then stops after 3.72 T₀ instead of 4 T₀ (28 steps fewer); its
+/// averages over [2.72, 3.72] T₀ and over [3, 4] T₀ agree with the full line's to about 3e-10.
 
 #include <string>
 #include <vector>
@@ -34,13 +40,14 @@ class SteadyStop {
   double tolerance() const { return tolerance_; }
   double period() const { return period_; }
   const std::string& not_periodic() const { return not_periodic_; }
-  /// \brief After this many nominal dragging steps a period ends and two whole periods lie
-  /// behind: the check is due.
+  /// \brief After this many nominal dragging steps two whole periods lie behind: the check is
+  /// due (after every step from then on).
   bool due(int drag_steps_done) const;
   /// \brief The change between the periods ending at dragging time t_drag and the one before.
   PeriodChange change(const std::vector<SlidingStep>& steps, const AveragingSetup& setup,
                       double t_drag) const;
-  /// \brief The last dragging time ≤ t_drag at which the check was due (0 if none).
+  /// \brief The last dragging time ≤ t_drag at which the check was due: t_drag itself once
+  /// two periods lie behind (0 before).
   double last_due(double t_drag) const;
 
  private:

@@ -24,9 +24,9 @@ homogenization::SteadyStop SlidingTest::steady_stop(const io::Scene& scene) {
       not_periodic};
 }
 
-/// After nominal step k: has a slip period ended whose averages differ from the period
-/// before by less than the tolerance? Then the run stops (and says so), unless k ends the time
-/// line anyway.
+/// After nominal step k: do the averages of the slip period ending there differ from the
+/// period before by less than the tolerance? Then the run stops (and says so), unless k ends
+/// the time line anyway.
 bool SlidingTest::steady_reached(int k) {
   if (!steady_.active() || !steady_.due(k - line_.ramp_steps())) return false;
   const double t_drag = line_.drag_time_at(line_.time_of(k));

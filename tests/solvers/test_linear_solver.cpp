@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "solvers/direct_solver.hpp"
 #include "solvers/linear_solver.hpp"
+#include "util/blas_threads.hpp"
 
 namespace {
 
@@ -319,3 +321,17 @@ TEST(LinearSolver, UnknownTypeIsRejected) {
 }
 
 }  // namespace
+
+// The BLAS the tests run with, as the program's: OpenBLAS on one thread (its banded LU of the
+// default scene 46 ms a factorization with its two threads on this machine's 2 vCPUs, 1.4 ms
+// with one), or the user's OPENBLAS_NUM_THREADS where set. On a machine with one core the count
+// is one either way; on 2 or more this fails if the limit is not applied.
+TEST(BlasThreads, OneOpenBlasThreadUnlessTheUserSetsThem) {
+  const slipscale::util::BlasThreads b = slipscale::util::limit_blas_threads();
+  if (!b.openblas) GTEST_SKIP() << "the BLAS is not OpenBLAS: nothing to limit";
+  if (b.user_set) {
+    EXPECT_EQ(b.threads, std::atoi(std::getenv("OPENBLAS_NUM_THREADS")));
+  } else {
+    EXPECT_EQ(b.threads, 1);
+  }
+}
