@@ -93,6 +93,72 @@ void MortarContact::begin_step(const std::vector<double>& fu_old) {
   lambda_t_ = traction_old_;
 }
 
+namespace {
+
+/// The closest master points ξ_q of a segment's nq Gauss points (project_closest): Newton by
+/// continuation along the segment from the midpoint's closest point, each start extrapolated
+/// linearly from the two points before it on that side (one from the midpoint's).
+void segment_feet(const SurfaceCurve& slave, const SurfaceCurve& master, const MortarSegment& seg,
+                  int nq, double* xi) {
+  double eta[max_segment_points];
+  for (int q = 0; q < nq; ++q) {
+    double t, w;
+    basis::gauss_legendre(nq, q, t, w);
+    eta[q] = seg.eta0 + t * (seg.eta1 - seg.eta0);
+  }
+  auto foot = [&](int q, double guess) {
+    const auto x = slave.eval(eta[q]);
+    const auto pr = master.project_closest(x.x, x.y, guess);
+    TEUCHOS_TEST_FOR_EXCEPTION(!pr.converged, std::runtime_error,
+                               "MortarContact: projection onto the master did not converge");
+    return pr.xi;
+  };
+  // From point `from` (and `before` it, if any) towards q: ξ linear in η.
+  auto start = [&](int q, int from, int before) {
+    if (before < 0) return xi[from];
+    return xi[from] + (xi[from] - xi[before]) * (eta[q] - eta[from]) / (eta[from] - eta[before]);
+  };
+  const int mid = nq / 2;
+  xi[mid] = foot(mid, seg.xi_mid);
+  for (int q = mid + 1; q < nq; ++q) xi[q] = foot(q, start(q, q - 1, q - 2 >= mid ? q - 2 : -1));
+  for (int q = mid - 1; q >= 0; --q) xi[q] = foot(q, start(q, q + 1, q + 2 <= mid ? q + 2 : -1));
+}
+
+}  // namespace
+
+/// The slave and master control points of the point's spans (master image unwrapped), their
+/// face-dof indices and the spans' knots, into pd (eta, weight, xi_start set).
+void MortarContact::point_locals(const std::vector<double>& fu, int slave_span,
+                                 PointData& pd) const {
+  const auto& sp = disc_.body(0);
+  const auto& mp = disc_.body(1);
+  const int PS = sp.degree(), PM = mp.degree(), nmx = mp.num_cp_x(), moff = 2 * sp.num_cp_x();
+  const double L = sp.length(), hm = mp.kx().span_width();
+  int v = 0;
+  for (int a = 0; a <= PS; ++a) {
+    const int i = slave_span - PS + a, iw = sp.kx().wrap(i);
+    pd.node[a] = iw;
+    pd.X[v] = sp.kx().greville(i) + fu[2 * iw];
+    pd.loc[v++] = 2 * iw;
+    pd.X[v] = sp.cp_y(sp.face_cp(geometry::contact_face(geometry::slave), iw)) + fu[2 * iw + 1];
+    pd.loc[v++] = 2 * iw + 1;
+  }
+  const long span = static_cast<long>(std::floor(pd.xi_start / hm));
+  const long image = static_cast<long>(std::floor(static_cast<double>(span) / nmx));
+  const int km = static_cast<int>(span - image * nmx);
+  const double shift = image * L;
+  for (int b = 0; b <= PM; ++b) {
+    const int i = km - PM + b, iw = mp.kx().wrap(i);
+    const double* u = &fu[moff + 2 * iw];
+    pd.X[v] = mp.kx().greville(i) + shift + u[0];
+    pd.loc[v++] = moff + 2 * iw;
+    pd.X[v] = mp.cp_y(mp.face_cp(geometry::contact_face(geometry::master), iw)) + u[1];
+    pd.loc[v++] = moff + 2 * iw + 1;
+  }
+  for (int r = 0; r < 2 * PS; ++r) pd.knots_s[r] = sp.kx().span_knots(slave_span)[r];
+  for (int r = 0; r < 2 * PM; ++r) pd.knots_m[r] = mp.kx().span_knots(km)[r] + shift;
+}
+
 std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& fu, bool slip,
                                                      int& num_segments) const {
   const auto& sp = disc_.body(0);
@@ -115,34 +181,21 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
     old_cuts = step_start_cuts(old->first, old->second);
   }
   const auto segs = mortar_segments(slave, master, old_cuts);
-  const int PS = sp.degree(), PM = mp.degree();
-  const int nq =
-      opt_.gauss_points > 0 ? opt_.gauss_points : std::min(PS + PM + 2, max_segment_points);
+  const int nq = opt_.gauss_points > 0 ? opt_.gauss_points
+                                       : std::min(sp.degree() + mp.degree() + 2, max_segment_points);
   TEUCHOS_TEST_FOR_EXCEPTION(
       nq > max_segment_points, std::invalid_argument,
       "MortarContact: at most " << max_segment_points << " Gauss points per segment");
-  // Host preparation per Gauss point: its closest master point (Newton by continuation along
-  // the segment from the midpoint's), the master span holding it (image unwrapped) and, for the
-  // slip, the closest master point ξₙ of its material point at the step start.
-  const double L = sp.length(), hm = mp.kx().span_width();
+  // Host preparation per Gauss point: its closest master point (segment_feet), the master span
+  // holding it (image unwrapped) and, for the slip, the closest master point ξₙ of its material
+  // point at the step start (Newton from ξ plus the last point's ξₙ − ξ: the slip of the step
+  // changes little along a segment).
   std::vector<PointData> data(segs.size() * nq);
   for (size_t k = 0; k < segs.size(); ++k) {
     const MortarSegment& seg = segs[k];
-    const int es = seg.slave_span;
     double xi[max_segment_points];
-    auto closest = [&](int q, double guess) {
-      double t, w;
-      basis::gauss_legendre(nq, q, t, w);
-      const auto x = slave.eval(seg.eta0 + t * (seg.eta1 - seg.eta0));
-      const auto pr = master.project_closest(x.x, x.y, guess);
-      TEUCHOS_TEST_FOR_EXCEPTION(!pr.converged, std::runtime_error,
-                                 "MortarContact: projection onto the master did not converge");
-      return pr.xi;
-    };
-    double guess = seg.xi_mid;
-    for (int q = nq / 2; q < nq; ++q) guess = xi[q] = closest(q, guess);
-    guess = xi[nq / 2];
-    for (int q = nq / 2 - 1; q >= 0; --q) guess = xi[q] = closest(q, guess);
+    segment_feet(slave, master, seg, nq, xi);
+    double slip_offset = 0.0;
     for (int q = 0; q < nq; ++q) {
       PointData& pd = data[k * nq + q];
       double t, w;
@@ -150,36 +203,15 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
       pd.eta = seg.eta0 + t * (seg.eta1 - seg.eta0);
       pd.weight = w * (seg.eta1 - seg.eta0);
       pd.xi_start = xi[q];
-      int v = 0;
-      for (int a = 0; a <= PS; ++a) {
-        const int i = es - PS + a, iw = sp.kx().wrap(i);
-        pd.node[a] = iw;
-        pd.X[v] = sp.kx().greville(i) + fu[2 * iw];
-        pd.loc[v++] = 2 * iw;
-        pd.X[v] = sp.cp_y(sp.face_cp(geometry::contact_face(geometry::slave), iw)) + fu[2 * iw + 1];
-        pd.loc[v++] = 2 * iw + 1;
-      }
-      const long span = static_cast<long>(std::floor(xi[q] / hm));
-      const long image = static_cast<long>(std::floor(static_cast<double>(span) / nmx));
-      const int km = static_cast<int>(span - image * nmx);
-      const double shift = image * L;
-      for (int b = 0; b <= PM; ++b) {
-        const int i = km - PM + b, iw = mp.kx().wrap(i);
-        const double* u = &fu[moff + 2 * iw];
-        pd.X[v] = mp.kx().greville(i) + shift + u[0];
-        pd.loc[v++] = moff + 2 * iw;
-        pd.X[v] = mp.cp_y(mp.face_cp(geometry::contact_face(geometry::master), iw)) + u[1];
-        pd.loc[v++] = moff + 2 * iw + 1;
-      }
-      for (int r = 0; r < 2 * PS; ++r) pd.knots_s[r] = sp.kx().span_knots(es)[r];
-      for (int r = 0; r < 2 * PM; ++r) pd.knots_m[r] = mp.kx().span_knots(km)[r] + shift;
+      point_locals(fu, seg.slave_span, pd);
       pd.xi_old = 0.0;
       if (slip) {
         const auto x = old->first.eval(pd.eta);
-        const auto pr = old->second.project(x.x, x.y, xi[q]);
+        const auto pr = old->second.project(x.x, x.y, xi[q] + slip_offset);
         TEUCHOS_TEST_FOR_EXCEPTION(!pr.converged, std::runtime_error,
                                    "MortarContact: projection at the step start did not converge");
         pd.xi_old = pr.xi;
+        slip_offset = pr.xi - xi[q];
       }
     }
   }

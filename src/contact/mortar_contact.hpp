@@ -170,8 +170,11 @@ class MortarContact {
   /// computed once, kept in cache_ until begin_step).
   std::vector<double> step_start_cuts(const SurfaceCurve& slave_old,
                                       const SurfaceCurve& master_old) const;
+  /// The mortar segments' integration points at the face displacements fu (host).
   std::vector<detail::MortarPoint> prepare_points(const std::vector<double>& fu, bool slip,
                                                   int& num_segments) const;
+  /// A point's control points, their face dofs and span knots (prepare_points).
+  void point_locals(const std::vector<double>& fu, int slave_span, detail::MortarPoint& pd) const;
   /// prepare_points, reusing the last result for the same face displacements (the two passes of
   /// one evaluation see the same segments and closest points).
   const std::vector<detail::MortarPoint>& points(const std::vector<double>& fu, bool slip,

@@ -1,5 +1,6 @@
 #include "contact/surface_curve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +28,12 @@ void SurfaceCurve::sample() const {
     const Point c = eval(s * length() / ns);
     sample_x_[s] = c.x;
     sample_y_[s] = c.y;
+  }
+  span_box_.assign(num_spans(), {1e300, -1e300, 1e300, -1e300});
+  for (int s = 0; s < ns; ++s) {
+    auto& b = span_box_[s / 8];
+    b[0] = std::min(b[0], sample_x_[s]), b[1] = std::max(b[1], sample_x_[s]);
+    b[2] = std::min(b[2], sample_y_[s]), b[3] = std::max(b[3], sample_y_[s]);
   }
 }
 
@@ -134,6 +141,26 @@ double SurfaceCurve::nearest_sample(double px, double py, double& distance2) con
   return xi;
 }
 
+bool SurfaceCurve::sample_closer(double px, double py, double distance2) const {
+  if (sample_x_.empty()) sample();
+  const double L = length();
+  for (int j = 0; j < num_spans(); ++j) {
+    const auto& b = span_box_[j];
+    // x-distance from px to the box's x-interval at its images [x₀ + kL, x₁ + kL].
+    const double w = b[1] - b[0], t = px - b[0] - L * std::floor((px - b[0]) / L);  // [0, L)
+    const double dx = w >= L || t <= w ? 0.0 : std::min(t - w, L - t);
+    const double dy = std::max(0.0, std::max(b[2] - py, py - b[3]));
+    // A lower bound of the span's samples' distances (a margin for its round-off).
+    if (dx * dx + dy * dy > distance2 * (1.0 + 1e-9)) continue;
+    for (int k = 8 * j; k < 8 * j + 8; ++k) {  // as nearest_sample
+      const double image = std::floor((px - sample_x_[k]) / L + 0.5);
+      const double ddx = sample_x_[k] + image * L - px, ddy = sample_y_[k] - py;
+      if (ddx * ddx + ddy * ddy < distance2) return true;
+    }
+  }
+  return false;
+}
+
 SurfaceCurve::Projection SurfaceCurve::project(double px, double py, double xi0) const {
   const Projection p = newton(px, py, xi0);
   return p.converged ? p : project(px, py);
@@ -142,9 +169,7 @@ SurfaceCurve::Projection SurfaceCurve::project(double px, double py, double xi0)
 SurfaceCurve::Projection SurfaceCurve::project_closest(double px, double py, double xi0) const {
   const Projection p = newton(px, py, xi0);
   if (!p.converged) return project(px, py);
-  double best = 0.0;
-  nearest_sample(px, py, best);
-  if (!(best < p.distance * p.distance)) return p;
+  if (!sample_closer(px, py, p.distance * p.distance)) return p;
   const Projection g = project(px, py);
   return g.converged && std::abs(g.distance) < std::abs(p.distance) ? g : p;
 }

@@ -65,6 +65,10 @@ class SurfaceCurve {
   double nearest_sample(double px, double py, double& distance2) const;
   /// The same over the samples of one period of ξ around px.
   double window_sample(double px, double py, double& distance2) const;
+  /// Whether a sample at its image nearest p lies closer than √distance2 (nearest_sample's
+  /// answer to that question), scanning only the spans whose samples' bounding box, at its
+  /// images, comes that close.
+  bool sample_closer(double px, double py, double distance2) const;
   /// The closest point near ξ: golden-section search within a sample spacing, then Newton.
   Projection refine(double px, double py, double xi) const;
   geometry::KnotVector kv_;
@@ -74,6 +78,7 @@ class SurfaceCurve {
   /// only projected onto from a guess never need it; host code, one thread per curve).
   void sample() const;
   mutable std::vector<double> sample_x_, sample_y_;
+  mutable std::vector<std::array<double, 4>> span_box_;  // x₀, x₁, y₀, y₁ of each span's samples
 };
 
 }  // namespace slipscale::contact
