@@ -143,6 +143,73 @@ KOKKOS_INLINE_FUNCTION void closest_point_derivatives(const T (*ck)[2], double x
   master_t(xit, steps == 0, false, f, df);
 }
 
+/// ξ(z) of the closest point in T = SFad (first derivatives) or SFad of SFad (and second) of the
+/// variables z = (p, c⁽⁰⁾, …, c⁽ᴾᴹ⁾) of point_contact_reduced (z index 2 + 2k + i for c⁽ᵏ⁾_i),
+/// by the implicit function theorem on F(ξ, z) = (c(ξ) − p)·c′(ξ) = 0 at the double foot ξ₀
+/// (δ = ξ − ξ₀ = 0, so c⁽ʲ⁾ = ck[j] and only c⁽⁰⁾, c⁽¹⁾ and p enter F, c⁽²⁾ F_ξ):
+///   ξ_a = −F_a / F_ξ,  ξ_ab = −(F_ab + F_ξa ξ_b + F_ξb ξ_a + F_ξξ ξ_a ξ_b) / F_ξ,
+/// with r = c − p, t = c′: F_p = −t, F_c⁽⁰⁾ = t, F_c⁽¹⁾ = r; F_ξ = t·t + r·c″; F_ξp = −c″,
+/// F_ξc⁽⁰⁾ = c″, F_ξc⁽¹⁾ = 2t, F_ξc⁽²⁾ = r; F_ξξ = 3 t·c″ + r·c‴; F_(p_i)(c⁽¹⁾_i) = −1,
+/// F_(c⁽⁰⁾_i)(c⁽¹⁾_i) = 1. The value is one Newton step from ξ₀, ξ₀ − F/F_ξ. The same ξ and
+/// derivatives as Newton steps taken in T (closest_point_derivatives: one step gives ξ_a, a
+/// second ξ_ab, each of them in nested Sacado arithmetic, the costliest part of the Hessian
+/// pass) to round-off, in about a tenth of the operations.
+template <int PM, class T>
+KOKKOS_INLINE_FUNCTION T implicit_foot(const double (*ck)[2], const double p[2], double xi0) {
+  constexpr int nz = 2 + 2 * (PM + 1);
+  const double r[2] = {ck[0][0] - p[0], ck[0][1] - p[1]}, t[2] = {ck[1][0], ck[1][1]};
+  const double k2[2] = {PM >= 2 ? ck[2][0] : 0.0, PM >= 2 ? ck[2][1] : 0.0};
+  const double k3[2] = {PM >= 3 ? ck[3][0] : 0.0, PM >= 3 ? ck[3][1] : 0.0};
+  const double F = r[0] * t[0] + r[1] * t[1];
+  const double A = t[0] * t[0] + t[1] * t[1] + r[0] * k2[0] + r[1] * k2[1];
+  const double Fxx = 3.0 * (t[0] * k2[0] + t[1] * k2[1]) + r[0] * k3[0] + r[1] * k3[1];
+  double Fz[nz] = {}, Fxz[nz] = {}, xz[nz];
+  for (int i = 0; i < 2; ++i) {
+    Fz[i] = -t[i], Fz[2 + i] = t[i], Fz[4 + i] = r[i];
+    Fxz[i] = -k2[i], Fxz[2 + i] = k2[i], Fxz[4 + i] = 2.0 * t[i];
+    if (PM >= 2) Fxz[6 + i] = r[i];
+  }
+  const double iA = 1.0 / A;
+  for (int a = 0; a < nz; ++a) xz[a] = -Fz[a] * iA;
+  using V = typename T::value_type;
+  T x;
+  if constexpr (std::is_same_v<V, double>) {
+    x = T(nz, xi0 - F / A);
+    for (int a = 0; a < nz; ++a) x.fastAccessDx(a) = xz[a];
+  } else {
+    V v(nz, xi0 - F / A);
+    for (int a = 0; a < nz; ++a) v.fastAccessDx(a) = xz[a];
+    x = T(nz, v);
+    for (int a = 0; a < nz; ++a) {
+      V d(nz, xz[a]);
+      for (int b = 0; b < nz; ++b) {
+        double Fab = 0.0;  // F_zz: (p_i, c⁽¹⁾_i) → −1, (c⁽⁰⁾_i, c⁽¹⁾_i) → 1
+        const int lo = a < b ? a : b, hi = a < b ? b : a;
+        if (hi == lo + 4 && lo < 2) Fab = -1.0;
+        if (hi == lo + 2 && lo >= 2 && lo < 4) Fab = 1.0;
+        d.fastAccessDx(b) = -(Fab + Fxz[a] * xz[b] + Fxz[b] * xz[a] + Fxx * xz[a] * xz[b]) * iA;
+      }
+      x.fastAccessDx(a) = d;
+    }
+  }
+  return x;
+}
+
+/// c and c′ in T at x (T of ξ, e.g. implicit_foot), by their Taylor polynomials about the double
+/// ξ₀ with the coefficients ck (closest_point_derivatives' evaluation without its Newton steps).
+template <int PM, class T>
+KOKKOS_INLINE_FUNCTION void master_at(const T (*ck)[2], double xi0, const T& x, T c[2], T dc[2]) {
+  const T dl = x - xi0;
+  T dlj[PM + 1];  // δ/j
+  for (int j = 1; j <= PM; ++j) dlj[j] = dl / double(j);
+  auto derivative = [&](int k, int i) {
+    T r = ck[PM][i];
+    for (int j = PM - k; j >= 1; --j) r = ck[k + j - 1][i] + r * dlj[j];
+    return r;
+  };
+  for (int i = 0; i < 2; ++i) c[i] = derivative(0, i), dc[i] = derivative(1, i);
+}
+
 /// The double part of a point: its slave functions (N_a, N_a′ at η), the closest master point ξ
 /// and how many Newton steps in T its derivatives need (0 at a degenerate point: ξ held fixed,
 /// exact to first order since g_N is stationary in ξ; such points are far from contact).
@@ -302,14 +369,21 @@ KOKKOS_INLINE_FUNCTION bool point_contact_reduced(const PointInput<PS, PM, doubl
     for (int k = 0; k <= PM; ++k) ym[b][k] = D[k][b];
   const T p[2] = {seed(0, pv[0]), seed(1, pv[1])};
   T ck[PM + 1][2];
+  double ckv[PM + 1][2];
   for (int k = 0; k <= PM; ++k)
     for (int i = 0; i < 2; ++i) {
       double v = 0.0;
       for (int b = 0; b <= PM; ++b) v += D[k][b] * in.xm[b][i];
+      ckv[k][i] = v;
       ck[k][i] = seed(2 + 2 * k + i, v);
     }
   T c[2], dc[2], xit;
-  detail::closest_point_derivatives<PM, T>(ck, fr.xi, p, fr.steps, xit, c, dc);
+  if (fr.steps == 0) {  // a degenerate point: ξ held fixed
+    detail::closest_point_derivatives<PM, T>(ck, fr.xi, p, 0, xit, c, dc);
+  } else {
+    xit = detail::implicit_foot<PM, T>(ckv, pv, fr.xi);
+    detail::master_at<PM, T>(ck, fr.xi, xit, c, dc);
+  }
   const T tn = sqrt(dc[0] * dc[0] + dc[1] * dc[1]);
   out.g = ((p[0] - c[0]) * (-dc[1]) + (p[1] - c[1]) * dc[0]) / tn;
   out.s = in.with_slip ? T((xit - in.xi_old) * tn) : T(0.0);
