@@ -7,8 +7,10 @@ default-amg.yaml settings). Each run is the default's compression ramp (20 steps
 step of dragging (the tangents of contact with friction), without the thermal phase.
 
 usage: python3 perf/linear_crossover.py [--slipscale BIN] [--cases n:r,n:r,...] [--types ...]
+                                       [--ramp-steps N]
 Prints one table row per case; a run is stopped after --timeout seconds, and a solver stopped
-so is not run on the larger cases.
+so is not run on the larger cases. --ramp-steps N compresses in N steps instead of the default
+scene's 20 (the largest samples: the time per iteration, not the ramp, is measured).
 """
 import argparse
 import json
@@ -32,7 +34,7 @@ LINEAR = {"LAPACK": {"type": "LAPACK", "reuse factorization": 0},
           "KLU2": {"type": "KLU2", "reuse factorization": 40}, "Belos": BELOS}
 
 
-def scene(n, r, linear):
+def scene(n, r, linear, ramp_steps=None):
     with open(os.path.join(ROOT, "drivers", "scenes", "default.yaml")) as f:
         s = yaml.safe_load(f)
     s["name"] = "crossover"
@@ -40,6 +42,8 @@ def scene(n, r, linear):
     for b in ("slave", "master"):
         s["sample"][b]["elements"] = [15 * n * r, 9 * r]
     s["loading"].update({"drag_time": 0.01, "time_step": 0.01})
+    if ramp_steps:
+        s["loading"]["ramp_steps"] = ramp_steps
     s["averaging"] = {"start": 0.0, "duration": 0.01}
     s["outputs"]["temperature_jump"] = False
     s["solver"]["linear"] = linear
@@ -48,10 +52,10 @@ def scene(n, r, linear):
     return s
 
 
-def run(binary, n, r, kind, work, timeout):
+def run(binary, n, r, kind, work, timeout, ramp_steps=None):
     path = os.path.join(work, "scene-%d-%d-%s.yaml" % (n, r, kind))
     with open(path, "w") as f:
-        yaml.safe_dump(scene(n, r, LINEAR[kind]), f)
+        yaml.safe_dump(scene(n, r, LINEAR[kind], ramp_steps), f)
     out = os.path.join(work, "out-%d-%d-%s" % (n, r, kind))
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     try:
@@ -75,6 +79,7 @@ def main():
     ap.add_argument("--cases", default="1:1,2:1,1:2,5:1,2:2,5:2")
     ap.add_argument("--types", default="LAPACK,KLU2,Belos")
     ap.add_argument("--timeout", type=int, default=300)
+    ap.add_argument("--ramp-steps", type=int, default=None)
     a = ap.parse_args()
     types = a.types.split(",")
     dropped = set()
@@ -90,7 +95,7 @@ def main():
                 if kind in dropped:
                     cells.append("(not run)")
                     continue
-                res, why = run(a.slipscale, n, r, kind, work, a.timeout)
+                res, why = run(a.slipscale, n, r, kind, work, a.timeout, a.ramp_steps)
                 if res is None:
                     cells.append(why if why.startswith(">") else "failed: " + why[:60])
                     if why.startswith(">"):

@@ -49,9 +49,8 @@ struct ElasticOgden {
     const double lz = std::log(zeta), iz = 1.0 / zeta;
     double f = 0.25 * kappa * (zeta - lz - 1.0) - 1.5 * thermal * lz;
     double g[3] = {0.25 * kappa * (1.0 - iz) - 1.5 * thermal * iz, 0.0, 0.0};
-    double H[3][3] = {{(0.25 * kappa + 1.5 * thermal) * (iz * iz), 0.0, 0.0},
-                      {0.0, 0.0, 0.0},
-                      {0.0, 0.0, 0.0}};
+    double H[3][3] = {
+        {(0.25 * kappa + 1.5 * thermal) * (iz * iz), 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
     // Powers by one exp each from logarithms taken once for all terms.
     const TraceLogs logs = trace_logs(m, D);
     for (int p = 0; p < OgdenSeries::num_terms; ++p) {

@@ -1,10 +1,23 @@
 #include "assembly/fe_graph.hpp"
 
+#include <limits>
+#include <string>
+
 #include "assembly/graph_offsets.hpp"
 
 namespace slipscale::assembly {
 
 namespace {
+
+/// A device view holding v.
+template <class T>
+Kokkos::View<T*> to_view(const char* label, const std::vector<T>& v) {
+  Kokkos::View<T*> out(std::string(label), v.size());
+  auto h = Kokkos::create_mirror_view(out);
+  for (size_t i = 0; i < v.size(); ++i) h(i) = v[i];
+  Kokkos::deep_copy(out, h);
+  return out;
+}
 
 /// Global dof a of element l of a body (dofs_per_node dofs per node, interleaved).
 template <class Nodes>
@@ -68,12 +81,14 @@ FEGraph build_fe_graph(const Discretization& d, const std::vector<BodyQuadrature
     for (const auto& q : quad) {
       const int nd = dpn * q.num_basis;
       Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), nd);
-      Kokkos::View<size_t**> off("slipscale::assembly::value_offsets", q.num_elements(),
-                                 size_t(nd) * nd);
       auto rh = Kokkos::create_mirror_view(rl);
-      auto oh = Kokkos::create_mirror_view(off);
       auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+      TEUCHOS_TEST_FOR_EXCEPTION(local.nnz() >= std::numeric_limits<unsigned>::max(),
+                                 std::length_error,
+                                 who << ": too many matrix entries for 32-bit value offsets");
       std::vector<LO> cols(nd);
+      std::vector<int> first(q.num_elements() + 1, 0);
+      std::vector<unsigned> offset, entry, length;
       for (int l = 0; l < q.num_elements(); ++l) {
         for (int a = 0; a < nd; ++a) {
           const GO dof = element_dof(nodes, l, a, dpn);
@@ -81,13 +96,24 @@ FEGraph build_fe_graph(const Discretization& d, const std::vector<BodyQuadrature
           cols[a] = colmap->getLocalElement(dof);
         }
         for (int a = 0; a < nd; ++a)
-          for (int b = 0; b < nd; ++b)
-            oh(l, size_t(a) * nd + b) = entry_offset(local.graph, rh(l, a), cols[b], who);
+          for (int b = 0; b < nd; ++b) {
+            const auto o = static_cast<unsigned>(entry_offset(local.graph, rh(l, a), cols[b], who));
+            if (b > 0 && o == offset.back() + length.back()) {
+              ++length.back();
+            } else {
+              offset.push_back(o);
+              entry.push_back(static_cast<unsigned>(a * nd + b));
+              length.push_back(1);
+            }
+          }
+        first[l + 1] = static_cast<int>(offset.size());
       }
       Kokkos::deep_copy(rl, rh);
-      Kokkos::deep_copy(off, oh);
       g.row_lids.push_back(rl);
-      g.value_offsets.push_back(off);
+      g.value_runs.push_back({to_view("slipscale::assembly::run_first", first),
+                              to_view("slipscale::assembly::run_offset", offset),
+                              to_view("slipscale::assembly::run_entry", entry),
+                              to_view("slipscale::assembly::run_length", length)});
       g.colours.push_back(
           colour_elements(rl, static_cast<LO>(g.overlap_map->getNodeNumElements())));
     }

@@ -11,6 +11,7 @@
 
 #include "assembly/body_quadrature.hpp"
 #include "assembly/element_colours.hpp"
+#include "assembly/graph_offsets.hpp"
 #include "assembly/tpetra_types.hpp"
 
 namespace slipscale::assembly {
@@ -22,9 +23,9 @@ struct FEGraph {
   /// Per body: (l, a) → row of element dof a (dof = dofs_per_node · node(l, a / dofs_per_node)
   /// + a % dofs_per_node) in the owned+shared map.
   std::vector<Kokkos::View<LO**>> row_lids;
-  /// Per body: (l, a nd + b) → position of element entry (a, b) in the values of the matrix
-  /// while it is filled (owned+shared rows).
-  std::vector<Kokkos::View<size_t**>> value_offsets;
+  /// Per body: where element entry (a, b) (index a nd + b) goes in the values of the matrix
+  /// while it is filled (owned+shared rows), as runs of consecutive entries and values.
+  std::vector<ValueRuns> value_runs;
   /// Per body: its elements in groups that share no row (element_colours.hpp).
   std::vector<ElementColours> colours;
 };

@@ -112,8 +112,7 @@ namespace {
 /// (plain adds: the elements of a group share no row), body integrals.
 template <int P, bool Symmetric>
 void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double dt,
-                      const ElementColours& colours, Kokkos::View<LO**> rl,
-                      Kokkos::View<size_t**> off,
+                      const ElementColours& colours, Kokkos::View<LO**> rl, const ValueRuns& runs,
                       typename Vector::dual_view_type::t_dev::const_type u,
                       typename Vector::dual_view_type::t_dev::const_type u_old,
                       typename Vector::dual_view_type::t_dev r,
@@ -179,7 +178,7 @@ void launch_mechanics(const BodyQuadrature& q, const BodyMaterial& mat, double d
           if (!with_matrix) return;
           tangent.flush(Ke);
           Ke.finish();
-          for (int e = 0; e < nd * nd; ++e) K.values(off(l, e)) += Ke.K[e];
+          runs.scatter(l, K.values, Ke.K);
         });
 }
 
@@ -236,11 +235,11 @@ void FESystem::assemble_mechanics(const std::vector<BodyMaterial>& materials, do
         constexpr int P = decltype(p)::value;
         if (materials[b].law.symmetric_tangent())
           launch_mechanics<P, true>(quad_[b], materials[b], dt, fe_.colours[b], fe_.row_lids[b],
-                                    fe_.value_offsets[b], uv, uo, rv, K, committed_[b], trial_[b],
+                                    fe_.value_runs[b], uv, uo, rv, K, committed_[b], trial_[b],
                                     sums, point_theta_[b], point_dissipation_[b], with_matrix);
         else
           launch_mechanics<P, false>(quad_[b], materials[b], dt, fe_.colours[b], fe_.row_lids[b],
-                                     fe_.value_offsets[b], uv, uo, rv, K, committed_[b], trial_[b],
+                                     fe_.value_runs[b], uv, uo, rv, K, committed_[b], trial_[b],
                                      sums, point_theta_[b], point_dissipation_[b], with_matrix);
       });
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sums);

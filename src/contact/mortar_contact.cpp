@@ -181,8 +181,9 @@ std::vector<PointData> MortarContact::prepare_points(const std::vector<double>& 
     old_cuts = step_start_cuts(old->first, old->second);
   }
   const auto segs = mortar_segments(slave, master, old_cuts);
-  const int nq = opt_.gauss_points > 0 ? opt_.gauss_points
-                                       : std::min(sp.degree() + mp.degree() + 2, max_segment_points);
+  const int nq = opt_.gauss_points > 0
+                     ? opt_.gauss_points
+                     : std::min(sp.degree() + mp.degree() + 2, max_segment_points);
   TEUCHOS_TEST_FOR_EXCEPTION(
       nq > max_segment_points, std::invalid_argument,
       "MortarContact: at most " << max_segment_points << " Gauss points per segment");

@@ -27,7 +27,8 @@ std::vector<double> master_knot_crossings(const SurfaceCurve& slave, const Surfa
     // slave point starts that search: sampled for the first knot, then Newton from the last
     // knot's offset, checked against the samples (project_closest).
     const auto m = master.eval(master.knot(k));
-    const auto near = first ? slave.project(m.x, m.y) : slave.project_closest(m.x, m.y, m.x + offset);
+    const auto near =
+        first ? slave.project(m.x, m.y) : slave.project_closest(m.x, m.y, m.x + offset);
     if (!near.converged) continue;
     first = false;
     offset = near.xi - m.x;
@@ -62,8 +63,8 @@ std::vector<MortarSegment> mortar_segments(const SurfaceCurve& slave, const Surf
     // The global closest point: sampled for the first segment, then Newton from the last
     // midpoint's offset ξ − x, checked against the samples (project_closest): the same point
     // without a golden-section refinement per segment.
-    const auto pr =
-        i == 0 ? master.project(mid.x, mid.y) : master.project_closest(mid.x, mid.y, mid.x + offset);
+    const auto pr = i == 0 ? master.project(mid.x, mid.y)
+                           : master.project_closest(mid.x, mid.y, mid.x + offset);
     if (!pr.converged)
       throw std::runtime_error("mortar_segments: projection onto the master did not converge");
     offset = pr.xi - mid.x;

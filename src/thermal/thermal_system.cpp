@@ -46,7 +46,7 @@ namespace {
 template <int P>
 double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_dt,
                          const assembly::ElementColours& colours, Kokkos::View<LO**> dl,
-                         Kokkos::View<size_t**> off,
+                         const assembly::ValueRuns& runs,
                          typename Vector::dual_view_type::t_dev::const_type u,
                          typename CrsMatrix::local_matrix_device_type K) {
   constexpr int NB = (P + 1) * (P + 1);
@@ -74,7 +74,7 @@ double launch_conduction(const assembly::BodyQuadrature& q, double k, double c0_
             element::deformation_gradient<NB>(pt, ue, F);
             sum += pt.weight * element::conduction_point<NB>(pt, F, k, c0_dt, Ke);
           }
-          for (int k2 = 0; k2 < NB * NB; ++k2) K.values(off(l, k2)) += Ke[k2];
+          runs.scatter(l, K.values, Ke);
         },
         group_area);
     area += group_area;
@@ -100,8 +100,8 @@ std::vector<double> ThermalSystem::assemble(const Vector& u, const std::vector<d
     auto K = fe_.matrix->getLocalMatrixDevice();
     for (size_t b = 0; b < quad.size(); ++b)
       basis::with_degree(quad[b].degree, [&](auto p) {
-        local[b] = launch_conduction<decltype(p)::value>(
-            quad[b], k[b], c0_dt[b], fe_.colours[b], disp_lids_[b], fe_.value_offsets[b], uv, K);
+        local[b] = launch_conduction<decltype(p)::value>(quad[b], k[b], c0_dt[b], fe_.colours[b],
+                                                         disp_lids_[b], fe_.value_runs[b], uv, K);
       });
   }
   fe_.matrix->endAssembly();
