@@ -52,6 +52,49 @@ Teuchos::RCP<FECrsGraph> element_graph(const std::vector<BodyQuadrature>& quad, 
   return graph;
 }
 
+/// A body's element rows in the owned+shared map (returned) and its element entries' value
+/// runs (into g.value_runs) in the local graph of the matrix in its fill state.
+template <class LocalGraph>
+Kokkos::View<LO**> body_rows_and_runs(const BodyQuadrature& q, int dpn, const LocalGraph& graph,
+                                      FEGraph& g, const char* who) {
+  TEUCHOS_TEST_FOR_EXCEPTION(graph.entries.extent(0) >= std::numeric_limits<unsigned>::max(),
+                             std::length_error,
+                             who << ": too many matrix entries for 32-bit value offsets");
+  const int nd = dpn * q.num_basis;
+  auto colmap = g.graph->getColMap();
+  Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), nd);
+  auto rh = Kokkos::create_mirror_view(rl);
+  auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
+  std::vector<LO> cols(nd);
+  std::vector<int> first(q.num_elements() + 1, 0);
+  std::vector<unsigned> offset, entry, length;
+  for (int l = 0; l < q.num_elements(); ++l) {
+    for (int a = 0; a < nd; ++a) {
+      const GO dof = element_dof(nodes, l, a, dpn);
+      rh(l, a) = g.overlap_map->getLocalElement(dof);
+      cols[a] = colmap->getLocalElement(dof);
+    }
+    for (int a = 0; a < nd; ++a)
+      for (int b = 0; b < nd; ++b) {
+        const auto o = static_cast<unsigned>(entry_offset(graph, rh(l, a), cols[b], who));
+        if (b > 0 && o == offset.back() + length.back()) {  // the run goes on
+          ++length.back();
+        } else {
+          offset.push_back(o);
+          entry.push_back(static_cast<unsigned>(a * nd + b));
+          length.push_back(1);
+        }
+      }
+    first[l + 1] = static_cast<int>(offset.size());
+  }
+  Kokkos::deep_copy(rl, rh);
+  g.value_runs.push_back({to_view("slipscale::assembly::run_first", first),
+                          to_view("slipscale::assembly::run_offset", offset),
+                          to_view("slipscale::assembly::run_entry", entry),
+                          to_view("slipscale::assembly::run_length", length)});
+  return rl;
+}
+
 }  // namespace
 
 FEGraph build_fe_graph(const Discretization& d, const std::vector<BodyQuadrature>& quad, int dpn,
@@ -72,48 +115,14 @@ FEGraph build_fe_graph(const Discretization& d, const std::vector<BodyQuadrature
   g.overlap_map = rcp(new Map(invalid, overlap.data(), overlap.size(), 0, comm));
   g.graph = element_graph(quad, dpn, coupled, g.owned_map, g.overlap_map);
   g.matrix = rcp(new FECrsMatrix(g.graph));
-  // Rows and value offsets of every element entry, found once in the local graph of the matrix
+  // Rows and value runs of every element entry, found once in the local graph of the matrix
   // in its fill state (owned+shared rows).
-  auto colmap = g.graph->getColMap();
   g.matrix->beginAssembly();
   {
     auto local = g.matrix->getLocalMatrixHost();
     for (const auto& q : quad) {
-      const int nd = dpn * q.num_basis;
-      Kokkos::View<LO**> rl("slipscale::assembly::row_lids", q.num_elements(), nd);
-      auto rh = Kokkos::create_mirror_view(rl);
-      auto nodes = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q.nodes);
-      TEUCHOS_TEST_FOR_EXCEPTION(local.nnz() >= std::numeric_limits<unsigned>::max(),
-                                 std::length_error,
-                                 who << ": too many matrix entries for 32-bit value offsets");
-      std::vector<LO> cols(nd);
-      std::vector<int> first(q.num_elements() + 1, 0);
-      std::vector<unsigned> offset, entry, length;
-      for (int l = 0; l < q.num_elements(); ++l) {
-        for (int a = 0; a < nd; ++a) {
-          const GO dof = element_dof(nodes, l, a, dpn);
-          rh(l, a) = g.overlap_map->getLocalElement(dof);
-          cols[a] = colmap->getLocalElement(dof);
-        }
-        for (int a = 0; a < nd; ++a)
-          for (int b = 0; b < nd; ++b) {
-            const auto o = static_cast<unsigned>(entry_offset(local.graph, rh(l, a), cols[b], who));
-            if (b > 0 && o == offset.back() + length.back()) {
-              ++length.back();
-            } else {
-              offset.push_back(o);
-              entry.push_back(static_cast<unsigned>(a * nd + b));
-              length.push_back(1);
-            }
-          }
-        first[l + 1] = static_cast<int>(offset.size());
-      }
-      Kokkos::deep_copy(rl, rh);
+      const Kokkos::View<LO**> rl = body_rows_and_runs(q, dpn, local.graph, g, who);
       g.row_lids.push_back(rl);
-      g.value_runs.push_back({to_view("slipscale::assembly::run_first", first),
-                              to_view("slipscale::assembly::run_offset", offset),
-                              to_view("slipscale::assembly::run_entry", entry),
-                              to_view("slipscale::assembly::run_length", length)});
       g.colours.push_back(
           colour_elements(rl, static_cast<LO>(g.overlap_map->getNodeNumElements())));
     }
