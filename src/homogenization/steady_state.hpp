@@ -9,8 +9,8 @@
 /// "The last whole period" is the one ending at the current step: the test runs after every
 /// nominal dragging step once two periods lie behind, not only where a period counted from the
 /// onset of dragging ends (any window of one period length averages a periodic response
-/// alike). The default scene then stops after 3.72 T₀ instead of 4 T₀ (28 steps fewer); its
-/// averages over [2.72, 3.72] T₀ and over [3, 4] T₀ agree with the full line's to about 3e-10.
+/// alike). The default scene then stops after 3.69 T₀ instead of 4 T₀ (31 steps fewer); its
+/// averages over [2.69, 3.69] T₀ agree with the full line's to 2.4e-10 (γ̄⁽¹⁾; k̄_m 3.8e-11).
 
 #include <string>
 #include <vector>
