@@ -2,7 +2,7 @@
 # slave, quartic B-splines, 15 x 9 elements per body, both bodies viscoelastic, t_N = 1 MPa
 # (10 bar) ramped over 1 T0 in 20 steps, then 10 T0 of dragging at v_T = 10 m/s with dt = 0.01 T0;
 # averages over dragging time [5, 10] T0, or over the last slip period once the response repeats
-# (averaging.steady_tolerance: the run then stops after about 4 T0). Every output: k, gamma and, from the thermal phase
+# (averaging.steady_tolerance: the run then stops after about 3.7 T0). Every output: k, gamma and, from the thermal phase
 # (h_c = 1 W/mm^2 into the slave, k_c = 10), the macroscopic temperature jump.
 name: default
 problem: sliding
