@@ -96,6 +96,26 @@ KOKKOS_INLINE_FUNCTION bool closest_point(const double* knots_m, const double (*
   return false;
 }
 
+/// c⁽ᵏ⁾ at x = ξ₀ + δ for k = 0 … kmax (kmax ≤ 2; 0 above PM) from the master's Taylor
+/// coefficients ck[j] = c⁽ʲ⁾(ξ₀): Σⱼ ck[k + j] δʲ/j!, j = 0..PM − k, by Horner.
+template <int PM, class T>
+KOKKOS_INLINE_FUNCTION void taylor_derivatives(const T (*ck)[2], double xi0, const T& x, int kmax,
+                                               T (*out)[2]) {
+  const T dl = x - xi0;
+  T dlj[PM + 1];  // δ/j
+  for (int j = 1; j <= PM; ++j) dlj[j] = dl / double(j);
+  for (int k = 0; k <= kmax; ++k)
+    for (int i = 0; i < 2; ++i) {
+      if (k > PM) {
+        out[k][i] = T(0.0);
+        continue;
+      }
+      T r = ck[PM][i];
+      for (int j = PM - k; j >= 1; --j) r = ck[k + j - 1][i] + r * dlj[j];
+      out[k][i] = r;
+    }
+}
+
 /// In T the master curve is evaluated by its Taylor polynomial about the double ξ (exact: the
 /// span's curve is a polynomial of degree PM), c⁽ᵏ⁾(ξ + δ) = Σⱼ c⁽ᵏ⁺ʲ⁾(ξ) δʲ/j! by Horner, from
 /// the coefficients ck[j] = c⁽ʲ⁾(ξ) = Σ_b N_b⁽ʲ⁾(ξ) x_b: a few products in T instead of the
@@ -115,19 +135,12 @@ KOKKOS_INLINE_FUNCTION void closest_point_derivatives(const T (*ck)[2], double x
       if (newton)
         for (int i = 0; i < 2; ++i) d2c[i] = PM >= 2 ? ck[2][i] : T(0.0);
     } else {
-      const T dl = x - xi;
-      T dlj[PM + 1];  // δ/j
-      for (int j = 1; j <= PM; ++j) dlj[j] = dl / double(j);
-      // The k-th derivative's polynomial: Σⱼ ck[k + j] dlʲ/j!, j = 0..PM − k, by Horner.
-      auto derivative = [&](int k, int i) {
-        T r = ck[PM][i];
-        for (int j = PM - k; j >= 1; --j) r = ck[k + j - 1][i] + r * dlj[j];
-        return r;
-      };
+      T d[3][2];
+      taylor_derivatives<PM, T>(ck, xi, x, newton ? 2 : 1, d);
       for (int i = 0; i < 2; ++i) {
-        c[i] = derivative(0, i);
-        dc[i] = derivative(1, i);
-        if (newton) d2c[i] = PM >= 2 ? derivative(2, i) : T(0.0);
+        c[i] = d[0][i];
+        dc[i] = d[1][i];
+        if (newton) d2c[i] = d[2][i];
       }
     }
     if (!newton) return;
@@ -199,15 +212,9 @@ KOKKOS_INLINE_FUNCTION T implicit_foot(const double (*ck)[2], const double p[2],
 /// ξ₀ with the coefficients ck (closest_point_derivatives' evaluation without its Newton steps).
 template <int PM, class T>
 KOKKOS_INLINE_FUNCTION void master_at(const T (*ck)[2], double xi0, const T& x, T c[2], T dc[2]) {
-  const T dl = x - xi0;
-  T dlj[PM + 1];  // δ/j
-  for (int j = 1; j <= PM; ++j) dlj[j] = dl / double(j);
-  auto derivative = [&](int k, int i) {
-    T r = ck[PM][i];
-    for (int j = PM - k; j >= 1; --j) r = ck[k + j - 1][i] + r * dlj[j];
-    return r;
-  };
-  for (int i = 0; i < 2; ++i) c[i] = derivative(0, i), dc[i] = derivative(1, i);
+  T d[2][2];
+  taylor_derivatives<PM, T>(ck, xi0, x, 1, d);
+  for (int i = 0; i < 2; ++i) c[i] = d[0][i], dc[i] = d[1][i];
 }
 
 /// The double part of a point: its slave functions (N_a, N_a′ at η), the closest master point ξ

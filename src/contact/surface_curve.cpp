@@ -132,13 +132,19 @@ double SurfaceCurve::nearest_sample(double px, double py, double& distance2) con
   double xi = px;
   distance2 = 1e300;
   for (int k = 0; k < ns; ++k) {
-    // Sample k at its image nearest px: x(ξ + jL) = x(ξ) + jL, and y does not depend on j.
-    const double image = std::floor((px - sample_x_[k]) / L + 0.5);
-    const double dx = sample_x_[k] + image * L - px, dy = sample_y_[k] - py;
-    const double d = dx * dx + dy * dy;
+    double image;
+    const double d = image_distance2(k, px, py, image);
     if (d < distance2) distance2 = d, xi = k * ds + image * L;
   }
   return xi;
+}
+
+double SurfaceCurve::image_distance2(int k, double px, double py, double& image) const {
+  // Sample k at its image nearest px: x(ξ + jL) = x(ξ) + jL, and y does not depend on j.
+  const double L = length();
+  image = std::floor((px - sample_x_[k]) / L + 0.5);
+  const double dx = sample_x_[k] + image * L - px, dy = sample_y_[k] - py;
+  return dx * dx + dy * dy;
 }
 
 bool SurfaceCurve::sample_closer(double px, double py, double distance2) const {
@@ -152,11 +158,9 @@ bool SurfaceCurve::sample_closer(double px, double py, double distance2) const {
     const double dy = std::max(0.0, std::max(b[2] - py, py - b[3]));
     // A lower bound of the span's samples' distances (a margin for its round-off).
     if (dx * dx + dy * dy > distance2 * (1.0 + 1e-9)) continue;
-    for (int k = 8 * j; k < 8 * j + 8; ++k) {  // as nearest_sample
-      const double image = std::floor((px - sample_x_[k]) / L + 0.5);
-      const double ddx = sample_x_[k] + image * L - px, ddy = sample_y_[k] - py;
-      if (ddx * ddx + ddy * ddy < distance2) return true;
-    }
+    double image;
+    for (int k = 8 * j; k < 8 * j + 8; ++k)
+      if (image_distance2(k, px, py, image) < distance2) return true;
   }
   return false;
 }

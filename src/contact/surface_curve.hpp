@@ -69,6 +69,8 @@ class SurfaceCurve {
   /// answer to that question), scanning only the spans whose samples' bounding box, at its
   /// images, comes that close.
   bool sample_closer(double px, double py, double distance2) const;
+  /// Squared distance from p to sample k at its image nearest p (that image's index, in L).
+  double image_distance2(int k, double px, double py, double& image) const;
   /// The closest point near ξ: golden-section search within a sample spacing, then Newton.
   Projection refine(double px, double py, double xi) const;
   geometry::KnotVector kv_;
