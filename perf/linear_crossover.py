@@ -11,6 +11,13 @@ usage: python3 perf/linear_crossover.py [--slipscale BIN] [--cases n:r,n:r,...] 
 Prints one table row per case; a run is stopped after --timeout seconds, and a solver stopped
 so is not run on the larger cases. --ramp-steps N compresses in N steps instead of the default
 scene's 20 (the largest samples: the time per iteration, not the ramp, is measured).
+
+       python3 perf/linear_crossover.py --per-solve [--bench BIN] [--cases ...] [--repeat N]
+times one matrix instead of a run (perf/bench_linear: the first ramp step's tangent, the same
+pattern as every later one): per case the banded LU's and KLU2's factorization + solve, the
+cost of one GMRES iteration on KLU2's reused factors (a solve with them + one y = K x), and
+Belos + MueLu's hierarchy + solve with its GMRES iterations, in ms. Reaches the largest samples
+(the ~2e4 dofs of the paper's refined bilateral sample) in minutes.
 """
 import argparse
 import json
@@ -73,6 +80,52 @@ def run(binary, n, r, kind, work, timeout, ramp_steps=None):
     return (s["dofs"], ms, s["wall_seconds"]), ""
 
 
+def bench(binary, n, r, kind, work, timeout, repeat):
+    """bench_linear's key=value figures for one case and solver, or (None, why)."""
+    path = os.path.join(work, "bench-%d-%d-%s.yaml" % (n, r, kind))
+    with open(path, "w") as f:
+        yaml.safe_dump(scene(n, r, LINEAR[kind]), f)
+    try:
+        p = subprocess.run([binary, path, "--repeat", str(repeat)], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, text=True, timeout=timeout,
+                           env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+    except subprocess.TimeoutExpired:
+        return None, "> %d s" % timeout
+    line = [x for x in p.stdout.splitlines() if x.startswith("solver=")]
+    if p.returncode != 0 or not line:
+        return None, "failed: " + p.stdout.strip().splitlines()[-1][:60]
+    return dict(kv.split("=", 1) for kv in line[0].split()), ""
+
+
+def per_solve(a):
+    """One row per case: ms per factorization + solve of one tangent (bench_linear)."""
+    cols = ["LAPACK factor + solve", "KLU2 factor + solve", "KLU2 GMRES iteration on factors",
+            "Belos + MueLu setup + solve (iterations)"]
+    print("| L/L0 | refinement | dofs | " + " | ".join(c + " ms" for c in cols) + " | fastest |")
+    print("|---" * (4 + len(cols)) + "|")
+    dropped = set()
+    with tempfile.TemporaryDirectory() as work:
+        for case in a.cases.split(","):
+            n, r = (int(x) for x in case.split(":"))
+            cells, best, dofs = [], None, 2 * 2 * 15 * n * r * (9 * r + 4)
+            for kind in ("LAPACK", "KLU2", "Belos"):
+                res, why = (None, "(not run)") if kind in dropped else bench(
+                    a.bench, n, r, kind, work, a.timeout, a.repeat)
+                if res is None:
+                    cells += [why] * (2 if kind == "KLU2" else 1)
+                    dropped |= {kind} if why.startswith(">") else set()
+                    continue
+                ms = float(res["setup_ms"]) + float(res["solve_ms"])
+                cells.append("%.1f" % ms + (" (%s)" % res["krylov"] if kind == "Belos" else ""))
+                if kind == "KLU2":
+                    cells.append("%.2f" % (float(res["solve_ms"]) + float(res["matvec_ms"])))
+                if best is None or ms < best[1]:
+                    best = (kind, ms)
+            print("| %d | %d | %d | %s | %s |" % (n, r, dofs, " | ".join(cells),
+                                                   best[0] if best else "-"))
+            sys.stdout.flush()
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--slipscale", default=os.path.join(ROOT, "build", "drivers", "slipscale"))
@@ -80,7 +133,12 @@ def main():
     ap.add_argument("--types", default="LAPACK,KLU2,Belos")
     ap.add_argument("--timeout", type=int, default=300)
     ap.add_argument("--ramp-steps", type=int, default=None)
+    ap.add_argument("--per-solve", action="store_true")
+    ap.add_argument("--bench", default=os.path.join(ROOT, "build", "perf", "bench_linear"))
+    ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
+    if a.per_solve:
+        return per_solve(a)
     types = a.types.split(",")
     dropped = set()
     print("| L/L0 | refinement | dofs | " + " | ".join("%s ms/iteration" % k for k in types) +

@@ -147,7 +147,7 @@ assembly::BodyMaterial body_material(const Scene& s, int b) {
 }  // namespace
 
 bool banded_lu_by_table(long long nx, double rows, long long dofs) {
-  const double ratio = 0.93 * std::pow(double(nx) / 75.0, 0.8) * std::pow(13.0 / rows, 1.3);
+  const double ratio = 2.4 * 0.0808 * std::pow(double(nx), 1.169) * std::pow(rows, -1.292);
   return dofs <= banded_measured_dofs && ratio < 1.0;
 }
 
@@ -163,8 +163,8 @@ long long mechanical_dofs(const Scene& s) {
 
 /// Without solver.linear.type, the fastest solver measured for the sample (README, "Linear
 /// solvers": perf/linear_crossover.py, banded_lu_by_table): the banded LU factoring every
-/// tangent (cheaper than GMRES on reused factors at these sizes), else KLU2 reusing its factors
-/// (second at every measured size; Belos + MueLu was last at every one).
+/// tangent where that is cheaper per Newton iteration than KLU2 reusing its factors, else KLU2
+/// (Belos + MueLu was last at every measured size).
 void default_linear_solver(Scene& s) {
   const auto& sl = s.sample.slave;
   const auto& ma = s.sample.master;

@@ -22,20 +22,26 @@
 namespace slipscale::io {
 
 /// \brief Without thermal.linear.type, thermal systems of up to this many dofs are solved by the
-/// banded LU, larger ones by KLU2 (not measured for the thermal system: the mechanical table's
-/// tie along the sample length, 5 L₀, is at about 4000 dofs; banded_lu_by_table).
+/// banded LU, larger ones by KLU2 (not measured for the thermal system, which has no contact
+/// block in its pattern: the mechanical table's tie along the sample length, 5 L₀ at the
+/// default resolution, is at about 4000 dofs).
 constexpr long long direct_dofs_limit = 4000;
-/// \brief The largest mechanical system (dofs) that perf/linear_crossover.py measured: the
-/// automatic choice of the banded LU stays within it (its band storage grows as n · band).
-constexpr long long banded_measured_dofs = 5280;
+/// \brief The largest mechanical system (dofs) whose factorizations perf/linear_crossover.py
+/// --per-solve measured (2 L₀, refinement 4: 19200 dofs): the automatic choice of the banded LU
+/// stays within it (its band storage and work grow as n · band and n · band²).
+constexpr long long banded_measured_dofs = 19200;
 
-/// \brief Whether the table of perf/linear_crossover.py (README, "Linear solvers") has the
-/// banded LU faster than KLU2 for a two-body stack of `nx` elements along the sample (the wider
-/// body) and `rows` control rows per body (the mean of the two): its time ratio to KLU2 fits
-/// 0.93 (nx/75)^0.8 (13/rows)^1.3 over the five measured cases (within 3 %: the face width sets
-/// the band, P rows of 2 nx dofs and the contact's all-to-all face block, while KLU2's fill grows
-/// with the depth); the banded LU where that ratio is below 1 (nx < 82 (rows/13)^1.6) and the
-/// system is within the measured sizes (banded_measured_dofs).
+/// \brief Whether the measurements of perf/linear_crossover.py (README, "Linear solvers") have
+/// the banded LU faster than KLU2 reusing its factors, per Newton iteration, for a two-body
+/// stack of `nx` elements along the sample (the wider body) and `rows` control rows per body
+/// (the mean of the two). The time of one factorization + solve, banded LU over KLU2, fits
+/// 0.0808 nx^1.169 rows^−1.292 (--per-solve, 15 samples of 780–19200 dofs, within 19 %: the
+/// band holds P rows of 2 nx dofs and the contact's all-to-all face block, while KLU2's fill
+/// grows with the depth). KLU2's reuse of its factors makes its time per Newton iteration 2.1–3.3
+/// times lower than that (8 runs of 780–10560 dofs), 2.1–2.6 (2.4 in the middle) where the two
+/// are within a factor 1.7 of each other. So the banded LU where 2.4 × 0.0808 nx^1.169 rows^−1.292
+/// < 1 (nx < 4.07 rows^1.105: 4.6 L₀ at the default resolution, 4.1 L₀ at twice it) and the system
+/// is within the measured sizes (banded_measured_dofs).
 bool banded_lu_by_table(long long nx, double rows, long long dofs);
 
 /// \brief Any problem with a scene file; the message names the key, value and what is allowed.

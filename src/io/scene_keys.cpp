@@ -234,8 +234,9 @@ void solver_keys(Schema& s) {
   auto f = [](auto member) { return field(&Scene::fallbacks, member); };
   s.section("solver", "solvers");
   s.verbatim("solver.linear",
-             "LinearSolver parameters: type (LAPACK | KLU2 | Belos; without it by size: the banded "
-             "LU up to 4000 dofs, else KLU2), Belos, MueLu sublists",
+             "LinearSolver parameters: type (LAPACK | KLU2 | Belos; without it by the measured "
+             "sizes, README 'Linear solvers': the banded LU for samples up to about 4 L0 long "
+             "and 19200 dofs, else KLU2), Belos, MueLu sublists",
              [](Scene& c, const Teuchos::ParameterList& p) { c.linear_solver = p; });
   s.section("solver.newton", "Newton's method");
   s.integer("solver.newton.max_iterations", n(&NewtonOptions::max_iterations), between(1, 1000),

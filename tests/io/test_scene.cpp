@@ -51,7 +51,7 @@ TEST(Scene, DefaultsAndDerivedValues) {
   EXPECT_FALSE(m0.damage);
   // Without a type, by the table (README, Linear solvers; io::banded_lu_by_table): 780 dofs,
   // the banded LU factoring every tangent; 150 × 9 elements (10 L₀ at the same resolution,
-  // 7800 dofs, beyond the measured sizes), KLU2 reusing its factors.
+  // 7800 dofs: the rule's ratio 2.5), KLU2 reusing its factors.
   EXPECT_EQ(s.linear_solver.get<std::string>("type"), "LAPACK");
   EXPECT_EQ(s.linear_solver.get<int>("reuse factorization"), 0);
   const auto big = parse_scene(
@@ -59,16 +59,25 @@ TEST(Scene, DefaultsAndDerivedValues) {
       "x.yaml");
   EXPECT_EQ(big.linear_solver.get<std::string>("type"), "KLU2");
   EXPECT_EQ(big.linear_solver.get<int>("reuse factorization"), 40);
-  // The table's refined 2 L₀ sample (60 × 18 elements per body, 5280 dofs): the banded LU (177
-  // against KLU2's 443 ms an iteration), though above the old 4000-dof limit; 6 L₀ at the
-  // default resolution (4680 dofs): the fit's ratio 1.08, KLU2.
-  const auto refined = parse_scene(
-      "sample: {length: 20.0, slave: {elements: [60, 18]}, master: {elements: [60, 18]}}",
-      "x.yaml");
-  EXPECT_EQ(refined.linear_solver.get<std::string>("type"), "LAPACK");
-  const auto wide = parse_scene(
-      "sample: {length: 60.0, slave: {elements: [90, 9]}, master: {elements: [90, 9]}}", "x.yaml");
-  EXPECT_EQ(wide.linear_solver.get<std::string>("type"), "KLU2");
+  // The measured runs: the refined 3 L₀ sample (90 × 18 elements per body, 7920 dofs), the
+  // banded LU (329 against KLU2's 480 ms an iteration, beyond the earlier 5280-dof limit); 6 L₀
+  // at the default resolution (4680 dofs, the ratio 1.36), KLU2; 2 L₀ at four times the
+  // resolution (120 × 36, 19200 dofs, the largest measured: one factorization 1.1 s against
+  // KLU2's 7.3 s), the banded LU; 5 L₀ at twice it (150 × 18, 13200 dofs: 1.4 against 2.2 s a
+  // factorization, too close for KLU2's reuse), KLU2; beyond the measured sizes (120 × 40, 21120
+  // dofs), KLU2 though the ratio is 0.39.
+  auto stack = [](double length, int nx, int ny) {
+    const std::string e = "{elements: [" + std::to_string(nx) + ", " + std::to_string(ny) + "]}";
+    return parse_scene("sample: {length: " + std::to_string(length) + ", slave: " + e +
+                           ", master: " + e + "}",
+                       "x.yaml")
+        .linear_solver.get<std::string>("type");
+  };
+  EXPECT_EQ(stack(30.0, 90, 18), "LAPACK");
+  EXPECT_EQ(stack(60.0, 90, 9), "KLU2");
+  EXPECT_EQ(stack(20.0, 120, 36), "LAPACK");
+  EXPECT_EQ(stack(50.0, 150, 18), "KLU2");
+  EXPECT_EQ(stack(20.0, 120, 40), "KLU2");
   // DESIGN.md §1.5: k₀ = 0.2, augmented Lagrangian, ε_N = 1000 MPa/µm; §1.3: the time line.
   EXPECT_DOUBLE_EQ(s.contact.friction, 0.2);
   EXPECT_EQ(s.contact.enforcement, slipscale::contact::Enforcement::augmented_lagrangian);
