@@ -1,8 +1,10 @@
 # Bilateral roughness with the profiles exchanged (Fig. 7): the long wave on the master, the
-# short one on the slave.
+# short one on the slave. The edge tangent after a failed line search, as in bilateral.yaml
+# (solver.newton.edge_tangent): 4 halvings in 10 T0 of dragging instead of 57 (README, Scenes;
+# with the periodic predictor as well 6, in 40 % less time).
 name: bilateral-swapped
 problem: sliding
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3, swapped: true}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, edge_tangent: true}

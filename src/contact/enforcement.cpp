@@ -69,25 +69,37 @@ EnforcementResult enforce_contact(MortarContact& contact, assembly::MechanicsPro
                                   const EnforcementSettings& st) {
   const ContactOptions& opt = contact.options();
   EnforcementResult out;
-  bool ok = false;
+  bool ok = false, grown = false, may_grow = true;
   double previous_violation = 0.0;
+  Vector u_solved(u, Teuchos::Copy);  // the last converged solve's u
   contact.set_penalty_factor(out.penalty_factor);
   for (int aug = 0; aug < opt.max_augmentations; ++aug) {
     prob.apply_dirichlet(u);
     const solvers::NewtonResult nr = solve_at_fixed_multipliers(prob, linear, u, u_pred, st, out);
+    if (!nr.converged && grown) {
+      // The solve right after a penalty growth failed: back to the penalty and the state of the
+      // last solve (the multipliers are that solve's update) and on without growth.
+      out.penalty_factor /= opt.penalty_growth;
+      contact.set_penalty_factor(out.penalty_factor);
+      u.assign(u_solved);
+      grown = may_grow = false;
+      continue;
+    }
     if (!nr.converged) {
       out.failure = nr.message;
       if (!prob.last_failure().empty()) out.failure += " (" + prob.last_failure() + ")";
       break;
     }
+    u_solved.assign(u);
     ++out.augmentations;
     out.violation = contact.augment();
     if (out.violation <= opt.tolerance) {
       ok = true;
       break;
     }
-    if (aug > 0 && out.violation > 0.25 * previous_violation &&
-        out.penalty_factor * opt.penalty_growth <= opt.max_penalty_factor * (1 + 1e-12)) {
+    grown = may_grow && aug > 0 && out.violation > 0.25 * previous_violation &&
+            out.penalty_factor * opt.penalty_growth <= opt.max_penalty_factor * (1 + 1e-12);
+    if (grown) {
       out.penalty_factor *= opt.penalty_growth;
       contact.set_penalty_factor(out.penalty_factor);
     }
