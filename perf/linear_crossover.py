@@ -31,7 +31,7 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BELOS = {"type": "Belos", "reuse preconditioner": False,
-         "Belos": {"method": "GMRES", "Convergence Tolerance": 1.0e-12,
+         "Belos": {"method": "GMRES", "Convergence Tolerance": 1.0e-10,
                    "Maximum Iterations": 500},
          "MueLu": {"verbosity": "none", "multigrid algorithm": "sa", "coarse: max size": 200,
                    "smoother: type": "RELAXATION",
@@ -109,7 +109,8 @@ def per_solve(a):
             n, r = (int(x) for x in case.split(":"))
             cells, best, dofs = [], None, 2 * 2 * 15 * n * r * (9 * r + 4)
             for kind in ("LAPACK", "KLU2", "Belos"):
-                res, why = (None, "(not run)") if kind in dropped else bench(
+                skip = kind in dropped or kind not in a.types.split(",")
+                res, why = (None, "(not run)") if skip else bench(
                     a.bench, n, r, kind, work, a.timeout, a.repeat)
                 if res is None:
                     cells += [why] * (2 if kind == "KLU2" else 1)
