@@ -501,12 +501,17 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
   // Lagrangian's solution puts the edge points of a contact zone exactly at the kink of
   // ⟨λ − ε_N g̃/w⁰⟩ (λ → 0, g̃ → 0), and there Newton with the one-sided tangent of the open
   // branch pushes them into the penalty and back (the line search then finds a decrease only
-  // within 1e-7 of the full step). The residual, and so every solution, is unchanged.
+  // within 1e-7 of the full step). So do the open points that the full Newton step before the
+  // edge tangent was switched on put in contact (edge_points_). The residual, and so every
+  // solution, is unchanged.
   ev.active.assign(nsx, 0);
   std::vector<char> near(nsx, 0);
+  if (with_matrix) touching_at_last_tangent_.assign(nsx, 0);
   for (int A = 0; A < nsx; ++A) {
-    near[A] =
-        edge_tangent_ && state_[A] == open && lambda_[A] - eN * gap_[A] > -eN * opt_.tolerance;
+    if (with_matrix) touching_at_last_tangent_[A] = state_[A] != open;
+    const bool edge_point = A < static_cast<int>(edge_points_.size()) && edge_points_[A];
+    near[A] = edge_tangent_ && state_[A] == open &&
+              (lambda_[A] - eN * gap_[A] > -eN * opt_.tolerance || edge_point);
     ev.active[A] = state_[A] != open || near[A];
   }
   evaluate(fu, with_matrix ? 2 : 1, ev);

@@ -111,8 +111,14 @@ class MortarContact {
   double penalty_factor() const { return penalty_factor_; }
   /// \brief The edge tangent (solvers::NonlinearProblem::set_edge_tangent): open points within
   /// the tolerance of touching (λ − ε_N g̃/w⁰ > −ε_N tolerance) enter the tangent as touching,
-  /// without force; the residual is unchanged.
-  void set_edge_tangent(bool on) { edge_tangent_ = on; }
+  /// without force, and so do the open points that the last evaluation with the tangent found
+  /// touching (switched on after a failed line search: the rejected full Newton step, which
+  /// pressed points that the open branch's tangent does not hold ε_N deep into the master);
+  /// the residual is unchanged.
+  void set_edge_tangent(bool on) {
+    edge_points_ = on ? touching_at_last_tangent_ : std::vector<char>();
+    edge_tangent_ = on;
+  }
 
   /// Weighted gaps g̃, slips s̃, weights w (order 0), their gradients G, S over the face dofs
   /// (row-major per slave control point, order ≥ 1) and the Hessian part
@@ -161,6 +167,8 @@ class MortarContact {
  private:
   double penalty_factor_ = 1.0;
   bool edge_tangent_ = false;
+  std::vector<char> touching_at_last_tangent_;  // per slave point: not open at that evaluation
+  std::vector<char> edge_points_;               // the edge tangent's touching open points
   /// normal_force of the face displacements fu.
   double shifted_force(const std::vector<double>& fu, double delta);
   /// face_block's first pass: the point law at the weighted gaps and slips of ev (order 0) into

@@ -251,8 +251,9 @@ void solver_keys(Schema& s) {
          "residual min(1e-6, forcing |R|/scale); 0 (default) = every solve to 1e-12. Off by "
          "default: elastic pairs pass snap-throughs along a path that depends on it");
   s.boolean("solver.newton.edge_tangent", n(&NewtonOptions::edge_tangent),
-            "after a failed line search, go on once with a tangent that counts contact points "
-            "within contact.tolerance of touching as touching (the residual is unchanged): the "
+            "after a failed line search, go on until the next full step with a tangent that "
+            "counts as touching the contact points within contact.tolerance of touching and "
+            "those the rejected full step put in contact (the residual is unchanged): the "
             "contact-edge kink of the augmented Lagrangian; bilateral scenes use it. Off by "
             "default: elastic pairs' snap-throughs then land differently from period to period");
   s.boolean("solver.newton.periodic_predictor", n(&NewtonOptions::periodic_predictor),

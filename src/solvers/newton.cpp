@@ -292,17 +292,33 @@ bool newton_direction(LinearSolver& linear, const Teuchos::RCP<CrsMatrix>& K, co
   return ls.converged;
 }
 
-/// After a failed line search (with NewtonOptions::edge_tangent), once per solve: the same
-/// iterate again with the problem's edge
-/// tangent (newton.hpp), kept for the rest of the solve (EdgeTangentOff). Returns whether to
+/// After a failed line search (with NewtonOptions::edge_tangent), at most three times per solve:
+/// the same iterate again with the problem's edge tangent (newton.hpp), until the next full
+/// step (newton_iterations) or the end of the solve (EdgeTangentOff). Returns whether to
 /// iterate again; false with res.message set if u could not be evaluated again.
 bool switch_to_edge_tangent(NonlinearProblem& problem, const Vector& u, Vector& R,
                             Teuchos::RCP<CrsMatrix>& K, const NewtonOptions& opt,
                             NewtonResult& res) {
-  if (!opt.edge_tangent || res.edge_tangent || !problem.set_edge_tangent(true)) return false;
+  if (!opt.edge_tangent || res.edge_tangent || res.edge_switches >= 3 ||
+      !problem.set_edge_tangent(true))
+    return false;
   res.edge_tangent = true;
+  ++res.edge_switches;
   if (problem.residual_and_jacobian(u, R, K)) return true;
   res.message = "residual cannot be evaluated at an accepted iterate";
+  return false;
+}
+
+/// After the first full step with the edge tangent: the kink is passed, and the exact tangent
+/// again (the edge tangent's stiffness of points that stay open slows Newton to a linear rate:
+/// 0.987 an iteration in a bilateral solve that then reached its iteration limit), evaluated at
+/// the accepted iterate. False with res.message set if u could not be evaluated.
+bool switch_edge_tangent_off(NonlinearProblem& problem, const Vector& u, Vector& R,
+                             Teuchos::RCP<CrsMatrix>& K, NewtonResult& res) {
+  problem.set_edge_tangent(false);
+  res.edge_tangent = false;
+  if (problem.residual_and_jacobian(u, R, K)) return true;
+  res.message = "residual cannot be evaluated after an accepted step";
   return false;
 }
 
@@ -393,6 +409,10 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     if (converged(norm)) {
       res.converged = true;
       return res;
+    }
+    if (res.edge_tangent && alpha == 1.0) {
+      if (!switch_edge_tangent_off(problem, u, R, K, res)) return res;
+      continue;
     }
     if (have_jacobian) {
       R.assign(Rt);

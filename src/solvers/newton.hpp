@@ -21,9 +21,9 @@ class NonlinearProblem {
   virtual bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) = 0;
   /// \brief Optional: switch to (or back from) a tangent that counts the points at the edge of
   /// an active set (contact points within the tolerance of touching) as active, without
-  /// changing R. Returns whether the problem has such a tangent. Newton switches it on for the
-  /// rest of a solve whose line search failed (newton_solve, NewtonOptions::edge_tangent) and
-  /// off at the end.
+  /// changing R. Returns whether the problem has such a tangent. Newton switches it on when a
+  /// line search failed (newton_solve, NewtonOptions::edge_tangent) and off after the next full
+  /// step or at the end of the solve.
   virtual bool set_edge_tangent(bool /*on*/) { return false; }
 };
 
@@ -38,8 +38,11 @@ struct NewtonResult {
   int missed_predictions = 0;
   /// Chord steps taken after a missed prediction (the last tangent's factors reused).
   int chord_steps = 0;
-  /// Whether a failed line search switched the problem to its edge tangent in this solve.
+  /// Whether the problem's edge tangent is on now (a failed line search switched it on; the
+  /// next full step switches it off).
   bool edge_tangent = false;
+  /// How often a failed line search switched the edge tangent on in this solve (at most 3).
+  int edge_switches = 0;
 };
 
 /// \brief What one solve leaves for the next of a sequence (the steps of a time line): the
@@ -56,8 +59,9 @@ struct NewtonMemory {
 /// ‖R‖ ≤ relative tolerance × max(‖R(u₀)‖, reference_scale). A failed linear solve, a residual
 /// that cannot be evaluated along the whole backtracking path, or the iteration limit end it
 /// with the reason in `message`; u then holds the last accepted iterate. With
-/// options.edge_tangent a failed line search is retried once with the problem's edge tangent
-/// (NonlinearProblem::set_edge_tangent) when it has one, before it ends the solve.
+/// options.edge_tangent a failed line search is retried with the problem's edge tangent
+/// (NonlinearProblem::set_edge_tangent) when it has one, before it ends the solve; the edge
+/// tangent stays on until the next full step (at most three times a solve).
 /// `memory`, if given, is read for the first iteration's prediction and updated (NewtonMemory).
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                           const NewtonOptions& options, double reference_scale = 0.0,

@@ -25,8 +25,9 @@ struct NewtonOptions {
   /// solve uses it (LinearSolver::solve); convergence is always judged on the true ‖R‖.
   /// 0 = every linear solve to the solver's own tolerance.
   double forcing = 0.0;
-  /// After a failed line search, go on once from the same iterate with the problem's edge
-  /// tangent (NonlinearProblem::set_edge_tangent) before the solve counts as failed. Off by
+  /// After a failed line search, go on from the same iterate with the problem's edge tangent
+  /// (NonlinearProblem::set_edge_tangent), until the next full step, before the solve counts
+  /// as failed (at most three times a solve). Off by
   /// default: it removes the contact-edge halvings of bilateral roughness (coarse-bilateral
   /// 25 → 7), but the elastic pair's snap-throughs then land differently from one slip period
   /// to the next (test_sliding_periodic).

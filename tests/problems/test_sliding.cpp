@@ -148,26 +148,33 @@ solver:
   EXPECT_EQ(nominal, 34);  // every step of (0.02, 0.7] T₀ at Δt = 0.02 T₀
 }
 
-// bilateral-swapped's first 0.3 T₀ of dragging (the default sample and step). At t/T₀ = 1.29 the
-// augmented Lagrangian grows its penalty tenfold after an update that did not reduce the
-// violation fourfold, and Newton at the grown penalty fails (a point that the stiffer penalty
-// throws in and out of contact). That solve now goes back to the last solve's state and penalty
-// and the Uzawa loop goes on without growth (contact::enforce_contact), where before the step
-// was halved: no dragging step is cut back (before: one, at t_drag = 0.29 T₀; the ramp's two
-// remain).
-TEST(Sliding, AFailedSolveAfterPenaltyGrowthGoesOnAtTheOldPenalty) {
+// bilateral-swapped's first 1.75 T₀ of dragging (the default sample and step) at the nominal
+// step, through two situations that used to halve it:
+// - t_drag = 0.29 T₀: the augmented Lagrangian grows its penalty tenfold after an update that
+//   did not reduce the violation fourfold, and Newton at the grown penalty fails (a point that
+//   the stiffer penalty throws in and out of contact). That solve now goes back to the last
+//   solve's state and penalty, and the Uzawa loop goes on without growth
+//   (contact::enforce_contact);
+// - t_drag = 1.73 T₀: the full Newton step presses two open points ε_N deep into the master
+//   (their open branch's tangent does not hold them) and the line search fails. The edge
+//   tangent now also holds the points that the rejected full step put in contact, until the
+//   next full step (MortarContact::set_edge_tangent, newton.cpp).
+// Without either change the test fails (checked): a dragging step is halved; without the first,
+// no accepted step contains the failed solve either.
+TEST(Sliding, BilateralSwappedDragsAtTheNominalStep) {
   const auto r = run_sliding_yaml(R"(
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3, swapped: true}
-loading: {drag_time: 0.3}
-averaging: {start: 0.0, duration: 0.3}
+loading: {drag_time: 1.75}
+averaging: {start: 0.0, duration: 1.75}
 contact: {friction: 0.2}
+outputs: {temperature_jump: false}
 solver:
   newton: {relative_tolerance: 1.0e-8, edge_tangent: true}
 )");
   ASSERT_TRUE(r.converged) << r.message;
   // An accepted step whose Newton solves include one that ended unconverged (its last residual
   // far above the tolerance, 1e-8 of the load's 2.6) is the failed solve at the grown penalty
-  // that the Uzawa loop went on from: the situation occurred and was recovered from.
+  // that the Uzawa loop went on from: the first situation occurred and was recovered from.
   int dragging_cutbacks = 0, recovered = 0;
   for (const auto& s : r.steps) {
     if (!s.point.dragging) continue;
