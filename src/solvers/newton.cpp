@@ -351,6 +351,31 @@ bool chord_step(NonlinearProblem& problem, LinearSolver& linear, Vector& u, cons
   return true;
 }
 
+/// R and the tangent K for the iteration after an accepted step to u (‖R(u)‖ = norm): the exact
+/// tangent again after a full step with the edge tangent; the trial's own evaluation where it
+/// had the tangent; else, after a full step predicted to converge that missed, a chord step
+/// first (res.converged if it converged), then an evaluation. False, with res.message set,
+/// where u could not be evaluated.
+template <class Converged>
+bool next_tangent(NonlinearProblem& problem, LinearSolver& linear, Vector& u, const LineSearch& ls,
+                  bool expect_converged, const Converged& converged, Vector& R, const Vector& Rt,
+                  Teuchos::RCP<CrsMatrix>& K, Vector& du, Vector& trial, double& norm,
+                  double& previous, NewtonResult& res) {
+  if (res.edge_tangent && ls.alpha == 1.0) return switch_edge_tangent_off(problem, u, R, K, res);
+  if (ls.have_jacobian) {
+    R.assign(Rt);
+    return true;
+  }
+  if (expect_converged && ls.alpha == 1.0 &&
+      chord_step(problem, linear, u, Rt, norm, converged, du, trial, res)) {
+    if (res.converged) return true;
+    previous = 0.0;  // a chord step's rate predicts nothing
+  }
+  if (problem.residual_and_jacobian(u, R, K)) return true;
+  res.message = "residual cannot be evaluated after an accepted step";
+  return false;
+}
+
 /// "<what> <n> (residual <norm>)" or, with a target, "<what> <n> iterations (residual <norm>,
 /// target <target>)": the reasons newton_iterations gives.
 std::string failure(const char* what, int n, double norm, double target = -1.0) {
@@ -398,7 +423,6 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
       return res;
     }
     const double alpha = ls_step.alpha, trial_norm = ls_step.norm;
-    const bool have_jacobian = ls_step.have_jacobian;
     if (it == 0 && alpha == 1.0 && memory) memory->rate = trial_norm / (norm * norm);
     u.assign(trial);
     ++res.iterations;
@@ -410,23 +434,10 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
       res.converged = true;
       return res;
     }
-    if (res.edge_tangent && alpha == 1.0) {
-      if (!switch_edge_tangent_off(problem, u, R, K, res)) return res;
-      continue;
-    }
-    if (have_jacobian) {
-      R.assign(Rt);
-      continue;
-    }
-    if (expect_converged && alpha == 1.0 &&
-        chord_step(problem, linear, u, Rt, norm, converged, du, trial, res)) {
-      if (res.converged) return res;
-      previous = 0.0;  // a chord step's rate predicts nothing
-    }
-    if (!problem.residual_and_jacobian(u, R, K)) {
-      res.message = "residual cannot be evaluated after an accepted step";
+    if (!next_tangent(problem, linear, u, ls_step, expect_converged, converged, R, Rt, K, du, trial,
+                      norm, previous, res) ||
+        res.converged)
       return res;
-    }
   }
   if (converged(norm)) {
     res.converged = true;
