@@ -92,12 +92,11 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::runtime_error("bench_linear: " + what);
 }
 
-/// A linear solver configured as SlidingModel configures the run's.
+/// A linear solver set up as the run's (SlidingModel::configure).
 std::unique_ptr<solvers::LinearSolver> configured(const Teuchos::ParameterList& params,
-                                                  problems::detail::SlidingModel& m) {
+                                                  const problems::detail::SlidingModel& m) {
   auto s = std::make_unique<solvers::LinearSolver>(params);
-  s->set_near_nullspace(m.prob.rigid_body_modes(), m.prob.node_coordinates(), 2);
-  s->set_band_ordering(m.disc.stacked_dof_order());
+  m.configure(*s);
   return s;
 }
 

@@ -70,8 +70,15 @@ struct SlidingModel {
     prob.set_extra_terms([this](const Vector& u, Vector& R, bool with_matrix) {
       contact.add(u, sys, R, with_matrix);
     });
-    linear.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
-    linear.set_band_ordering(disc.stacked_dof_order());
+    configure(linear);
+  }
+
+  /// A linear solver set up for this model: MueLu's near-nullspace (rigid-body modes) and
+  /// coordinates, the banded LU's candidate ordering (the bodies stacked). perf/bench_linear
+  /// sets its solvers up the same way.
+  void configure(solvers::LinearSolver& s) const {
+    s.set_near_nullspace(prob.rigid_body_modes(), prob.node_coordinates(), 2);
+    s.set_band_ordering(disc.stacked_dof_order());
   }
 
   /// The thermal phase (DESIGN.md §1.6 step 2, §1.9): only when ϑ̄_c is requested.
