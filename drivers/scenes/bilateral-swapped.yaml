@@ -9,4 +9,5 @@ problem: sliding
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3, swapped: true}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8, edge_tangent: true}
+  newton: {relative_tolerance: 1.0e-8, edge_tangent: true, reversal_step: true,
+           ramp_force_limit: 1.2}

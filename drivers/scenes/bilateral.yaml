@@ -8,4 +8,5 @@ problem: sliding
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8, edge_tangent: true, periodic_predictor: true}
+  newton: {relative_tolerance: 1.0e-8, edge_tangent: true, periodic_predictor: true,
+           reversal_step: true, ramp_force_limit: 1.2}

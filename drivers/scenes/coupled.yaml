@@ -15,4 +15,5 @@ thermal:
   c0: 1.74
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, reversal_step: true,
+           ramp_force_limit: 1.2}

@@ -22,4 +22,5 @@ solver:
       "coarse: max size": 200
       "smoother: type": RELAXATION
       "smoother: params": {"relaxation: type": "Gauss-Seidel", "relaxation: sweeps": 2}
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, reversal_step: true,
+           ramp_force_limit: 1.2}

@@ -8,4 +8,5 @@ material:
   master: {damage: true, damage_g_inf: 0.2, damage_alpha: 0.1}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, reversal_step: true,
+           ramp_force_limit: 1.2}

@@ -9,5 +9,6 @@ material:
   master: {mu_ov: 0.0}
 contact: {friction: 0.2}
 solver:
-  newton: {relative_tolerance: 1.0e-8, retry_lifted: true}  # as unilateral-elastic: 13 halvings, not 350
+  newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
+           ramp_force_limit: 1.2}  # as unilateral-elastic: 13 halvings, not 350
 outputs: {temperature_jump: true}

@@ -8,4 +8,5 @@ material:
   master: {}
 contact: {friction: 0.0}
 solver:
-  newton: {relative_tolerance: 1.0e-8}
+  newton: {relative_tolerance: 1.0e-8, reversal_step: true,
+           ramp_force_limit: 1.2}

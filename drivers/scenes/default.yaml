@@ -50,6 +50,10 @@ solver:
   # and KLU2 by the measured table (README, Linear solvers); or Belos GMRES + MueLu (default-amg.yaml)
   # periodic_predictor: from the third slip period on, each step predicted from the state one
   # period back (one Newton iteration a step once the response repeats; README "Performance")
-  newton: {max_iterations: 25, relative_tolerance: 1.0e-8, periodic_predictor: true}
+  # reversal_step: a line-search trial that reverses a contact point's slip is first tried
+  # shortened to where that point sticks; ramp_force_limit: the ramp's extrapolation shortened
+  # to carry at most 1.2 x the load (the ramp: 148 -> 109 Newton iterations; README "Performance")
+  newton: {max_iterations: 25, relative_tolerance: 1.0e-8, periodic_predictor: true,
+           reversal_step: true, ramp_force_limit: 1.2}
 fields: {interval: 0.5}  # a frame every 0.5 T0 in fields/ + fields.xdmf (ParaView; docs/fields.md)
 checkpoint: {interval_seconds: 60}  # continue a stopped run with --restart (also at the end, SIGINT/SIGTERM)

@@ -30,13 +30,24 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   void set_extra_terms(std::function<void(const Vector&, Vector&, bool)> f) {
     extra_terms_ = std::move(f);
   }
-  /// \brief The switch of the extra terms' edge tangent (NonlinearProblem::set_edge_tangent),
-  /// e.g. MortarContact::set_edge_tangent.
-  void set_edge_tangent_switch(std::function<void(bool)> f) { edge_switch_ = std::move(f); }
+  /// \brief What the extra terms' non-smooth law tells Newton (NonlinearProblem's optional
+  /// members), e.g. MortarContact's edge tangent and slip reversals; each may be left empty.
+  struct NonsmoothHooks {
+    std::function<void(bool)> edge_tangent;     ///< set_edge_tangent
+    std::function<void()> begin_line_search;    ///< begin_line_search
+    std::function<double()> reversal_fraction;  ///< reversal_fraction
+  };
+  void set_nonsmooth_hooks(NonsmoothHooks h) { hooks_ = std::move(h); }
   bool set_edge_tangent(bool on) override {
-    if (!edge_switch_) return false;
-    edge_switch_(on);
+    if (!hooks_.edge_tangent) return false;
+    hooks_.edge_tangent(on);
     return true;
+  }
+  void begin_line_search() override {
+    if (hooks_.begin_line_search) hooks_.begin_line_search();
+  }
+  double reversal_fraction() const override {
+    return hooks_.reversal_fraction ? hooks_.reversal_fraction() : 0.0;
   }
   /// \brief Accept the converged step (material state and displacement).
   void commit(const Vector& u) { sys_.commit(u); }
@@ -95,7 +106,7 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   std::vector<BodyMaterial> materials_;
   double dt_ = 1.0;
   std::function<void(const Vector&, Vector&, bool)> extra_terms_;
-  std::function<void(bool)> edge_switch_;
+  NonsmoothHooks hooks_;
   std::string last_failure_;
   Teuchos::RCP<Vector> mask_, values_, f_ext_;
   mutable Teuchos::RCP<Vector> keep_;  // 1 − mask, rebuilt when the prescribed set changes

@@ -506,9 +506,8 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
   // solution, is unchanged.
   ev.active.assign(nsx, 0);
   std::vector<char> near(nsx, 0);
-  if (with_matrix) touching_at_last_tangent_.assign(nsx, 0);
+  if (with_matrix) at_last_tangent_ = {state_, trial_};
   for (int A = 0; A < nsx; ++A) {
-    if (with_matrix) touching_at_last_tangent_[A] = state_[A] != open;
     const bool edge_point = A < static_cast<int>(edge_points_.size()) && edge_points_[A];
     near[A] = edge_tangent_ && state_[A] == open &&
               (lambda_[A] - eN * gap_[A] > -eN * opt_.tolerance || edge_point);
@@ -540,6 +539,22 @@ void MortarContact::face_block(const std::vector<double>& fu, std::vector<double
     else  // slip: ∂t = k₀ sign(τ) ∂p = −k₀ sign(τ) (ε_N/w⁰) ∂g̃
       add_outer(-k0 * sgn[A] * kn, Sa, Ga);
   }
+}
+
+void MortarContact::set_edge_tangent(bool on) {
+  edge_tangent_ = on;
+  edge_points_.assign(on ? at_last_tangent_.state.size() : 0, 0);
+  for (size_t A = 0; A < edge_points_.size(); ++A)
+    edge_points_[A] = at_last_tangent_.state[A] != open;
+}
+
+double MortarContact::reversal_fraction() const {
+  const PointStates& o = line_search_origin_;
+  double f = 1.0;
+  for (size_t A = 0; A < o.state.size() && A < state_.size(); ++A)
+    if (o.state[A] == slip && state_[A] == slip && o.trial[A] * trial_[A] < 0.0)
+      f = std::min(f, o.trial[A] / (o.trial[A] - trial_[A]));
+  return f < 1.0 ? f : 0.0;
 }
 
 double MortarContact::augment() {

@@ -115,10 +115,18 @@ class MortarContact {
   /// touching (switched on after a failed line search: the rejected full Newton step, which
   /// pressed points that the open branch's tangent does not hold ε_N deep into the master);
   /// the residual is unchanged.
-  void set_edge_tangent(bool on) {
-    edge_points_ = on ? touching_at_last_tangent_ : std::vector<char>();
-    edge_tangent_ = on;
-  }
+  void set_edge_tangent(bool on);
+  /// \brief The slip-reversal step (solvers::NonlinearProblem::begin_line_search and
+  /// reversal_fraction): the states and trial tractions τ of the last evaluation with the
+  /// tangent (the line search's origin) are kept; after a trial evaluation, the smallest
+  /// τ₀/(τ₀ − τ₁) over the points that slip at both with τ₀ τ₁ < 0: the fraction of the trial
+  /// step at which τ, linear along it, is zero, in the middle of the stick range |τ| ≤ k₀ p
+  /// (0 where no point reversed). On the slip branch the tangent has no tangential stiffness
+  /// (∂t = k₀ sign τ ∂p), so Newton's step from one slip direction overshoots the stick range,
+  /// 2 k₀ p/ε_T wide in the slip, into the other; the default scene's ramp took 148 Newton
+  /// iterations and 383 evaluations with such reversals, most of them halvings.
+  void begin_line_search() { line_search_origin_ = at_last_tangent_; }
+  double reversal_fraction() const;
 
   /// Weighted gaps g̃, slips s̃, weights w (order 0), their gradients G, S over the face dofs
   /// (row-major per slave control point, order ≥ 1) and the Hessian part
@@ -167,8 +175,14 @@ class MortarContact {
  private:
   double penalty_factor_ = 1.0;
   bool edge_tangent_ = false;
-  std::vector<char> touching_at_last_tangent_;  // per slave point: not open at that evaluation
-  std::vector<char> edge_points_;               // the edge tangent's touching open points
+  /// Per slave point, an evaluation's contact states and trial tractions τ.
+  struct PointStates {
+    std::vector<int> state;
+    std::vector<double> trial;
+  };
+  PointStates at_last_tangent_;     // the last evaluation with the tangent
+  PointStates line_search_origin_;  // at_last_tangent_ when the line search began
+  std::vector<char> edge_points_;   // the edge tangent's touching open points
   /// normal_force of the face displacements fu.
   double shifted_force(const std::vector<double>& fu, double delta);
   /// face_block's first pass: the point law at the weighted gaps and slips of ev (order 0) into

@@ -267,6 +267,15 @@ void solver_keys(Schema& s) {
             "before the step is halved (one carrying more than twice the load always is); "
             "unilateral-elastic sets it. Off by default: the elastic pair of "
             "test_sliding_periodic then lands its snap-throughs on alternate branches");
+  s.boolean("solver.newton.reversal_step", n(&NewtonOptions::reversal_step),
+            "line search: a trial step along which a slipping contact point reverses its slip "
+            "is first tried shortened to where that point sticks; the default scene sets it. "
+            "Off by default: elastic pairs' snap-throughs then land differently from period "
+            "to period");
+  s.real("solver.newton.ramp_force_limit", n(&NewtonOptions::ramp_force_limit), non_negative(),
+         "the ramp's predictor: where the linear extrapolation's contact force exceeds this "
+         "multiple of the load, the extrapolation is shortened to carry that much; the default "
+         "scene sets 1.2 (with reversal_step). 0 (default) = off");
   s.integer("solver.newton.max_cutbacks", f(&FallbackOptions::max_cutbacks), between(0, 30),
             "step halvings after a Newton failure before the run stops");
   s.integer("solver.newton.continuation_iterations", f(&FallbackOptions::continuation_iterations),

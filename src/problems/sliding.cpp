@@ -175,15 +175,39 @@ void SlidingTest::predict_multipliers(const StepPoint& p) {
 /// less than half of it (the extrapolation lifted the slave: `unilateral-elastic`'s regular
 /// pattern, in which such a full step failed at its first line search and its halves passed;
 /// 350 halvings without, 13 with; off by default, see newton_options.hpp).
+/// In the ramp, a predicted state carrying more than solver.newton.ramp_force_limit times the
+/// load is first drawn back towards the last state (limit_ramp_force).
 bool SlidingTest::predict(const StepPoint& p, bool balance) {
   state_.predictor.predict(state_.u_committed, state_.t_done, p.dt, p.dragging, state_.u);
   const double load = p.pressure * model_.L;
-  const double force = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
+  double force = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
+  const double limit = scene_.newton.ramp_force_limit * load;
+  if (!p.dragging && !balance && limit > 0.0 && force > limit) force = limit_ramp_force(limit);
   if (!(force > 0.0) || balance) {
     state_.u.update(-model_.contact.rigid_approach(state_.u, load), *model_.slave_y, 1.0);
     return false;
   }
   return force > 2.0 * load || (scene_.newton.retry_lifted && force < 0.5 * load);
+}
+
+/// The ramp's linear extrapolation u_pred = u_n + (u_n − u_{n−1}) shortened to u_n + r (u_pred −
+/// u_n) with the largest r ∈ [0, 1] (bisection, to 2⁻²⁰) at which the contact force, with the
+/// step's multipliers, is at most `limit`; returns that force. While the contact zone grows,
+/// the extrapolation moves the points about to touch on into the master: in the default scene
+/// at four ramp steps by 0.04 µm (λ − ε_N g̃/w⁰ = 40 MPa against 0.3 at the solution), a
+/// predicted force of 17–72 against loads of 3–6.5, and those steps took 10–13 Newton
+/// iterations each; with the limit 1.2 they take 5–6 (r = 0.01–0.86).
+double SlidingTest::limit_ramp_force(double limit) {
+  Vector increment(state_.u, Teuchos::Copy), v(state_.u.getMap());
+  increment.update(-1.0, state_.u_committed, 1.0);
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 20; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    v.update(1.0, state_.u_committed, mid, increment, 0.0);
+    (model_.contact.normal_force(v) > limit ? hi : lo) = mid;
+  }
+  state_.u.update(1.0, state_.u_committed, lo, increment, 0.0);
+  return model_.contact.normal_force(state_.u);
 }
 
 /// An accepted step: reactions, dissipation and heating, the contact committed, the thermal

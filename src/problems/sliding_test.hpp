@@ -66,7 +66,9 @@ struct SlidingModel {
         thermal(thermal_phase(scene, sys)),
         linear(scene.linear_solver),
         L(scene.sample.length) {
-    prob.set_edge_tangent_switch([this](bool on) { contact.set_edge_tangent(on); });
+    prob.set_nonsmooth_hooks({[this](bool on) { contact.set_edge_tangent(on); },
+                              [this]() { contact.begin_line_search(); },
+                              [this]() { return contact.reversal_fraction(); }});
     prob.set_extra_terms([this](const Vector& u, Vector& R, bool with_matrix) {
       contact.add(u, sys, R, with_matrix);
     });
@@ -158,6 +160,7 @@ class SlidingTest {
   std::string attempt_from(const stepping::SubStep& sub, double t_target, double dt_nominal,
                            bool balance, bool& unbalanced);
   bool predict(const StepPoint& p, bool balance);
+  double limit_ramp_force(double limit);
   void predict_multipliers(const StepPoint& p);
   void accept(const StepPoint& p, const contact::EnforcementResult& e, const Vector& u_pred,
               int cutbacks);

@@ -64,6 +64,8 @@ class StabilizedProblem : public NonlinearProblem {
     return true;
   }
   bool set_edge_tangent(bool on) override { return p_.set_edge_tangent(on); }
+  void begin_line_search() override { p_.begin_line_search(); }
+  double reversal_fraction() const override { return p_.reversal_fraction(); }
 
  private:
   void add(const Vector& u, Vector& R) const {
@@ -245,14 +247,55 @@ struct LineSearch {
   double alpha = 1.0, norm = 0.0;
 };
 
+/// The shortest slip-reversal step tried, as a fraction of the trial step: a reversal closer to
+/// the origin than 1/64 of the step is left to the halvings.
+constexpr double min_reversal_fraction = 1.0 / 64;
+
+/// The sufficient decrease of the line search (Armijo, 10⁻⁴ of the Newton slope −‖R‖ at step α).
+bool sufficient_decrease(double trial_norm, double alpha, double norm) {
+  return std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm;
+}
+
+/// After a rejected trial at step out.alpha: the next step, out.alpha × the problem's slip-
+/// reversal fraction where a point reversed its slip along the trial step and the fraction is
+/// below one half (NewtonOptions::reversal_step), else out.alpha / 2.
+double backtrack(const NonlinearProblem& problem, bool reversal, bool evaluated, double alpha) {
+  const double f = reversal && evaluated ? problem.reversal_fraction() : 0.0;
+  return alpha * (f > 0.0 && f < 0.5 ? std::max(f, min_reversal_fraction) : 0.5);
+}
+
+/// After an accepted full step (trial, Rt; ‖R‖ = out.norm) that did not converge and reversed a
+/// point's slip: the step shortened to where that point sticks, taken instead (out, trial, Rt
+/// updated; its tangent not evaluated) if it decreases ‖R‖ from `norm` sufficiently. Else the
+/// full step stays, with the tangent evaluated there (the problem's last evaluation is then the
+/// shortened one; Newton evaluates again before it ends a solve).
+void try_reversal_step(NonlinearProblem& problem, const Vector& u, const Vector& du, double norm,
+                       LineSearch& out, Vector& trial, Vector& Rt) {
+  const double f = problem.reversal_fraction();
+  if (!(f > 0.0 && f < 1.0)) return;
+  const double alpha = std::max(f, min_reversal_fraction);
+  Vector shortened(u.getMap()), Rs(u.getMap());
+  shortened.update(1.0, u, -alpha, du, 0.0);
+  if (!problem.residual(shortened, Rs)) return;
+  const double n = Rs.norm2();
+  if (!sufficient_decrease(n, alpha, norm)) return;
+  trial.assign(shortened);
+  Rt.assign(Rs);
+  out = LineSearch{true, false, alpha, n};
+}
+
 /// Backtracking on ‖R‖ along −du from u (‖R(u)‖ = norm) into trial, Rt (and K). The full step is
 /// evaluated with its tangent (it is accepted almost always, and then the next iteration needs
-/// no second evaluation there), unless `expect_converged` (predicts_convergence).
+/// no second evaluation there), unless `expect_converged` (predicts_convergence). With
+/// NewtonOptions::reversal_step a trial along which a point reverses its slip is followed by
+/// the step to where it sticks (backtrack, try_reversal_step).
 template <class Converged>
 LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector& du, double norm,
                        bool expect_converged, const NewtonOptions& opt, const Converged& converged,
                        Vector& trial, Vector& Rt, Teuchos::RCP<CrsMatrix>& K) {
   LineSearch out;
+  const bool reversal = opt.line_search && opt.reversal_step;
+  if (reversal) problem.begin_line_search();
   for (int k = 0; k <= (opt.line_search ? opt.max_backtracks : 0); ++k) {
     trial.update(1.0, u, -out.alpha, du, 0.0);
     const bool with_jacobian = k == 0 && !expect_converged;
@@ -261,12 +304,16 @@ LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector&
     out.have_jacobian = with_jacobian && evaluated;
     if (evaluated) {
       out.norm = Rt.norm2();
-      out.accepted =
-          std::isfinite(out.norm) &&
-          (!opt.line_search || out.norm <= (1.0 - 1e-4 * out.alpha) * norm || converged(out.norm));
+      out.accepted = std::isfinite(out.norm) &&
+                     (!opt.line_search || sufficient_decrease(out.norm, out.alpha, norm) ||
+                      converged(out.norm));
     }
-    if (out.accepted) return out;
-    out.alpha *= 0.5;
+    if (out.accepted) {
+      if (reversal && k == 0 && !converged(out.norm))
+        try_reversal_step(problem, u, du, norm, out, trial, Rt);
+      return out;
+    }
+    out.alpha = backtrack(problem, reversal, evaluated, out.alpha);
   }
   return out;
 }

@@ -25,6 +25,15 @@ class NonlinearProblem {
   /// line search failed (newton_solve, NewtonOptions::edge_tangent) and off after the next full
   /// step or at the end of the solve.
   virtual bool set_edge_tangent(bool /*on*/) { return false; }
+  /// \brief Optional, for a problem with a friction cone (NewtonOptions::reversal_step): called
+  /// at the start of each line search, when the last evaluation with the tangent was at the
+  /// line search's origin u; the problem keeps its contact points' states there.
+  virtual void begin_line_search() {}
+  /// \brief Optional: after an evaluation at a trial point u − α du of the line search, the
+  /// fraction f ∈ (0, 1) of α at which the first point that slipped at u and slips the other
+  /// way at the trial passes the middle of its stick range (its trial traction interpolated
+  /// linearly along the step); 0 where no point reversed its slip.
+  virtual double reversal_fraction() const { return 0.0; }
 };
 
 struct NewtonResult {
@@ -61,7 +70,9 @@ struct NewtonMemory {
 /// with the reason in `message`; u then holds the last accepted iterate. With
 /// options.edge_tangent a failed line search is retried with the problem's edge tangent
 /// (NonlinearProblem::set_edge_tangent) when it has one, before it ends the solve; the edge
-/// tangent stays on until the next full step (at most three times a solve).
+/// tangent stays on until the next full step (at most three times a solve). With
+/// options.reversal_step a trial step that reverses a slipping point's direction is first tried
+/// shortened to where that point sticks (NonlinearProblem::reversal_fraction; newton.cpp).
 /// `memory`, if given, is read for the first iteration's prediction and updated (NewtonMemory).
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                           const NewtonOptions& options, double reference_scale = 0.0,

@@ -45,6 +45,24 @@ struct NewtonOptions {
   /// frictional elastic pair of test_sliding_periodic lands its snap-throughs alternately on
   /// two branches (its minimum k_m 0.25429 and 0.25574 in alternate slip periods).
   bool retry_lifted = false;
+  /// The line search's slip-reversal step (newton.cpp, line_search): a trial step along which a
+  /// point that slipped one way slips the other way is tried first shortened to the fraction
+  /// at which that point is in the middle of its stick range
+  /// (NonlinearProblem::reversal_fraction): after a rejected trial instead of halving, and
+  /// after an accepted full step that does not converge, taken there if it decreases ‖R‖. The
+  /// residual is piecewise smooth with kinks where points change state; with the slip branch's
+  /// tangent (no tangential stiffness) a full step from one slip direction overshoots the
+  /// narrow stick range (2 k₀ p/ε_T wide) into the other, and the next one back. Off by
+  /// default: the elastic pair of test_sliding_periodic then passes its snap-throughs
+  /// differently from period to period (k_m's mean over a period 2.7e-4 apart), and
+  /// coarse-bilateral halves 7 times instead of 4; the default scene and the other shipped
+  /// sliding scenes set it (README Performance).
+  bool reversal_step = false;
+  /// The ramp's predictor (problems/sliding.cpp): where the linear extrapolation's contact
+  /// force exceeds this multiple of the load (it presses points that are about to touch into
+  /// the master), the extrapolation is shortened to carry at most that; 0 = off (default).
+  /// Set with reversal_step: alone it gave the default scene's ramp 3 halvings.
+  double ramp_force_limit = 0.0;
 };
 
 /// \brief What a time-stepping loop does when Newton fails in a step (DESIGN.md §7): halve the
