@@ -36,6 +36,7 @@ class MechanicsProblem : public solvers::NonlinearProblem {
     std::function<void(bool)> edge_tangent;     ///< set_edge_tangent
     std::function<void()> begin_line_search;    ///< begin_line_search
     std::function<double()> reversal_fraction;  ///< reversal_fraction
+    std::function<bool()> admissible;           ///< admissible
   };
   void set_nonsmooth_hooks(NonsmoothHooks h) { hooks_ = std::move(h); }
   bool set_edge_tangent(bool on) override {
@@ -49,6 +50,7 @@ class MechanicsProblem : public solvers::NonlinearProblem {
   double reversal_fraction() const override {
     return hooks_.reversal_fraction ? hooks_.reversal_fraction() : 0.0;
   }
+  bool admissible() const override { return !hooks_.admissible || hooks_.admissible(); }
   /// \brief Accept the converged step (material state and displacement).
   void commit(const Vector& u) { sys_.commit(u); }
 

@@ -68,7 +68,8 @@ struct SlidingModel {
         L(scene.sample.length) {
     prob.set_nonsmooth_hooks({[this](bool on) { contact.set_edge_tangent(on); },
                               [this]() { contact.begin_line_search(); },
-                              [this]() { return contact.reversal_fraction(); }});
+                              [this]() { return contact.reversal_fraction(); },
+                              [this]() { return contact.contact_length() > 0.0; }});
     prob.set_extra_terms([this](const Vector& u, Vector& R, bool with_matrix) {
       contact.add(u, sys, R, with_matrix);
     });

@@ -66,6 +66,8 @@ class StabilizedProblem : public NonlinearProblem {
   bool set_edge_tangent(bool on) override { return p_.set_edge_tangent(on); }
   void begin_line_search() override { p_.begin_line_search(); }
   double reversal_fraction() const override { return p_.reversal_fraction(); }
+  // The stabilization's c I holds what R's tangent leaves free (e.g. a slave out of contact).
+  bool admissible() const override { return true; }
 
  private:
   void add(const Vector& u, Vector& R) const {
@@ -276,7 +278,7 @@ void try_reversal_step(NonlinearProblem& problem, const Vector& u, const Vector&
   const double alpha = std::max(f, min_reversal_fraction);
   Vector shortened(u.getMap()), Rs(u.getMap());
   shortened.update(1.0, u, -alpha, du, 0.0);
-  if (!problem.residual(shortened, Rs)) return;
+  if (!problem.residual(shortened, Rs) || !problem.admissible()) return;
   const double n = Rs.norm2();
   if (!sufficient_decrease(n, alpha, norm)) return;
   trial.assign(shortened);
@@ -299,8 +301,9 @@ LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector&
   for (int k = 0; k <= (opt.line_search ? opt.max_backtracks : 0); ++k) {
     trial.update(1.0, u, -out.alpha, du, 0.0);
     const bool with_jacobian = k == 0 && !expect_converged;
-    const bool evaluated =
-        with_jacobian ? problem.residual_and_jacobian(trial, Rt, K) : problem.residual(trial, Rt);
+    const bool evaluated = (with_jacobian ? problem.residual_and_jacobian(trial, Rt, K)
+                                          : problem.residual(trial, Rt)) &&
+                           problem.admissible();
     out.have_jacobian = with_jacobian && evaluated;
     if (evaluated) {
       out.norm = Rt.norm2();

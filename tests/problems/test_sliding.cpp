@@ -185,6 +185,35 @@ solver:
   EXPECT_GE(recovered, 1);
 }
 
+// The elastic unilateral pair's ramp (the unilateral-elastic scene's 20 steps and one of
+// dragging) passes at the nominal step, through two situations that used to halve it:
+// - step 1: the full Newton step from the rigidly balanced state opens every contact point;
+//   it lowered ‖R‖ and was accepted, and the next tangent was singular (the slave is held by
+//   contact alone): the linear solve failed, twice. A state without an active contact point
+//   is now not admissible (NonlinearProblem::admissible) and the line search shortens the step;
+// - steps 13 and 15: the two points beside the tip reverse their slip at every full step and
+//   the line searches fail. The slip-reversal step (NewtonOptions::reversal_step) lands them
+//   in their stick range.
+// Without the first change step 1 halves twice; without the reversal step 13 halves twice and
+// 15 once (both checked with the driver on this scene).
+TEST(Sliding, ElasticPairRampsAtTheNominalStep) {
+  const auto r = run_sliding_yaml(R"(
+roughness: {type: unilateral}
+material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
+loading: {drag_time: 0.05}
+averaging: {start: 0.0, duration: 0.05}
+contact: {friction: 0.2}
+outputs: {temperature_jump: false}
+solver:
+  newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
+           ramp_force_limit: 1.2}
+)");
+  ASSERT_TRUE(r.converged) << r.message;
+  int cutbacks = 0;
+  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
+  EXPECT_EQ(cutbacks, 0);
+}
+
 using slipscale::testing::coarse_default;
 
 TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
