@@ -1,8 +1,9 @@
 # Bilateral roughness (Fig. 7): the master carries a cosine of wavelength L0/3 and RMS
 # sigma(1)/7.5 besides the slave's; viscoelastic bodies. The edge tangent after a failed line
 # search (solver.newton.edge_tangent) and the periodic predictor (the contact spot's jumps from
-# one master bump to the next recur every slip period): 3 halvings in 10 T0 of dragging, all in
-# the ramp and the first period, instead of 29 (README, Running scenes).
+# one master bump to the next recur every slip period), the slip-reversal step and the ramp's
+# force-limited predictor: no halving in 10 T0 of dragging (29 before the first two, 3 before
+# the last two; README, Running scenes).
 name: bilateral
 problem: sliding
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}

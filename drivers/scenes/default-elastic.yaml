@@ -10,5 +10,5 @@ material:
 contact: {friction: 0.2}
 solver:
   newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
-           ramp_force_limit: 1.2}  # as unilateral-elastic: 13 halvings, not 350
+           ramp_force_limit: 1.2}  # as unilateral-elastic: 1 halving (13 without the last two)
 outputs: {temperature_jump: true}

@@ -227,29 +227,11 @@ void thermal_keys(Schema& s) {
              [](Scene& c, const Teuchos::ParameterList& p) { c.thermal.linear = p; });
 }
 
-void solver_keys(Schema& s) {
-  using solvers::FallbackOptions;
+/// The opt-in keys of Newton's path through the non-smooth contact (edge tangent, predictors,
+/// retries, slip-reversal step): each changes only how a solve gets to its solution.
+void newton_path_keys(Schema& s) {
   using solvers::NewtonOptions;
   auto n = [](auto member) { return field(&Scene::newton, member); };
-  auto f = [](auto member) { return field(&Scene::fallbacks, member); };
-  s.section("solver", "solvers");
-  s.verbatim("solver.linear",
-             "LinearSolver parameters: type (LAPACK | KLU2 | Belos; without it by the measured "
-             "sizes, README 'Linear solvers': the banded LU for samples up to about 4 L0 long "
-             "and 19200 dofs, else KLU2), Belos, MueLu sublists",
-             [](Scene& c, const Teuchos::ParameterList& p) { c.linear_solver = p; });
-  s.section("solver.newton", "Newton's method");
-  s.integer("solver.newton.max_iterations", n(&NewtonOptions::max_iterations), between(1, 1000),
-            "");
-  s.real("solver.newton.relative_tolerance", n(&NewtonOptions::relative_tolerance), above(0, 1),
-         "");
-  s.real("solver.newton.absolute_tolerance", n(&NewtonOptions::absolute_tolerance), non_negative(),
-         "");
-  s.boolean("solver.newton.line_search", n(&NewtonOptions::line_search), "");
-  s.real("solver.newton.forcing", n(&NewtonOptions::forcing), between(0, 1e3),
-         "inexact Newton: an iterative linear solve (reuse factorization) stops at the relative "
-         "residual min(1e-6, forcing |R|/scale); 0 (default) = every solve to 1e-12. Off by "
-         "default: elastic pairs pass snap-throughs along a path that depends on it");
   s.boolean("solver.newton.edge_tangent", n(&NewtonOptions::edge_tangent),
             "after a failed line search, go on until the next full step with a tangent that "
             "counts as touching the contact points within contact.tolerance of touching and "
@@ -276,6 +258,32 @@ void solver_keys(Schema& s) {
          "the ramp's predictor: where the linear extrapolation's contact force exceeds this "
          "multiple of the load, the extrapolation is shortened to carry that much; the default "
          "scene sets 1.2 (with reversal_step). 0 (default) = off");
+}
+
+void solver_keys(Schema& s) {
+  using solvers::FallbackOptions;
+  using solvers::NewtonOptions;
+  auto n = [](auto member) { return field(&Scene::newton, member); };
+  auto f = [](auto member) { return field(&Scene::fallbacks, member); };
+  s.section("solver", "solvers");
+  s.verbatim("solver.linear",
+             "LinearSolver parameters: type (LAPACK | KLU2 | Belos; without it by the measured "
+             "sizes, README 'Linear solvers': the banded LU for samples up to about 4 L0 long "
+             "and 19200 dofs, else KLU2), Belos, MueLu sublists",
+             [](Scene& c, const Teuchos::ParameterList& p) { c.linear_solver = p; });
+  s.section("solver.newton", "Newton's method");
+  s.integer("solver.newton.max_iterations", n(&NewtonOptions::max_iterations), between(1, 1000),
+            "");
+  s.real("solver.newton.relative_tolerance", n(&NewtonOptions::relative_tolerance), above(0, 1),
+         "");
+  s.real("solver.newton.absolute_tolerance", n(&NewtonOptions::absolute_tolerance), non_negative(),
+         "");
+  s.boolean("solver.newton.line_search", n(&NewtonOptions::line_search), "");
+  s.real("solver.newton.forcing", n(&NewtonOptions::forcing), between(0, 1e3),
+         "inexact Newton: an iterative linear solve (reuse factorization) stops at the relative "
+         "residual min(1e-6, forcing |R|/scale); 0 (default) = every solve to 1e-12. Off by "
+         "default: elastic pairs pass snap-throughs along a path that depends on it");
+  newton_path_keys(s);
   s.integer("solver.newton.max_cutbacks", f(&FallbackOptions::max_cutbacks), between(0, 30),
             "step halvings after a Newton failure before the run stops");
   s.integer("solver.newton.continuation_iterations", f(&FallbackOptions::continuation_iterations),
