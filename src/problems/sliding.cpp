@@ -176,18 +176,20 @@ void SlidingTest::predict_multipliers(const StepPoint& p) {
 /// pattern, in which such a full step failed at its first line search and its halves passed;
 /// 350 halvings without, 13 with; off by default, see newton_options.hpp).
 /// In the ramp, a predicted state carrying more than solver.newton.ramp_force_limit times the
-/// load is first drawn back towards the last state (limit_ramp_force).
+/// load is first drawn back towards the last state (limit_ramp_force); whether a failed attempt
+/// is retried from the balanced state still follows the extrapolation's own force.
 bool SlidingTest::predict(const StepPoint& p, bool balance) {
   state_.predictor.predict(state_.u_committed, state_.t_done, p.dt, p.dragging, state_.u);
   const double load = p.pressure * model_.L;
-  double force = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
+  const double extrapolated = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
+  double force = extrapolated;
   const double limit = scene_.newton.ramp_force_limit * load;
   if (!p.dragging && !balance && limit > 0.0 && force > limit) force = limit_ramp_force(limit);
   if (!(force > 0.0) || balance) {
     state_.u.update(-model_.contact.rigid_approach(state_.u, load), *model_.slave_y, 1.0);
     return false;
   }
-  return force > 2.0 * load || (scene_.newton.retry_lifted && force < 0.5 * load);
+  return extrapolated > 2.0 * load || (scene_.newton.retry_lifted && force < 0.5 * load);
 }
 
 /// The ramp's linear extrapolation u_pred = u_n + (u_n − u_{n−1}) shortened to u_n + r (u_pred −
