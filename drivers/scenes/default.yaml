@@ -52,8 +52,9 @@ solver:
   # period back (one Newton iteration a step once the response repeats; README "Performance")
   # reversal_step: a line-search trial that reverses a contact point's slip is first tried
   # shortened to where that point sticks; ramp_force_limit: the ramp's extrapolation shortened
-  # to carry at most 1.2 x the load (the ramp: 148 -> 109 Newton iterations; README "Performance")
+  # to carry at most 1.2 x the load (the ramp: 148 -> 109 Newton iterations; README "Performance");
+  # reject_contact_free: a line-search trial with no active contact point is rejected
   newton: {max_iterations: 25, relative_tolerance: 1.0e-8, periodic_predictor: true,
-           reversal_step: true, ramp_force_limit: 1.2}
+           reversal_step: true, ramp_force_limit: 1.2, reject_contact_free: true}
 fields: {interval: 0.5}  # a frame every 0.5 T0 in fields/ + fields.xdmf (ParaView; docs/fields.md)
 checkpoint: {interval_seconds: 60}  # continue a stopped run with --restart (also at the end, SIGINT/SIGTERM)

@@ -13,4 +13,4 @@ solver:
   # instead of 350, and k_d = k_m to 1e-6 instead of 1.4e-3; with the slip-reversal step and
   # the ramp's force-limited predictor 1, at the onset of gross slip (README, Running scenes)
   newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
-           ramp_force_limit: 1.2}
+           ramp_force_limit: 1.2, reject_contact_free: true}

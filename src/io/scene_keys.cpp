@@ -254,6 +254,11 @@ void newton_path_keys(Schema& s) {
             "is first tried shortened to where that point sticks; the default scene sets it. "
             "Off by default: elastic pairs' snap-throughs then land differently from period "
             "to period");
+  s.boolean("solver.newton.reject_contact_free", n(&NewtonOptions::reject_contact_free),
+            "the line search rejects a trial state in which no contact point is active (the "
+            "slave, held by contact alone, would be free and the tangent singular); the default "
+            "scene sets it. Off by default: bilateral-elastic's snap-throughs then take another "
+            "path, on which it stopped");
   s.real("solver.newton.ramp_force_limit", n(&NewtonOptions::ramp_force_limit), non_negative(),
          "the ramp's predictor: where the linear extrapolation's contact force exceeds this "
          "multiple of the load, the extrapolation is shortened to carry that much; the default "

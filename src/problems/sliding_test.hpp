@@ -69,7 +69,9 @@ struct SlidingModel {
     prob.set_nonsmooth_hooks({[this](bool on) { contact.set_edge_tangent(on); },
                               [this]() { contact.begin_line_search(); },
                               [this]() { return contact.reversal_fraction(); },
-                              [this]() { return contact.contact_length() > 0.0; }});
+                              [this, reject = scene.newton.reject_contact_free]() {
+                                return !reject || contact.contact_length() > 0.0;
+                              }});
     prob.set_extra_terms([this](const Vector& u, Vector& R, bool with_matrix) {
       contact.add(u, sys, R, with_matrix);
     });

@@ -35,9 +35,10 @@ class NonlinearProblem {
   /// linearly along the step); 0 where no point reversed its slip.
   virtual double reversal_fraction() const { return 0.0; }
   /// \brief Optional: whether the last evaluated state may be a Newton iterate. False where its
-  /// tangent is singular by construction (the sliding test: no contact point active, and the
-  /// slave, held by contact alone, free); the line search then treats the trial as one whose
-  /// residual cannot be evaluated and shortens the step.
+  /// tangent is singular by construction (the sliding test with
+  /// NewtonOptions::reject_contact_free: no contact point active, and the slave, held by
+  /// contact alone, free); the line search then treats the trial as one whose residual cannot
+  /// be evaluated and shortens the step.
   virtual bool admissible() const { return true; }
 };
 

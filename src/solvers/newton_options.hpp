@@ -63,6 +63,13 @@ struct NewtonOptions {
   /// the master), the extrapolation is shortened to carry at most that; 0 = off (default).
   /// Set with reversal_step: alone it gave the default scene's ramp 3 halvings.
   double ramp_force_limit = 0.0;
+  /// The sliding model reports a state in which no contact point is active as not admissible
+  /// (NonlinearProblem::admissible): the slave is held by contact alone, so its tangent there
+  /// is singular, and the line search shortens such a trial instead of accepting it and
+  /// failing the next linear solve (`unilateral-elastic`'s first step halved twice so). Off by
+  /// default: `bilateral-elastic`'s snap-throughs then take another path, on which it stopped
+  /// at t/T₀ = 3.77 (4 cutbacks and the stabilized step failed); set with reversal_step.
+  bool reject_contact_free = false;
 };
 
 /// \brief What a time-stepping loop does when Newton fails in a step (DESIGN.md §7): halve the

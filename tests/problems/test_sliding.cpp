@@ -190,7 +190,8 @@ solver:
 // - step 1: the full Newton step from the rigidly balanced state opens every contact point;
 //   it lowered ‖R‖ and was accepted, and the next tangent was singular (the slave is held by
 //   contact alone): the linear solve failed, twice. A state without an active contact point
-//   is now not admissible (NonlinearProblem::admissible) and the line search shortens the step;
+//   is now not admissible (NonlinearProblem::admissible, solver.newton.reject_contact_free)
+//   and the line search shortens the step;
 // - steps 13 and 15: the two points beside the tip reverse their slip at every full step and
 //   the line searches fail. The slip-reversal step (NewtonOptions::reversal_step) lands them
 //   in their stick range.
@@ -206,7 +207,7 @@ contact: {friction: 0.2}
 outputs: {temperature_jump: false}
 solver:
   newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
-           ramp_force_limit: 1.2}
+           ramp_force_limit: 1.2, reject_contact_free: true}
 )");
   ASSERT_TRUE(r.converged) << r.message;
   int cutbacks = 0;

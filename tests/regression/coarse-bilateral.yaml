@@ -1,7 +1,7 @@
 # Regression scene: bilateral roughness (Fig. 7) on a coarse sample (cubic, 12 x 5 elements per
 # body), mechanical phase only, 2 T0 of dragging averaged over the second. Its SUMMARY line is
 # compared with tests/regression/coarse-bilateral.json (README, Verification). With the edge
-# tangent after a failed line search (3 halvings; 25 without; 7 before the edge tangent also
+# tangent after a failed line search (4 halvings; 25 without; 7 before the edge tangent also
 # held the points that the rejected full step put in contact).
 name: coarse-bilateral
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}
