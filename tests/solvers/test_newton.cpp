@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "diagonal_matrix.hpp"
 #include "solvers/newton.hpp"
 
 namespace {
@@ -19,15 +20,8 @@ using namespace slipscale;
 
 class CubicFolds : public solvers::NonlinearProblem {
  public:
-  CubicFolds(Teuchos::RCP<const Map> map, double lambda) : lambda_(lambda) {
-    K_ = Teuchos::rcp(new CrsMatrix(map, 1));
-    for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
-      const GO g = map->getGlobalElement(l);
-      const double one = 1.0;
-      K_->insertGlobalValues(g, 1, &one, &g);
-    }
-    K_->fillComplete();
-  }
+  CubicFolds(Teuchos::RCP<const Map> map, double lambda)
+      : lambda_(lambda), K_(slipscale::testing::diagonal_matrix(map)) {}
   bool residual(const Vector& u, Vector& R) override {
     auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
     auto r = R.getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -38,14 +32,8 @@ class CubicFolds : public solvers::NonlinearProblem {
   bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override {
     residual(u, R);
     auto x = u.getLocalViewHost(Tpetra::Access::ReadOnly);
-    K_->resumeFill();
-    for (size_t i = 0; i < x.extent(0); ++i) {
-      const LO l = static_cast<LO>(i),
-               col = K_->getColMap()->getLocalElement(K_->getRowMap()->getGlobalElement(l));
-      const double d = 3.0 * x(i, 0) * x(i, 0) - 1.0;
-      K_->replaceLocalValues(l, 1, &d, &col);
-    }
-    K_->fillComplete();
+    slipscale::testing::set_diagonal(*K_, x.extent(0),
+                                     [&](size_t i) { return 3.0 * x(i, 0) * x(i, 0) - 1.0; });
     K = K_;
     return true;
   }

@@ -14,6 +14,7 @@
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include "diagonal_matrix.hpp"
 #include "solvers/newton.hpp"
 
 namespace {
@@ -24,15 +25,8 @@ constexpr double k = 1.0, eps = 1000.0, c = 1.0;
 
 class FrictionPoints : public solvers::NonlinearProblem {
  public:
-  explicit FrictionPoints(Teuchos::RCP<const Map> map) {
-    K_ = Teuchos::rcp(new CrsMatrix(map, 1));
-    for (size_t l = 0; l < map->getNodeNumElements(); ++l) {
-      const GO g = map->getGlobalElement(l);
-      const double one = 1.0;
-      K_->insertGlobalValues(g, 1, &one, &g);
-    }
-    K_->fillComplete();
-  }
+  explicit FrictionPoints(Teuchos::RCP<const Map> map)
+      : K_(slipscale::testing::diagonal_matrix(map)) {}
   // The same point at every dof (each rank holds some; the reversal fraction is their minimum
   // over all ranks). Points of different f reverse at different fractions of one step, and
   // one reversal step puts only the first into its stick range.
@@ -53,14 +47,8 @@ class FrictionPoints : public solvers::NonlinearProblem {
   bool residual_and_jacobian(const Vector& u, Vector& R, Teuchos::RCP<CrsMatrix>& K) override {
     residual(u, R);
     at_tangent_ = trial_;
-    K_->resumeFill();
-    for (size_t i = 0; i < trial_.size(); ++i) {
-      const LO l = static_cast<LO>(i),
-               col = K_->getColMap()->getLocalElement(K_->getRowMap()->getGlobalElement(l));
-      const double d = slips(trial_[i]) ? k : k + eps;
-      K_->replaceLocalValues(l, 1, &d, &col);
-    }
-    K_->fillComplete();
+    slipscale::testing::set_diagonal(*K_, trial_.size(),
+                                     [&](size_t i) { return slips(trial_[i]) ? k : k + eps; });
     K = K_;
     return true;
   }
