@@ -8,5 +8,9 @@ material:
   master: {damage: true, damage_g_inf: 0.2, damage_alpha: 0.1}
 contact: {friction: 0.2}
 solver:
+  # retry_from_last with edge_tangent: ramp step 4 failed from the extrapolation (tip open,
+  # the points beside it slipping outwards); retried from the last state it passes at the
+  # nominal step, where it used to be halved once (README, Running scenes)
   newton: {relative_tolerance: 1.0e-8, reversal_step: true,
-           ramp_force_limit: 1.2, reject_contact_free: true}
+           ramp_force_limit: 1.2, reject_contact_free: true,
+           retry_from_last: true, edge_tangent: true}

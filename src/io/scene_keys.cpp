@@ -249,6 +249,11 @@ void newton_path_keys(Schema& s) {
             "before the step is halved (one carrying more than twice the load always is); "
             "unilateral-elastic sets it. Off by default: the elastic pair of "
             "test_sliding_periodic then lands its snap-throughs on alternate branches");
+  s.boolean("solver.newton.retry_from_last", n(&NewtonOptions::retry_from_last),
+            "every failed attempt is retried once, before the step is halved, from the last "
+            "accepted state shifted rigidly until contact carries the load (instead of from the "
+            "extrapolation so shifted, and only where retry_lifted or a predicted force over "
+            "twice the load asks for a retry); default-damage sets it with edge_tangent");
   s.boolean("solver.newton.reversal_step", n(&NewtonOptions::reversal_step),
             "line search: a trial step along which a slipping contact point reverses its slip "
             "is first tried shortened to where that point sticks; the default scene sets it. "

@@ -177,9 +177,12 @@ void SlidingTest::predict_multipliers(const StepPoint& p) {
 /// 350 halvings without, 13 with; off by default, see newton_options.hpp).
 /// In the ramp, a predicted state carrying more than solver.newton.ramp_force_limit times the
 /// load is first drawn back towards the last state (limit_ramp_force); whether a failed attempt
-/// is retried from the balanced state still follows the extrapolation's own force.
+/// is retried from the balanced state still follows the extrapolation's own force. With
+/// solver.newton.retry_from_last every failed attempt after the first step is retried, and a
+/// retry starts from the last accepted state (balanced) instead of the extrapolation.
 bool SlidingTest::predict(const StepPoint& p, bool balance) {
   state_.predictor.predict(state_.u_committed, state_.t_done, p.dt, p.dragging, state_.u);
+  if (balance && scene_.newton.retry_from_last) state_.u.assign(state_.u_committed);
   const double load = p.pressure * model_.L;
   const double extrapolated = state_.first ? 0.0 : model_.contact.normal_force(state_.u);
   double force = extrapolated;
@@ -189,7 +192,8 @@ bool SlidingTest::predict(const StepPoint& p, bool balance) {
     state_.u.update(-model_.contact.rigid_approach(state_.u, load), *model_.slave_y, 1.0);
     return false;
   }
-  return extrapolated > 2.0 * load || (scene_.newton.retry_lifted && force < 0.5 * load);
+  return extrapolated > 2.0 * load || (scene_.newton.retry_lifted && force < 0.5 * load) ||
+         (scene_.newton.retry_from_last && !state_.first);
 }
 
 /// The ramp's linear extrapolation u_pred = u_n + (u_n − u_{n−1}) shortened to u_n + r (u_pred −

@@ -45,6 +45,16 @@ struct NewtonOptions {
   /// frictional elastic pair of test_sliding_periodic lands its snap-throughs alternately on
   /// two branches (its minimum k_m 0.25429 and 0.25574 in alternate slip periods).
   bool retry_lifted = false;
+  /// Every retry of a failed attempt (above; with this key also one whose prediction carried
+  /// the load) starts from the last accepted state, shifted rigidly until contact carries the
+  /// step's load, instead of from the extrapolation so shifted (problems/sliding.cpp,
+  /// SlidingTest::predict). `default-damage`'s ramp step 4 failed from both the
+  /// extrapolation and its balanced shift: they touch at the two points beside the asperity's
+  /// tip, with the tip open, and Newton's steps there were 2.5–13 µm long. From the last state
+  /// (tip in stick) with edge_tangent that step passes at the nominal step. Off by default:
+  /// the retry costs a second failed solve where the halving would follow anyway (the elastic
+  /// pairs' onset of gross slip).
+  bool retry_from_last = false;
   /// The line search's slip-reversal step (newton.cpp, line_search): a trial step along which a
   /// point that slipped one way slips the other way is tried first shortened to the fraction
   /// at which that point is in the middle of its stick range

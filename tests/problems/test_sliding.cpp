@@ -215,6 +215,35 @@ solver:
   EXPECT_EQ(cutbacks, 0);
 }
 
+// The damaging viscoelastic pair's ramp (the default-damage scene's 20 steps and one of
+// dragging) passes at the nominal step. Its step 4 (t/T0 = 0.2) failed from the extrapolated
+// state and from that state shifted to carry the load: both touch at the two points beside the
+// asperity's tip, slipping outwards, with the two tip points (in stick at step 3) open, and
+// Newton's steps from there were 2.5–13 µm long. The retry now starts from the last accepted
+// state (solver.newton.retry_from_last), where the tip sticks; from there a full step presses
+// the open points beside the tip into the master (the residual grows linearly along it), which
+// the edge tangent (solver.newton.edge_tangent) counts as touching. Without either key step 4
+// halves once (checked with the driver on this scene).
+TEST(Sliding, DamagePairRampsAtTheNominalStep) {
+  const auto r = run_sliding_yaml(R"(
+roughness: {type: unilateral}
+material:
+  slave:  {mu_oe: 5.0, damage: true, damage_g_inf: 0.2, damage_alpha: 0.1}
+  master: {damage: true, damage_g_inf: 0.2, damage_alpha: 0.1}
+loading: {drag_time: 0.01}
+averaging: {start: 0.0, duration: 0.01}
+contact: {friction: 0.2}
+outputs: {temperature_jump: false}
+solver:
+  newton: {relative_tolerance: 1.0e-8, reversal_step: true, ramp_force_limit: 1.2,
+           reject_contact_free: true, retry_from_last: true, edge_tangent: true}
+)");
+  ASSERT_TRUE(r.converged) << r.message;
+  int cutbacks = 0;
+  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
+  EXPECT_EQ(cutbacks, 0);
+}
+
 using slipscale::testing::coarse_default;
 
 TEST(Sliding, CoarseDefaultSatisfiesTheMacroscopicIdentities) {
