@@ -2,6 +2,7 @@ slipscale_add_test(NAME test_assembly SOURCES assembly/test_assembly.cpp NP 1 2 
 slipscale_add_test(NAME test_linear_solver SOURCES solvers/test_linear_solver.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_newton SOURCES solvers/test_newton.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_newton_reversal SOURCES solvers/test_newton_reversal.cpp NP 1 2 LABELS unit)
+slipscale_add_test(NAME test_newton_watchdog SOURCES solvers/test_newton_watchdog.cpp NP 1 2 LABELS unit)
 slipscale_add_test(NAME test_bspline SOURCES basis/test_bspline.cpp LABELS unit)
 slipscale_add_test(NAME test_geometry SOURCES geometry/test_geometry.cpp LABELS unit)
 slipscale_add_test(NAME test_elastic_ogden SOURCES material/test_elastic_ogden.cpp LABELS unit)

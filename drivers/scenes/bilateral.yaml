@@ -10,4 +10,5 @@ roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}
 contact: {friction: 0.2}
 solver:
   newton: {relative_tolerance: 1.0e-8, edge_tangent: true, periodic_predictor: true,
-           reversal_step: true, ramp_force_limit: 1.2, reject_contact_free: true}
+           reversal_step: true, ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}

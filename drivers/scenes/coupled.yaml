@@ -16,4 +16,5 @@ thermal:
 contact: {friction: 0.2}
 solver:
   newton: {relative_tolerance: 1.0e-8, reversal_step: true,
-           ramp_force_limit: 1.2, reject_contact_free: true}
+           ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}

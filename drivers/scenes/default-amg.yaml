@@ -23,4 +23,5 @@ solver:
       "smoother: type": RELAXATION
       "smoother: params": {"relaxation: type": "Gauss-Seidel", "relaxation: sweeps": 2}
   newton: {relative_tolerance: 1.0e-8, reversal_step: true,
-           ramp_force_limit: 1.2, reject_contact_free: true}
+           ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}

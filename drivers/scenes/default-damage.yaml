@@ -13,4 +13,4 @@ solver:
   # nominal step, where it used to be halved once (README, Running scenes)
   newton: {relative_tolerance: 1.0e-8, reversal_step: true,
            ramp_force_limit: 1.2, reject_contact_free: true,
-           retry_from_last: true, edge_tangent: true}
+           retry_from_last: true, edge_tangent: true, watchdog: true}

@@ -9,7 +9,8 @@ material:
   master: {mu_ov: 0.0}
 contact: {friction: 0.2}
 solver:
-  # as unilateral-elastic: 1 halving (13 without the last three keys)
+  # as unilateral-elastic: no halving (13 without the last four keys, 1 without the watchdog)
   newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
-           ramp_force_limit: 1.2, reject_contact_free: true}
+           ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}
 outputs: {temperature_jump: true}

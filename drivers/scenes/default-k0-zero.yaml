@@ -9,4 +9,5 @@ material:
 contact: {friction: 0.0}
 solver:
   newton: {relative_tolerance: 1.0e-8, reversal_step: true,
-           ramp_force_limit: 1.2, reject_contact_free: true}
+           ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}

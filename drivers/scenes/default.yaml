@@ -53,8 +53,11 @@ solver:
   # reversal_step: a line-search trial that reverses a contact point's slip is first tried
   # shortened to where that point sticks; ramp_force_limit: the ramp's extrapolation shortened
   # to carry at most 1.2 x the load (the ramp: 148 -> 109 Newton iterations; README "Performance");
-  # reject_contact_free: a line-search trial with no active contact point is rejected
+  # reject_contact_free: a line-search trial with no active contact point is rejected;
+  # watchdog: a rejected full step is followed by the Newton step from it, taken if that
+  # halves the residual (the elastic pairs' onset of gross slip; README "Running scenes")
   newton: {max_iterations: 25, relative_tolerance: 1.0e-8, periodic_predictor: true,
-           reversal_step: true, ramp_force_limit: 1.2, reject_contact_free: true}
+           reversal_step: true, ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}
 fields: {interval: 0.5}  # a frame every 0.5 T0 in fields/ + fields.xdmf (ParaView; docs/fields.md)
 checkpoint: {interval_seconds: 60}  # continue a stopped run with --restart (also at the end, SIGINT/SIGTERM)

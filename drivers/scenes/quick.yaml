@@ -9,4 +9,5 @@ averaging: {start: 1.0, duration: 0.5}
 outputs: {friction: true, partitioning: true, temperature_jump: true}
 solver:
   newton: {relative_tolerance: 1.0e-8, reversal_step: true,
-           ramp_force_limit: 1.2, reject_contact_free: true}
+           ramp_force_limit: 1.2, reject_contact_free: true,
+           watchdog: true}

@@ -264,6 +264,11 @@ void newton_path_keys(Schema& s) {
             "slave, held by contact alone, would be free and the tangent singular); the default "
             "scene sets it. Off by default: bilateral-elastic's snap-throughs then take another "
             "path, on which it stopped");
+  s.boolean("solver.newton.watchdog", n(&NewtonOptions::watchdog),
+            "where the line search rejects the full Newton step, first try the Newton step "
+            "from that trial point (its tangent is already evaluated) and take the point it "
+            "reaches if it halves the residual; the shipped sliding scenes set it. Off by "
+            "default: elastic pairs' snap-throughs then land differently from period to period");
   s.real("solver.newton.ramp_force_limit", n(&NewtonOptions::ramp_force_limit), non_negative(),
          "the ramp's predictor: where the linear extrapolation's contact force exceeds this "
          "multiple of the load, the extrapolation is shortened to carry that much; the default "

@@ -247,6 +247,11 @@ namespace {
 struct LineSearch {
   bool accepted = false, have_jacobian = false;
   double alpha = 1.0, norm = 0.0;
+  /// A watchdog point (watchdog_step): two iterations, the first to the rejected full step
+  /// with ‖R‖ = trial_norm; linear_iterations of its second solve.
+  bool watchdog = false;
+  double trial_norm = 0.0;
+  int linear_iterations = 0;
 };
 
 /// The shortest slip-reversal step tried, as a fraction of the trial step: a reversal closer to
@@ -258,12 +263,37 @@ bool sufficient_decrease(double trial_norm, double alpha, double norm) {
   return std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm;
 }
 
-/// After a rejected trial at step out.alpha: the next step, out.alpha × the problem's slip-
-/// reversal fraction where a point reversed its slip along the trial step and the fraction is
-/// below one half (NewtonOptions::reversal_step), else out.alpha / 2.
-double backtrack(const NonlinearProblem& problem, bool reversal, bool evaluated, double alpha) {
-  const double f = reversal && evaluated ? problem.reversal_fraction() : 0.0;
+/// After a rejected trial at step alpha: the next step, alpha × the problem's slip-reversal
+/// fraction f along the trial step where it is below one half (NewtonOptions::reversal_step;
+/// f = 0 without it), else alpha / 2.
+double backtrack(double f, double alpha) {
   return alpha * (f > 0.0 && f < 0.5 ? std::max(f, min_reversal_fraction) : 0.5);
+}
+
+/// The watchdog (NewtonOptions::watchdog) after a rejected full step whose tangent K was
+/// evaluated (trial, Rt; ‖R(trial)‖ = out.norm): the Newton step from the trial with K. Its
+/// point is taken (out, trial, Rt updated; true) if it halves ‖R‖ from `norm`, the origin's,
+/// or converges; its tangent is not evaluated. Else trial and Rt are left and the line search
+/// backtracks from the origin (the linear solver then holds K's factors, the problem's last
+/// evaluation is the watchdog point's: the caller has taken the reversal fraction before).
+template <class Converged>
+bool watchdog_step(NonlinearProblem& problem, LinearSolver& linear,
+                   const Teuchos::RCP<CrsMatrix>& K, double norm, const Converged& converged,
+                   LineSearch& out, Vector& trial, Vector& Rt) {
+  Vector d(trial.getMap()), point(trial.getMap()), Rp(trial.getMap());
+  linear.set_matrix(K);
+  d.putScalar(0.0);
+  const LinearSolveResult ls = linear.solve(Rt, d);
+  out.linear_iterations = ls.iterations;
+  if (!ls.converged) return false;
+  point.update(1.0, trial, -1.0, d, 0.0);
+  if (!problem.residual(point, Rp) || !problem.admissible()) return false;
+  const double n = Rp.norm2();
+  if (!std::isfinite(n) || !(n <= 0.5 * norm || converged(n))) return false;
+  out = LineSearch{true, false, 1.0, n, true, out.norm, ls.iterations};
+  trial.assign(point);
+  Rt.assign(Rp);
+  return true;
 }
 
 /// After an accepted full step (trial, Rt; ‖R‖ = out.norm) that did not converge and reversed a
@@ -292,9 +322,10 @@ void try_reversal_step(NonlinearProblem& problem, const Vector& u, const Vector&
 /// NewtonOptions::reversal_step a trial along which a point reverses its slip is followed by
 /// the step to where it sticks (backtrack, try_reversal_step).
 template <class Converged>
-LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector& du, double norm,
-                       bool expect_converged, const NewtonOptions& opt, const Converged& converged,
-                       Vector& trial, Vector& Rt, Teuchos::RCP<CrsMatrix>& K) {
+LineSearch line_search(NonlinearProblem& problem, LinearSolver& linear, const Vector& u,
+                       const Vector& du, double norm, bool expect_converged,
+                       const NewtonOptions& opt, const Converged& converged, Vector& trial,
+                       Vector& Rt, Teuchos::RCP<CrsMatrix>& K) {
   LineSearch out;
   const bool reversal = opt.line_search && opt.reversal_step;
   if (reversal) problem.begin_line_search();
@@ -316,7 +347,11 @@ LineSearch line_search(NonlinearProblem& problem, const Vector& u, const Vector&
         try_reversal_step(problem, u, du, norm, out, trial, Rt);
       return out;
     }
-    out.alpha = backtrack(problem, reversal, evaluated, out.alpha);
+    const double f = reversal && evaluated ? problem.reversal_fraction() : 0.0;
+    if (opt.watchdog && out.have_jacobian &&
+        watchdog_step(problem, linear, K, norm, converged, out, trial, Rt))
+      return out;
+    out.alpha = backtrack(f, out.alpha);
   }
   return out;
 }
@@ -426,6 +461,15 @@ bool next_tangent(NonlinearProblem& problem, LinearSolver& linear, Vector& u, co
   return false;
 }
 
+/// A watchdog point's first iteration (to the rejected full step) in the counts and the log.
+void count_watchdog(const LineSearch& ls, int& it, NewtonResult& res) {
+  ++res.iterations;
+  ++it;
+  ++res.watchdog_steps;
+  res.linear_iterations += ls.linear_iterations;
+  res.residual_norms.push_back(ls.trial_norm);
+}
+
 /// "<what> <n> (residual <norm>)" or, with a target, "<what> <n> iterations (residual <norm>,
 /// target <target>)": the reasons newton_iterations gives.
 std::string failure(const char* what, int n, double norm, double target = -1.0) {
@@ -462,7 +506,7 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
     const bool expect_converged = predicts_convergence(previous, norm, tolerance) ||
                                   (it == 0 && memory_predicts_convergence(memory, norm, tolerance));
     const LineSearch ls_step =
-        line_search(problem, u, du, norm, expect_converged, opt, converged, trial, Rt, K);
+        line_search(problem, linear, u, du, norm, expect_converged, opt, converged, trial, Rt, K);
     if (!ls_step.accepted) {
       if (switch_to_edge_tangent(problem, u, R, K, opt, res)) {
         previous = 0.0;
@@ -472,10 +516,11 @@ NewtonResult newton_iterations(NonlinearProblem& problem, LinearSolver& linear, 
         res.message = failure("line search failed at iteration", it + 1, norm);
       return res;
     }
-    const double alpha = ls_step.alpha, trial_norm = ls_step.norm;
+    const double alpha = ls_step.watchdog ? 0.0 : ls_step.alpha, trial_norm = ls_step.norm;
     if (it == 0 && alpha == 1.0 && memory) memory->rate = trial_norm / (norm * norm);
     u.assign(trial);
     ++res.iterations;
+    if (ls_step.watchdog) count_watchdog(ls_step, it, res);
     if (expect_converged && !converged(trial_norm)) ++res.missed_predictions;
     previous = alpha == 1.0 ? norm : 0.0;  // the rate of a damped step predicts nothing
     norm = trial_norm;

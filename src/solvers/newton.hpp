@@ -58,6 +58,8 @@ struct NewtonResult {
   bool edge_tangent = false;
   /// How often a failed line search switched the edge tangent on in this solve (at most 3).
   int edge_switches = 0;
+  /// Watchdog points taken (NewtonOptions::watchdog; each counts two iterations).
+  int watchdog_steps = 0;
 };
 
 /// \brief What one solve leaves for the next of a sequence (the steps of a time line): the
@@ -78,7 +80,9 @@ struct NewtonMemory {
 /// (NonlinearProblem::set_edge_tangent) when it has one, before it ends the solve; the edge
 /// tangent stays on until the next full step (at most three times a solve). With
 /// options.reversal_step a trial step that reverses a slipping point's direction is first tried
-/// shortened to where that point sticks (NonlinearProblem::reversal_fraction; newton.cpp).
+/// shortened to where that point sticks (NonlinearProblem::reversal_fraction; newton.cpp). With
+/// options.watchdog a rejected full step is first followed by the Newton step from its trial
+/// point, taken if it halves ‖R‖ (newton.cpp, watchdog_step).
 /// `memory`, if given, is read for the first iteration's prediction and updated (NewtonMemory).
 NewtonResult newton_solve(NonlinearProblem& problem, LinearSolver& linear, Vector& u,
                           const NewtonOptions& options, double reference_scale = 0.0,

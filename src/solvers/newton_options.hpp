@@ -80,6 +80,16 @@ struct NewtonOptions {
   /// default: `bilateral-elastic`'s snap-throughs then take another path, on which it stopped
   /// at t/T₀ = 3.77 (4 cutbacks and the stabilized step failed); set with reversal_step.
   bool reject_contact_free = false;
+  /// The watchdog step (newton.cpp, line_search): where the full step is rejected, the Newton
+  /// step from that trial point with its own tangent (already evaluated) is tried, and the
+  /// point it reaches is taken if it halves ‖R‖ from the origin (two iterations); else the
+  /// line search backtracks from the origin as without it. At the elastic pairs' onset of gross
+  /// slip the full step slides the slave's contact face 0.1 µm along its own curved surface and
+  /// presses it in by the surface's curvature (‖R‖ 0.03 → 3.7, quadratic in the step), which
+  /// the next step from there undoes (‖R‖ 0.015): without it the line search crept for 25
+  /// iterations and the step was halved. Off by default: test_sliding_periodic's elastic pair
+  /// then passes its snap-throughs differently from period to period.
+  bool watchdog = false;
 };
 
 /// \brief What a time-stepping loop does when Newton fails in a step (DESIGN.md §7): halve the

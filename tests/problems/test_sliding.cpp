@@ -215,6 +215,31 @@ solver:
   EXPECT_EQ(cutbacks, 0);
 }
 
+// The elastic unilateral pair enters gross slip (t/T0 = 1.295, 0.295 T0 of dragging: the last
+// point beside the tip that stuck starts to slip) at the nominal step. The step to t/T0 = 1.30
+// starts from ‖R‖ = 0.03; its full Newton step slides the slave's contact face 0.1 µm along its
+// own curved surface, which presses it into the master by the curvature (‖R‖ = 3.7, quadratic
+// in the step), and the line search crept at steps of 1/32–1/64 for 25 iterations. The
+// watchdog step (solver.newton.watchdog: the Newton step from the rejected full step) lands at
+// ‖R‖ = 0.015. Without the watchdog that step halves once (checked with the driver and here).
+TEST(Sliding, ElasticPairEntersGrossSlipAtTheNominalStep) {
+  const auto r = run_sliding_yaml(R"(
+roughness: {type: unilateral}
+material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
+loading: {drag_time: 0.32}
+averaging: {start: 0.0, duration: 0.32}
+contact: {friction: 0.2}
+outputs: {temperature_jump: false}
+solver:
+  newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
+           ramp_force_limit: 1.2, reject_contact_free: true, watchdog: true}
+)");
+  ASSERT_TRUE(r.converged) << r.message;
+  int cutbacks = 0;
+  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
+  EXPECT_EQ(cutbacks, 0);
+}
+
 // The damaging viscoelastic pair's ramp (the default-damage scene's 20 steps and one of
 // dragging) passes at the nominal step. Its step 4 (t/T0 = 0.2) failed from the extrapolated
 // state and from that state shifted to carry the load: both touch at the two points beside the
