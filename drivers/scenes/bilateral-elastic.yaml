@@ -4,7 +4,8 @@
 # converged time averages (summary.json's running averages compare the two periods).
 # The pair meets stick-slip snap-throughs that no quasi-static path crosses: Newton falls back
 # to pseudo-transient continuation and, where that fails too, to the stabilized step
-# (README, Newton's fallbacks); the results table counts those steps. About 30 min on one core.
+# (README, Newton's fallbacks); the results table counts those steps. About 4 min on one core
+# of the development machine (248 s, 295 halvings, measured 2026-12-24).
 name: bilateral-elastic
 problem: sliding
 roughness: {type: bilateral, master_ratio: 7.5, master_harmonic: 3}
