@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "io/scene.hpp"
 #include "run_sliding_scene.hpp"
@@ -17,6 +18,15 @@ namespace {
 using namespace slipscale;
 
 using slipscale::testing::run_sliding_yaml;
+
+/// Runs a sliding scene and expects it to converge with no step halved.
+void expect_no_cutback(const std::string& yaml) {
+  const auto r = run_sliding_yaml(yaml);
+  ASSERT_TRUE(r.converged) << r.message;
+  int cutbacks = 0;
+  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
+  EXPECT_EQ(cutbacks, 0);
+}
 
 TEST(Sliding, UnilateralElasticResponseIsPeriodicInTheSlipDistance) {
   // Elastic bodies, a periodic mesh moved by whole periods: after the start-up transient, k̄_m
@@ -198,7 +208,7 @@ solver:
 // Without the first change step 1 halves twice; without the reversal step 13 halves twice and
 // 15 once (both checked with the driver on this scene).
 TEST(Sliding, ElasticPairRampsAtTheNominalStep) {
-  const auto r = run_sliding_yaml(R"(
+  expect_no_cutback(R"(
 roughness: {type: unilateral}
 material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
 loading: {drag_time: 0.05}
@@ -209,10 +219,6 @@ solver:
   newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
            ramp_force_limit: 1.2, reject_contact_free: true}
 )");
-  ASSERT_TRUE(r.converged) << r.message;
-  int cutbacks = 0;
-  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
-  EXPECT_EQ(cutbacks, 0);
 }
 
 // The elastic unilateral pair enters gross slip (t/T0 = 1.295, 0.295 T0 of dragging: the last
@@ -223,7 +229,7 @@ solver:
 // watchdog step (solver.newton.watchdog: the Newton step from the rejected full step) lands at
 // ‖R‖ = 0.015. Without the watchdog that step halves once (checked with the driver and here).
 TEST(Sliding, ElasticPairEntersGrossSlipAtTheNominalStep) {
-  const auto r = run_sliding_yaml(R"(
+  expect_no_cutback(R"(
 roughness: {type: unilateral}
 material: {slave: {mu_oe: 5.0, mu_ov: 0.0}, master: {mu_ov: 0.0}}
 loading: {drag_time: 0.32}
@@ -234,10 +240,6 @@ solver:
   newton: {relative_tolerance: 1.0e-8, retry_lifted: true, reversal_step: true,
            ramp_force_limit: 1.2, reject_contact_free: true, watchdog: true}
 )");
-  ASSERT_TRUE(r.converged) << r.message;
-  int cutbacks = 0;
-  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
-  EXPECT_EQ(cutbacks, 0);
 }
 
 // The damaging viscoelastic pair's ramp (the default-damage scene's 20 steps and one of
@@ -250,7 +252,7 @@ solver:
 // the edge tangent (solver.newton.edge_tangent) counts as touching. Without either key step 4
 // halves once (checked with the driver on this scene).
 TEST(Sliding, DamagePairRampsAtTheNominalStep) {
-  const auto r = run_sliding_yaml(R"(
+  expect_no_cutback(R"(
 roughness: {type: unilateral}
 material:
   slave:  {mu_oe: 5.0, damage: true, damage_g_inf: 0.2, damage_alpha: 0.1}
@@ -263,10 +265,6 @@ solver:
   newton: {relative_tolerance: 1.0e-8, reversal_step: true, ramp_force_limit: 1.2,
            reject_contact_free: true, retry_from_last: true, edge_tangent: true}
 )");
-  ASSERT_TRUE(r.converged) << r.message;
-  int cutbacks = 0;
-  for (const auto& s : r.steps) cutbacks += s.solver.cutbacks;
-  EXPECT_EQ(cutbacks, 0);
 }
 
 using slipscale::testing::coarse_default;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "diagonal_matrix.hpp"
+#include "solver_test_support.hpp"
 #include "solvers/newton.hpp"
 
 namespace {
@@ -46,12 +47,6 @@ class CubicFolds : public solvers::NonlinearProblem {
   Teuchos::RCP<CrsMatrix> K_;
 };
 
-Teuchos::ParameterList klu() {
-  Teuchos::ParameterList p;
-  p.set("type", "KLU2");
-  return p;
-}
-
 // Real root of u³ − u − λ = 0 for λ > 2/(3√3) (Cardano).
 double root(double lambda) {
   const double q = -lambda / 2.0, disc = q * q - 1.0 / 27.0;
@@ -64,7 +59,7 @@ TEST(PseudoTransient, NewtonStallsAtTheFoldContinuationFindsTheRemainingRoot) {
   const double lambda = 0.5;
   ASSERT_GT(lambda, 2.0 / (3.0 * std::sqrt(3.0)));  // beyond the fold
   CubicFolds problem(map, lambda);
-  solvers::LinearSolver linear(klu());
+  solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
   solvers::NewtonOptions opt;
   opt.max_iterations = 50;
 
@@ -103,7 +98,7 @@ TEST(InexactNewton, ForcingKeepsTheRootAndTheRateAndSavesLinearIterations) {
   CubicFolds problem(map, 0.5);
   int linear_its[2], newton_its[2];
   for (int k = 0; k < 2; ++k) {
-    Teuchos::ParameterList p = klu();
+    Teuchos::ParameterList p = slipscale::testing::klu2_parameters();
     p.set("reuse factorization", 40);
     solvers::LinearSolver linear(p);
     solvers::NewtonOptions opt;
@@ -159,7 +154,7 @@ CountedSolve counted_solve(double u0, double tol) {
   auto map = Teuchos::rcp(new Map(40, 0, comm));
   CubicFolds folds(map, 0.5);
   Counting problem(folds);
-  solvers::LinearSolver linear(klu());
+  solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
   solvers::NewtonOptions opt;
   opt.relative_tolerance = tol;
   Vector u(map);
@@ -216,7 +211,7 @@ TEST(Newton, MemoryOfTheLastSolveSavesTheFirstTrialsTangent) {
   std::vector<double> roots[2];
   int tangents[2], iterations[2];
   for (int with_memory = 0; with_memory < 2; ++with_memory) {
-    solvers::LinearSolver linear(klu());
+    solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
     solvers::NewtonOptions opt;  // relative 1e-10 of the reference scale 1
     solvers::NewtonMemory memory;
     Vector u(map), u1(map), u2(map);
@@ -248,7 +243,7 @@ TEST(PseudoTransient, ConvergesFromARootAndLeavesIt) {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(10, 0, comm));
   CubicFolds problem(map, 0.5);
-  solvers::LinearSolver linear(klu());
+  solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
   solvers::NewtonOptions opt;
   opt.continuation_iterations = 10;
   Vector u(map);
@@ -267,7 +262,7 @@ TEST(Stabilized, EachStepSolvesItsEquationAndTheStepsRelaxToTheRoot) {
   auto comm = Tpetra::getDefaultComm();
   auto map = Teuchos::rcp(new Map(20, 0, comm));
   CubicFolds problem(map, 0.5);
-  solvers::LinearSolver linear(klu());
+  solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
   solvers::NewtonOptions opt;
   opt.max_iterations = 50;
   opt.relative_tolerance = 1e-13;

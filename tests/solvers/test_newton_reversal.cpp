@@ -15,6 +15,7 @@
 #include <Teuchos_CommHelpers.hpp>
 
 #include "diagonal_matrix.hpp"
+#include "solver_test_support.hpp"
 #include "solvers/newton.hpp"
 
 namespace {
@@ -73,9 +74,7 @@ class FrictionPoints : public solvers::NonlinearProblem {
 };
 
 solvers::NewtonResult solve(bool reversal, Vector& u) {
-  Teuchos::ParameterList p;
-  p.set("type", "KLU2");
-  solvers::LinearSolver linear(p);
+  solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
   FrictionPoints problem(u.getMap());
   solvers::NewtonOptions opt;
   opt.relative_tolerance = 1e-12;
@@ -90,9 +89,7 @@ double max_error(const Vector& u) {
   double e = 0.0;
   for (size_t i = 0; i < x.extent(0); ++i)
     e = std::max(e, std::abs(x(i, 0) - FrictionPoints::root(u.getMap()->getGlobalElement(i))));
-  double global = e;
-  Teuchos::reduceAll(*u.getMap()->getComm(), Teuchos::REDUCE_MAX, 1, &e, &global);
-  return global;
+  return slipscale::testing::max_over_ranks(*u.getMap(), e);
 }
 
 // f = c/2. From s = 1 (τ = 1000 c, R = 1.5) the full step lands at s = −0.5 (R = −2); its

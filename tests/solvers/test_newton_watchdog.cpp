@@ -12,9 +12,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <Teuchos_CommHelpers.hpp>
-
 #include "assembly/tpetra_types.hpp"
+#include "solver_test_support.hpp"
 #include "solvers/newton.hpp"
 
 namespace {
@@ -65,9 +64,7 @@ class CurvedValleys : public solvers::NonlinearProblem {
 };
 
 solvers::NewtonResult solve(bool watchdog, Vector& u) {
-  Teuchos::ParameterList p;
-  p.set("type", "KLU2");
-  solvers::LinearSolver linear(p);
+  solvers::LinearSolver linear(slipscale::testing::klu2_parameters());
   CurvedValleys problem(u.getMap());
   solvers::NewtonOptions opt;
   opt.relative_tolerance = 1e-12;
@@ -82,9 +79,7 @@ double max_error(const Vector& u) {
   double e = 0.0;
   for (size_t l = 0; l < v.extent(0); l += 2)
     e = std::max({e, std::abs(v(l, 0) - 1.0), std::abs(v(l + 1, 0) - c)});
-  double global = e;
-  Teuchos::reduceAll(*u.getMap()->getComm(), Teuchos::REDUCE_MAX, 1, &e, &global);
-  return global;
+  return slipscale::testing::max_over_ranks(*u.getMap(), e);
 }
 
 // With the watchdog: two iterations (the rejected full step, then the step from it), ‖R‖ from
